@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(chutedyn
+  VERSION 0.1.0
+  DESCRIPTION "Real-time six-degree-of-freedom model of a fully deployed parachute"
+  LANGUAGES CXX)
+
+include(GNUInstallDirs)
+
+# ISO C++17 for the project's own targets (consumers get cxx_std_17 from
+# the target's compile features).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# Optimised with debug info unless asked otherwise: the CLI and the
+# benchmarks are meant to be run, and warnings differ with optimisation.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CHUTEDYN_SCALAR "double" CACHE STRING "Default scalar of chutedyn::Real (float or double)")
+set_property(CACHE CHUTEDYN_SCALAR PROPERTY STRINGS float double)
+if(NOT CHUTEDYN_SCALAR MATCHES "^(float|double)$")
+  message(FATAL_ERROR "CHUTEDYN_SCALAR must be float or double, not '${CHUTEDYN_SCALAR}'")
+endif()
+
+if(CMAKE_CROSSCOMPILING)
+  set(_chutedyn_host_default OFF)
+else()
+  set(_chutedyn_host_default ${PROJECT_IS_TOP_LEVEL})
+endif()
+option(CHUTEDYN_WERROR "Treat warnings as errors in chutedyn's own targets" OFF)
+option(CHUTEDYN_BUILD_TOOLS "Build the host command-line tool (needs nlohmann-json3-dev)"
+       ${_chutedyn_host_default})
+option(CHUTEDYN_BUILD_TESTS "Build the GoogleTest suite (needs googletest)" ${_chutedyn_host_default})
+option(CHUTEDYN_BUILD_BENCH "Build the Catch2 benchmarks (needs catch2)" ${_chutedyn_host_default})
+set(CHUTEDYN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+
+if(CHUTEDYN_SANITIZE)
+  add_compile_options(-fsanitize=${CHUTEDYN_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CHUTEDYN_SANITIZE})
+endif()
+
+# The core: header-only, Eigen only.
+add_subdirectory(lib)
+
+if(CHUTEDYN_BUILD_TOOLS)
+  add_subdirectory(examples)
+endif()
+
+if(CHUTEDYN_BUILD_TESTS)
+  include(CTest)
+  add_subdirectory(tests)
+endif()
+
+if(CHUTEDYN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

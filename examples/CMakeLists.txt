@@ -1,0 +1,22 @@
+# Host tools and examples. They may use the heap, exceptions and the
+# standard library freely; the core they call may not.
+find_package(nlohmann_json 3 REQUIRED)
+
+# Case-file reader, shared by the CLI and the tests.
+add_library(chutedyn_case STATIC cli/case_file.cpp cli/run_case.cpp cli/plot.cpp)
+target_include_directories(chutedyn_case PUBLIC cli)
+target_link_libraries(chutedyn_case
+  PUBLIC chutedyn::chutedyn
+  PRIVATE nlohmann_json::nlohmann_json chutedyn_warnings)
+
+add_executable(chutedyn_cli cli/main.cpp)
+target_link_libraries(chutedyn_cli PRIVATE chutedyn_case chutedyn_warnings)
+target_compile_definitions(chutedyn_cli PRIVATE CHUTEDYN_SCALAR_NAME="${CHUTEDYN_SCALAR}")
+set_target_properties(chutedyn_cli PROPERTIES
+  OUTPUT_NAME chutedyn
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS chutedyn_cli)
+
+# The dozen-line use of the library shown in the README.
+add_executable(minimal_drop minimal/minimal_drop.cpp)
+target_link_libraries(minimal_drop PRIVATE chutedyn::chutedyn chutedyn_warnings)

@@ -1,0 +1,412 @@
+// Strict reader of drop case files: every key is checked for its type,
+// unknown keys and missing required keys are errors that name the key, and
+// only the documented defaults are applied (examples/cases/README.md).
+#include "case_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace chutedyn::host {
+namespace {
+
+using nlohmann::json;
+
+const char* type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::binary:
+      return "binary data";
+    case json::value_t::discarded:
+      return "nothing";
+    default:
+      return "a number";
+  }
+}
+
+// Reads the members of one JSON object; the first problem is kept in error.
+class Reader {
+ public:
+  Reader(const json& object, std::string prefix, std::string& error)
+      : object_(object), prefix_(std::move(prefix)), error_(error) {}
+
+  // Every member must be one of these.
+  bool only(std::initializer_list<const char*> allowed, const char* context = nullptr) {
+    for (auto it = object_.begin(); it != object_.end(); ++it) {
+      bool known = false;
+      for (const char* a : allowed)
+        known = known || it.key() == a;
+      if (!known) {
+        error_ = key(it.key().c_str()) + ": unknown key";
+        if (context != nullptr) error_ += std::string(" (") + context + ")";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool has(const char* name) const { return object_.contains(name); }
+
+  bool number(const char* name, double& out, bool required) {
+    if (!object_.contains(name)) return !required || missing(name);
+    const json& v = object_.at(name);
+    if (!v.is_number()) return wrong(name, "a number", v);
+    out = v.get<double>();
+    if (!std::isfinite(out)) {
+      error_ = key(name) + ": must be a finite number";
+      return false;
+    }
+    return true;
+  }
+
+  bool degrees(const char* name, double& out_rad) {
+    double deg = 0;
+    if (!number(name, deg, false)) return false;
+    out_rad = deg * (kPi<double> / 180.0);
+    return true;
+  }
+
+  bool text(const char* name, std::string& out, bool required) {
+    if (!object_.contains(name)) return !required || missing(name);
+    const json& v = object_.at(name);
+    if (!v.is_string()) return wrong(name, "a string", v);
+    out = v.get<std::string>();
+    return true;
+  }
+
+  bool vector3(const char* name, std::array<double, 3>& out, bool required) {
+    if (!object_.contains(name)) return !required || missing(name);
+    const json& v = object_.at(name);
+    if (!v.is_array() || v.size() != 3) return wrong(name, "an array of 3 numbers", v);
+    for (size_t i = 0; i < 3; ++i) {
+      if (!v[i].is_number()) return wrong(name, "an array of 3 numbers", v);
+      out[i] = v[i].get<double>();
+      if (!std::isfinite(out[i])) {
+        error_ = key(name) + ": must hold finite numbers";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // A nested object; returns null (and sets the error if required) if absent.
+  const json* object(const char* name, bool required) {
+    if (!object_.contains(name)) {
+      if (required) missing(name);
+      return nullptr;
+    }
+    const json& v = object_.at(name);
+    if (!v.is_object()) {
+      wrong(name, "an object", v);
+      return nullptr;
+    }
+    return &v;
+  }
+
+  std::string key(const char* name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
+
+ private:
+  bool missing(const char* name) {
+    error_ = key(name) + ": missing required key";
+    return false;
+  }
+  bool wrong(const char* name, const char* expected, const json& got) {
+    error_ = key(name) + ": expected " + expected + ", got " + type_name(got);
+    return false;
+  }
+
+  const json& object_;
+  std::string prefix_;
+  std::string& error_;
+};
+
+std::string folder_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+bool read_canopy(const json& j, Case& c, std::string& err) {
+  Reader r(j, "canopy", err);
+  if (!r.only({"nominal_diameter", "inflated_diameter", "apex_to_centroid", "ellipsoid_axis_ratio",
+               "mass", "inertia_equatorial", "inertia_axial", "aero_table",
+               "apparent_mass_coefficients"}))
+    return false;
+  std::string table;
+  if (!(r.number("nominal_diameter", c.nominal_diameter, true) &&
+        r.number("inflated_diameter", c.inflated_diameter, true) &&
+        r.number("apex_to_centroid", c.apex_to_centroid, true) &&
+        r.number("ellipsoid_axis_ratio", c.ellipsoid_axis_ratio, false) &&
+        r.number("mass", c.canopy_mass, true) &&
+        r.number("inertia_equatorial", c.canopy_inertia_equatorial, true) &&
+        r.number("inertia_axial", c.canopy_inertia_axial, true) &&
+        r.text("aero_table", table, true)))
+    return false;
+  if (r.has("apparent_mass_coefficients")) {
+    const json* k = r.object("apparent_mass_coefficients", false);
+    if (k == nullptr) return false;
+    Reader rk(*k, "canopy.apparent_mass_coefficients", err);
+    if (!(rk.only({"k1", "k3", "k1p", "k3p"}) && rk.number("k1", c.k1, true) &&
+          rk.number("k3", c.k3, true) && rk.number("k1p", c.k1p, true) &&
+          rk.number("k3p", c.k3p, true)))
+      return false;
+    c.has_apparent_mass = true;
+  }
+  c.aero_table_path = (!table.empty() && table[0] == '/') ? table : folder_of(c.path) + table;
+  return true;
+}
+
+bool read_payload(const json& j, Case& c, std::string& err) {
+  Reader r(j, "payload", err);
+  return r.only({"mass", "distance", "drag_coefficient", "reference_area", "inertia_equatorial",
+                 "inertia_axial"}) &&
+         r.number("mass", c.payload_mass, true) && r.number("distance", c.payload_distance, true) &&
+         r.number("drag_coefficient", c.payload_cd, true) &&
+         r.number("reference_area", c.payload_area, true) &&
+         r.number("inertia_equatorial", c.payload_inertia_equatorial, true) &&
+         r.number("inertia_axial", c.payload_inertia_axial, true);
+}
+
+bool read_initial(const json& j, Case& c, std::string& err) {
+  Reader r(j, "initial", err);
+  auto& x = c.initial;
+  return r.only({"u", "v", "w", "p_deg_s", "q_deg_s", "r_deg_s", "theta_deg", "phi_deg", "psi_deg",
+                 "x1", "y1", "z1"}) &&
+         r.number("u", x[state::u], false) && r.number("v", x[state::v], false) &&
+         r.number("w", x[state::w], false) && r.degrees("p_deg_s", x[state::p]) &&
+         r.degrees("q_deg_s", x[state::q]) && r.degrees("r_deg_s", x[state::r]) &&
+         r.degrees("theta_deg", x[state::theta]) && r.degrees("phi_deg", x[state::phi]) &&
+         r.degrees("psi_deg", x[state::psi]) && r.number("x1", x[state::x1], false) &&
+         r.number("y1", x[state::y1], false) && r.number("z1", x[state::z1], false);
+}
+
+bool read_wind(const json& j, Case& c, std::string& err) {
+  Reader r(j, "wind", err);
+  std::string type;
+  if (!r.text("type", type, true)) return false;
+  CaseWindSpec& w = c.wind;
+  if (type == "still") {
+    w.type = WindType::still;
+    return r.only({"type"}, "wind.type is still");
+  }
+  if (type == "steady") {
+    w.type = WindType::steady;
+    return r.only({"type", "velocity"}, "wind.type is steady") &&
+           r.vector3("velocity", w.velocity, true);
+  }
+  if (type == "half_sine_gust") {
+    w.type = WindType::half_sine_gust;
+    if (!(r.only({"type", "amplitude", "duration", "start", "direction", "steady"},
+                 "wind.type is half_sine_gust") &&
+          r.number("amplitude", w.amplitude, true) && r.number("duration", w.duration, true) &&
+          r.number("start", w.start, true) && r.vector3("direction", w.direction, true) &&
+          r.vector3("steady", w.steady, false)))
+      return false;
+    if (!(w.duration > 0)) {
+      err = "wind.duration: must be > 0";
+      return false;
+    }
+    if (w.direction[0] == 0 && w.direction[1] == 0 && w.direction[2] == 0) {
+      err = "wind.direction: must not be zero";
+      return false;
+    }
+    return true;
+  }
+  err = "wind.type: unknown wind type '" + type + "' (still, steady, half_sine_gust)";
+  return false;
+}
+
+bool read_integration(const json& j, Case& c, std::string& err) {
+  Reader r(j, "integration", err);
+  if (!(r.only({"step", "duration", "output_interval"}) && r.number("step", c.step, true) &&
+        r.number("duration", c.duration, true) &&
+        r.number("output_interval", c.output_interval, true)))
+    return false;
+  std::int64_t k = 0;
+  if (!(c.step > 0)) {
+    err = "integration.step: must be > 0";
+    return false;
+  }
+  if (!(c.output_interval > 0) || !whole_multiple(c.output_interval, c.step, k) || k < 1) {
+    err = "integration.output_interval: must be a positive multiple of integration.step";
+    return false;
+  }
+  if (!(c.duration >= 0) || !whole_multiple(c.duration, c.output_interval, k)) {
+    err = "integration.duration: must be a non-negative multiple of integration.output_interval";
+    return false;
+  }
+  return true;
+}
+
+bool read_case_json(const json& root, Case& c, std::string& err) {
+  if (!root.is_object()) {
+    err = std::string("expected a JSON object at the top level, got ") + type_name(root);
+    return false;
+  }
+  Reader r(root, "", err);
+  if (!(r.only({"name", "description", "environment", "canopy", "payload", "initial", "wind",
+                "integration"}) &&
+        r.text("name", c.name, true) && r.text("description", c.description, false)))
+    return false;
+  if (r.has("environment")) {
+    const json* e = r.object("environment", false);
+    if (e == nullptr) return false;
+    Reader re(*e, "environment", err);
+    if (!(re.only({"rho", "g"}) && re.number("rho", c.rho, false) && re.number("g", c.g, false)))
+      return false;
+  }
+  const json* canopy = r.object("canopy", true);
+  if (canopy == nullptr || !read_canopy(*canopy, c, err)) return false;
+  const json* payload = r.object("payload", true);
+  if (payload == nullptr || !read_payload(*payload, c, err)) return false;
+  if (r.has("initial")) {
+    const json* initial = r.object("initial", false);
+    if (initial == nullptr || !read_initial(*initial, c, err)) return false;
+  }
+  const json* wind = r.object("wind", true);
+  if (wind == nullptr || !read_wind(*wind, c, err)) return false;
+  const json* integration = r.object("integration", true);
+  return integration != nullptr && read_integration(*integration, c, err);
+}
+
+bool read_file(const std::string& path, std::string& text, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = path + ": cannot open file";
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  text = ss.str();
+  return true;
+}
+
+}  // namespace
+
+bool whole_multiple(double value, double base, std::int64_t& k) {
+  const double q = value / base;
+  const double r = std::round(q);
+  if (!(std::isfinite(q) && std::abs(q - r) <= 1e-9 * std::max(1.0, std::abs(q)))) return false;
+  k = static_cast<std::int64_t>(r);
+  return true;
+}
+
+bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error) {
+  std::string text;
+  if (!read_file(path, text, error)) return false;
+  rows.clear();
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;  // blank line
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (!header_seen) {
+      std::string compact;
+      for (char ch : line)
+        if (ch != ' ' && ch != '\t') compact += ch;
+      if (compact != "alpha_deg,CL,CD,CM_apex") {
+        error = where + "expected the header 'alpha_deg,CL,CD,CM_apex'";
+        return false;
+      }
+      header_seen = true;
+      continue;
+    }
+    double v[4];
+    const char* p = line.c_str();
+    for (int i = 0; i < 4; ++i) {
+      char* end = nullptr;
+      v[i] = std::strtod(p, &end);
+      if (end == p || !std::isfinite(v[i])) {
+        error = where + "expected 4 finite numbers (alpha_deg,CL,CD,CM_apex)";
+        return false;
+      }
+      p = end;
+      while (*p == ' ' || *p == '\t')
+        ++p;
+      if (i < 3) {
+        if (*p != ',') {
+          error = where + "expected 4 comma-separated numbers (alpha_deg,CL,CD,CM_apex)";
+          return false;
+        }
+        ++p;
+      }
+    }
+    if (*p != '\0') {
+      error = where + "unexpected text after the 4th number";
+      return false;
+    }
+    rows.push_back({v[0], v[1], v[2], v[3]});
+  }
+  if (!header_seen) {
+    error = path + ": empty table (expected the header 'alpha_deg,CL,CD,CM_apex')";
+    return false;
+  }
+  // The core checks the shape (monotonic, range, size) for each scalar; check
+  // it here once in double so the message can name the file and the row.
+  AeroTableData<double> table;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (table.add_point(deg_to_rad(rows[i].alpha_deg), rows[i].cl, rows[i].cd, rows[i].cm_apex) !=
+        Status::ok) {
+      error = path + ": " + status_name(Status::table_too_long) + " (" +
+              std::to_string(kTableCapacity) + ")";
+      return false;
+    }
+  }
+  const Status s = table.validate();
+  if (s != Status::ok) {
+    error = path + ": " + status_name(s);
+    return false;
+  }
+  return true;
+}
+
+bool load_case(const std::string& path, Case& out, std::string& error) {
+  std::string text;
+  if (!read_file(path, text, error)) return false;
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    error = path + ": not valid JSON: " + e.what();
+    return false;
+  }
+  Case c;
+  c.path = path;
+  std::string err;
+  if (!read_case_json(root, c, err)) {
+    error = path + ": " + err;
+    return false;
+  }
+  if (!load_aero_table(c.aero_table_path, c.table, error)) {
+    error = path + ": canopy.aero_table: " + error;
+    return false;
+  }
+  // The physical checks of the core, in double, so they are reported here
+  // with the file name before anything runs.
+  const Status s = make_parameters<double>(c).validate();
+  if (s != Status::ok) {
+    error = path + ": " + status_name(s);
+    return false;
+  }
+  out = std::move(c);
+  return true;
+}
+
+}  // namespace chutedyn::host

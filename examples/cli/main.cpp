@@ -1,0 +1,149 @@
+// chutedyn: command-line front end of the library.
+//
+//   chutedyn run CASE.json [-o OUT.csv] [--scalar float|double] [--step H]
+//                [--adaptive TOL] [--table INTERVAL] [--plot PREFIX]
+//
+// Nothing is written unless the whole run succeeded: the CSV is built in
+// memory and written to a temporary file that is renamed into place.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "case_file.hpp"
+#include "plot.hpp"
+#include "run_case.hpp"
+
+namespace {
+
+constexpr int kExitUsage = 2;   // bad command line or case file
+constexpr int kExitRun = 3;     // the simulation stopped with a status
+constexpr int kExitOutput = 4;  // writing the CSV or the plots failed
+
+const char* const kUsage =
+    "usage: chutedyn run CASE.json [options]\n"
+    "  -o, --output FILE    write the CSV (MODEL.md section 7) to FILE instead of stdout\n"
+    "  --scalar float|double  scalar of the run (default: the build's, " CHUTEDYN_SCALAR_NAME
+    ")\n"
+    "  --step H             fixed step in s, overriding integration.step\n"
+    "  --adaptive TOL       variable-step mode (the paper's ADSBH): halve/double the step to\n"
+    "                       keep every component's error estimate below TOL\n"
+    "  --table INTERVAL     print the paper's OUT table (Earth coordinates, Euler angles,\n"
+    "                       attitude) every INTERVAL s on stdout (needs -o for the CSV)\n"
+    "  --plot PREFIX        render PREFIX-trajectory.png and PREFIX-attitude.png (gnuplot)\n"
+    "  chutedyn --help | --version\n";
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "chutedyn: %s\n%s", message.c_str(), kUsage);
+  return kExitUsage;
+}
+
+bool parse_number(const char* text, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && errno == 0;
+}
+
+bool write_file_atomically(const std::string& path, const std::string& content,
+                           std::string& error) {
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) {
+    error = path + ": cannot write: " + std::strerror(errno);
+    return false;
+  }
+  const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    error = path + ": cannot write: " + std::strerror(errno);
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace chutedyn::host;
+  if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "--version") == 0) {
+    std::printf("chutedyn %s (default scalar %s)\n", CHUTEDYN_VERSION_STRING, CHUTEDYN_SCALAR_NAME);
+    return 0;
+  }
+  if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage_error("expected: run CASE.json");
+
+  std::string case_path = argv[2], output_path, plot_prefix;
+  RunOptions options;
+  options.use_float = std::strcmp(CHUTEDYN_SCALAR_NAME, "float") == 0;
+  for (int i = 3; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    const auto number_option = [&](double& out) {
+      if (!has_value || !parse_number(argv[i + 1], out) || !(out > 0)) return false;
+      ++i;
+      return true;
+    };
+    if ((arg == "-o" || arg == "--output") && has_value) {
+      output_path = argv[++i];
+    } else if (arg == "--scalar" && has_value) {
+      const std::string v = argv[++i];
+      if (v != "float" && v != "double") return usage_error("--scalar: expected float or double");
+      options.use_float = v == "float";
+    } else if (arg == "--step") {
+      if (!number_option(options.step_s)) return usage_error("--step: expected a number > 0");
+    } else if (arg == "--adaptive") {
+      if (!number_option(options.adaptive_tolerance))
+        return usage_error("--adaptive: expected a tolerance > 0");
+    } else if (arg == "--table") {
+      if (!number_option(options.table_interval_s))
+        return usage_error("--table: expected an interval > 0 in s");
+    } else if (arg == "--plot" && has_value) {
+      plot_prefix = argv[++i];
+    } else {
+      return usage_error("unknown or incomplete option '" + arg + "'");
+    }
+  }
+  if (options.table_interval_s > 0 && output_path.empty())
+    return usage_error("--table prints on stdout: give -o FILE for the CSV");
+
+  Case c;
+  std::string error;
+  if (!load_case(case_path, c, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  RunOutput run;
+  const RunStatus rs = run_case(c, options, run, error);
+  if (rs != RunStatus::ok) {
+    std::fprintf(stderr, "chutedyn: %s: %s\n", case_path.c_str(), error.c_str());
+    return rs == RunStatus::bad_option ? kExitUsage : kExitRun;
+  }
+  if (run.table_range_left) {
+    std::fprintf(stderr,
+                 "chutedyn: note: the canopy's incidence went beyond the table's last angle; "
+                 "mirrored coefficients were used there\n");
+  }
+  const std::string csv = format_csv(run, options.use_float);
+  if (output_path.empty()) {
+    std::fwrite(csv.data(), 1, csv.size(), stdout);
+  } else if (!write_file_atomically(output_path, csv, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  if (options.table_interval_s > 0) std::fputs(format_out_table(c, run).c_str(), stdout);
+  if (!plot_prefix.empty() &&
+      !write_plots(plot_prefix, c.name, {PlotSeries{c.name, &run}}, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  if (std::fflush(stdout) != 0) return kExitOutput;
+  return 0;
+}

@@ -1,0 +1,176 @@
+#include "run_case.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace chutedyn::host {
+namespace {
+
+template <typename Scalar>
+CsvRow make_row(double t, const StateVector<Scalar>& y, const Outputs<Scalar>& o) {
+  const auto d = [](Scalar x) { return static_cast<double>(x); };
+  const auto deg = [](Scalar x) { return static_cast<double>(rad_to_deg(x)); };
+  return {t,
+          d(y(state::x1)),
+          d(y(state::y1)),
+          d(y(state::z1)),
+          d(y(state::u)),
+          d(y(state::v)),
+          d(y(state::w)),
+          deg(y(state::p)),
+          deg(y(state::q)),
+          deg(y(state::r)),
+          deg(y(state::theta)),
+          deg(y(state::phi)),
+          deg(y(state::psi)),
+          deg(o.attitude_rad),
+          deg(o.air.alpha_c_rad),
+          d(o.air.airspeed_c_m_s)};
+}
+
+TableRow8 table_row(const CsvRow& r) {
+  return {r[0], r[1], r[2], r[3], r[10], r[11], r[12], r[13]};
+}
+
+std::string failure(double t, Status s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "step to t = %.6g s failed: ", t);
+  return std::string(buf) + status_name(s);
+}
+
+template <typename Scalar>
+RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::string& error) {
+  const double h = o.step_s > 0 ? o.step_s : c.step;
+  std::int64_t csv_every = 0, table_every = 0, total = 0;
+  if (!whole_multiple(c.output_interval, h, csv_every) || csv_every < 1) {
+    error = "--step: integration.output_interval must be a multiple of the step";
+    return RunStatus::bad_option;
+  }
+  if (o.table_interval_s > 0 &&
+      (!whole_multiple(o.table_interval_s, h, table_every) || table_every < 1)) {
+    error = "--table: the interval must be a positive multiple of the step";
+    return RunStatus::bad_option;
+  }
+  whole_multiple(c.duration, h, total);
+  AeroTableData<Scalar> table;
+  Status s = make_table<Scalar>(c, table);
+  Simulator<Scalar, CaseWind<Scalar>> sim;
+  if (s == Status::ok)
+    s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c),
+                 static_cast<Scalar>(h), CaseWind<Scalar>(c.wind));
+  if (s != Status::ok) {
+    error = std::string("initialisation failed: ") + status_name(s);
+    return RunStatus::failed;
+  }
+  for (std::int64_t n = 0;; ++n) {
+    const double t = static_cast<double>(n) * h;
+    if (n % csv_every == 0 || (table_every > 0 && n % table_every == 0)) {
+      const CsvRow row = make_row(t, sim.state(), sim.outputs());
+      if (n % csv_every == 0) out.rows.push_back(row);
+      if (table_every > 0 && n % table_every == 0) out.table.push_back(table_row(row));
+    }
+    if (n == total) break;
+    const StepResult<Scalar> r = sim.step();
+    if (!r.ok()) {
+      error = failure(static_cast<double>(n + 1) * h, r.status);
+      return RunStatus::failed;
+    }
+    out.table_range_left = out.table_range_left || (r.flags & step_flag::table_range_left) != 0u;
+  }
+  out.steps = sim.step_count();
+  return RunStatus::ok;
+}
+
+template <typename Scalar>
+RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::string& error) {
+  std::int64_t table_every = 0, total = 0;
+  if (o.table_interval_s > 0 &&
+      (!whole_multiple(o.table_interval_s, c.output_interval, table_every) || table_every < 1)) {
+    error = "--table: with --adaptive the interval must be a multiple of output_interval";
+    return RunStatus::bad_option;
+  }
+  whole_multiple(c.duration, c.output_interval, total);
+  VariableStepOptions<Scalar> vo;
+  vo.max_step_s = static_cast<Scalar>(c.output_interval);
+  vo.initial_step_s = static_cast<Scalar>(o.step_s > 0 ? o.step_s : c.step);
+  vo.absolute_tolerance = static_cast<Scalar>(o.adaptive_tolerance);
+  AeroTableData<Scalar> table;
+  Status s = make_table<Scalar>(c, table);
+  VariableStepSimulator<Scalar, CaseWind<Scalar>> sim;
+  if (s == Status::ok)
+    s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c), vo,
+                 CaseWind<Scalar>(c.wind));
+  if (s != Status::ok) {
+    error = std::string("initialisation failed: ") + status_name(s);
+    return RunStatus::failed;
+  }
+  for (std::int64_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) * c.output_interval;
+    if (k > 0) {
+      s = sim.advance_to(static_cast<Scalar>(t));
+      if (s != Status::ok) {
+        error = failure(static_cast<double>(sim.time_s()), s);
+        return RunStatus::failed;
+      }
+    }
+    const CsvRow row = make_row(t, sim.state(), sim.outputs());
+    out.rows.push_back(row);
+    if (table_every > 0 && k % table_every == 0) out.table.push_back(table_row(row));
+    if (k == total) break;
+  }
+  out.steps = sim.statistics().accepted;
+  out.rejected = sim.statistics().rejected;
+  return RunStatus::ok;
+}
+
+}  // namespace
+
+RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std::string& error) {
+  out = RunOutput{};
+  if (options.step_s < 0 || !std::isfinite(options.step_s)) {
+    error = "--step: must be > 0";
+    return RunStatus::bad_option;
+  }
+  if (options.adaptive_tolerance > 0) {
+    return options.use_float ? run_variable<float>(c, options, out, error)
+                             : run_variable<double>(c, options, out, error);
+  }
+  return options.use_float ? run_fixed<float>(c, options, out, error)
+                           : run_fixed<double>(c, options, out, error);
+}
+
+std::string format_csv(const RunOutput& out, bool use_float) {
+  std::string s = kCsvHeader;
+  s += '\n';
+  // float carries 9 significant digits, double 12 are plenty for analysis.
+  const char* fmt = use_float ? "%.9g" : "%.12g";
+  char buf[40];
+  for (const CsvRow& r : out.rows) {
+    for (size_t i = 0; i < r.size(); ++i) {
+      if (i > 0) s += ',';
+      std::snprintf(buf, sizeof buf, i == 0 ? "%.10g" : fmt, r[i]);
+      s += buf;
+    }
+    s += '\n';
+  }
+  return s;
+}
+
+std::string format_out_table(const Case& c, const RunOutput& out) {
+  std::string s = "chutedyn OUT table: " + c.name + "\n";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%9s %11s %11s %11s %10s %10s %10s %10s\n", "t (s)", "x1 (m)",
+                "y1 (m)", "z1 (m)", "theta", "phi", "psi", "attitude");
+  s += buf;
+  std::snprintf(buf, sizeof buf, "%9s %11s %11s %11s %10s %10s %10s %10s\n", "", "", "", "",
+                "(deg)", "(deg)", "(deg)", "(deg)");
+  s += buf;
+  for (const TableRow8& r : out.table) {
+    std::snprintf(buf, sizeof buf, "%9.3f %11.3f %11.3f %11.3f %10.3f %10.3f %10.3f %10.3f\n", r[0],
+                  r[1], r[2], r[3], r[4], r[5], r[6], r[7]);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace chutedyn::host

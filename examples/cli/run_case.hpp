@@ -1,0 +1,49 @@
+// Running a case through the core and formatting what the paper's OUT
+// printed: the CSV of MODEL.md section 7 and the OUT table.
+#ifndef CHUTEDYN_EXAMPLES_RUN_CASE_HPP
+#define CHUTEDYN_EXAMPLES_RUN_CASE_HPP
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "case_file.hpp"
+
+namespace chutedyn::host {
+
+struct RunOptions {
+  bool use_float = false;         // scalar of the run
+  double step_s = 0;              // 0: the case's integration.step
+  double adaptive_tolerance = 0;  // > 0: variable-step (ADSBH) mode with this tolerance
+  double table_interval_s = 0;    // > 0: also collect the OUT table at this interval
+};
+
+// t,x1,y1,z1,u,v,w,p,q,r,theta,phi,psi,attitude,alpha_c,airspeed_c
+using CsvRow = std::array<double, 16>;
+// t, x1, y1, z1, theta, phi, psi, attitude (s, m, deg)
+using TableRow8 = std::array<double, 8>;
+
+struct RunOutput {
+  std::vector<CsvRow> rows;
+  std::vector<TableRow8> table;
+  std::uint64_t steps = 0;        // accepted steps
+  std::uint64_t rejected = 0;     // variable-step mode
+  bool table_range_left = false;  // some step had alpha beyond the table
+};
+
+inline constexpr const char* kCsvHeader =
+    "t,x1,y1,z1,u,v,w,p,q,r,theta,phi,psi,attitude,alpha_c,airspeed_c";
+
+enum class RunStatus { ok, bad_option, failed };
+
+// Runs the case. On failure error names the option (bad_option), or the time
+// and status of the step that failed (failed).
+RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std::string& error);
+
+std::string format_csv(const RunOutput& out, bool use_float);
+std::string format_out_table(const Case& c, const RunOutput& out);
+
+}  // namespace chutedyn::host
+
+#endif  // CHUTEDYN_EXAMPLES_RUN_CASE_HPP

@@ -1,0 +1,37 @@
+# chutedyn::chutedyn: the allocation-free, header-only core.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(chutedyn INTERFACE)
+add_library(chutedyn::chutedyn ALIAS chutedyn)
+target_include_directories(chutedyn INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(chutedyn INTERFACE Eigen3::Eigen)
+target_compile_features(chutedyn INTERFACE cxx_std_17)
+target_compile_definitions(chutedyn INTERFACE CHUTEDYN_DEFAULT_SCALAR=${CHUTEDYN_SCALAR})
+
+# Warning set of the project's own code (not exported): the core's headers
+# must compile cleanly under it, float code must not promote to double.
+add_library(chutedyn_warnings INTERFACE)
+target_compile_options(chutedyn_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion
+  $<$<BOOL:${CHUTEDYN_WERROR}>:-Werror>)
+
+# Installation and the CMake package.
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/chutedyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS chutedyn EXPORT chutedynTargets)
+install(EXPORT chutedynTargets
+  NAMESPACE chutedyn::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chutedyn)
+configure_package_config_file(cmake/chutedynConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/chutedynConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chutedyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/chutedynConfigVersion.cmake
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMinorVersion
+  ARCH_INDEPENDENT)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/chutedynConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/chutedynConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chutedyn)

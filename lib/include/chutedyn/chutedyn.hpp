@@ -1,0 +1,28 @@
+// chutedyn: six-degree-of-freedom model of a fully deployed parachute
+// (canopy plus rigidly attached payload), after "Computer Model of a Fully
+// Deployed Parachute" (University of Leicester). Header-only, no heap, no
+// exceptions, no RTTI; every class is a template on float or double.
+#ifndef CHUTEDYN_CHUTEDYN_HPP
+#define CHUTEDYN_CHUTEDYN_HPP
+
+#include "chutedyn/abm4.hpp"
+#include "chutedyn/aero_coefficients.hpp"
+#include "chutedyn/aero_table.hpp"
+#include "chutedyn/apparent_mass.hpp"
+#include "chutedyn/attitude.hpp"
+#include "chutedyn/compensated_sum.hpp"
+#include "chutedyn/dynamics.hpp"
+#include "chutedyn/mass_properties.hpp"
+#include "chutedyn/numerics.hpp"
+#include "chutedyn/parameters.hpp"
+#include "chutedyn/profile.hpp"
+#include "chutedyn/rk4.hpp"
+#include "chutedyn/simulator.hpp"
+#include "chutedyn/status.hpp"
+#include "chutedyn/types.hpp"
+#include "chutedyn/units.hpp"
+#include "chutedyn/variable_step.hpp"
+#include "chutedyn/version.hpp"
+#include "chutedyn/wind.hpp"
+
+#endif  // CHUTEDYN_CHUTEDYN_HPP

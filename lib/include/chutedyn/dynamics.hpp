@@ -1,0 +1,196 @@
+// The right-hand side of the 12 equations: the paper's PARA, with AIR
+// (air-relative velocities and incidences), FORCES (canopy, payload,
+// weight) and the kinematics, exactly as MODEL.md sections 1 to 4.
+#ifndef CHUTEDYN_DYNAMICS_HPP
+#define CHUTEDYN_DYNAMICS_HPP
+
+#include <cmath>
+#include <cstdint>
+
+#include "chutedyn/aero_coefficients.hpp"
+#include "chutedyn/aero_table.hpp"
+#include "chutedyn/attitude.hpp"
+#include "chutedyn/mass_properties.hpp"
+#include "chutedyn/numerics.hpp"
+#include "chutedyn/parameters.hpp"
+#include "chutedyn/status.hpp"
+#include "chutedyn/types.hpp"
+#include "chutedyn/units.hpp"
+
+namespace chutedyn {
+
+// What one evaluation found, besides the derivatives.
+template <typename Scalar>
+struct Diagnostics {
+  Scalar alpha_c_rad = 0;     // incidence at the canopy, [0, pi]
+  Scalar airspeed_c_m_s = 0;  // air-relative speed of C
+  Scalar alpha_p_rad = 0;     // incidence at the payload
+  Scalar airspeed_p_m_s = 0;
+  Scalar cos_theta = 1;  // cos of the Euler pitch angle at this state
+  Vector3<Scalar> force_body_n = Vector3<Scalar>::Zero();     // (X, Y, Z)
+  Vector3<Scalar> moment_body_n_m = Vector3<Scalar>::Zero();  // (L, M, N) about C
+};
+
+template <typename Scalar>
+class Model {
+ public:
+  // Validates the parameters and the table, computes the mass properties,
+  // factors the mass matrix and converts the table (INITL). Nothing of this
+  // is repeated per step.
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>& table) {
+    initialised_ = false;
+    Status s = params.validate();
+    if (s != Status::ok) return s;
+    s = mass_.compute(params);
+    if (s != Status::ok) return s;
+    const auto& c = params.canopy;
+    s = aero_.build(table, c.apex_to_centroid_m / c.nominal_diameter_m);
+    if (s != Status::ok) return s;
+    params_ = params;
+    const Scalar rho = params.environment.air_density_kg_m3;
+    const Scalar s0 = kPi<Scalar> * c.nominal_diameter_m * c.nominal_diameter_m / Scalar(4);
+    half_rho_s0_ = rho * s0 / Scalar(2);
+    d0_ = c.nominal_diameter_m;
+    half_rho_cdp_sp_ =
+        rho * params.payload.drag_coefficient * params.payload.reference_area_m2 / Scalar(2);
+    l_ = params.payload.distance_m;
+    g_ = params.environment.gravity_m_s2;
+    initialised_ = true;
+    return Status::ok;
+  }
+
+  bool initialised() const { return initialised_; }
+  const Parameters<Scalar>& parameters() const { return params_; }
+  const MassProperties<Scalar>& mass_properties() const { return mass_; }
+  const AeroCoefficients<Scalar>& aero() const { return aero_; }
+
+  // dy/dt at (t, y) with the given wind source. Returns step_flag bits; on
+  // an error bit the derivatives are not meaningful (but are finite unless
+  // the state itself was not).
+  template <class Wind>
+  std::uint32_t derivatives(Scalar t_s, const StateVector<Scalar>& y, const Wind& wind,
+                            StateVector<Scalar>& dydt, Diagnostics<Scalar>& diag) const;
+
+ private:
+  Parameters<Scalar> params_{};
+  MassProperties<Scalar> mass_{};
+  AeroCoefficients<Scalar> aero_{};
+  Scalar half_rho_s0_ = 0;      // rho S0 / 2
+  Scalar d0_ = 0;               // reference length D0
+  Scalar half_rho_cdp_sp_ = 0;  // rho CDp Sp / 2
+  Scalar l_ = 0;                // payload distance
+  Scalar g_ = 0;
+  bool initialised_ = false;
+};
+
+template <typename Scalar>
+template <class Wind>
+std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& y, const Wind& wind,
+                                         StateVector<Scalar>& dydt,
+                                         Diagnostics<Scalar>& diag) const {
+  using Num = Numerics<Scalar>;
+  const Scalar tiny = Num::input_flush_limit;
+  const Scalar zero(0), one(1);
+  std::uint32_t flags = 0;
+
+  // Inputs below the flush limit are read as zero (see numerics.hpp).
+  const Scalar U = flush_tiny(y(state::u), tiny), V = flush_tiny(y(state::v), tiny),
+               W = flush_tiny(y(state::w), tiny);
+  const Scalar P = flush_tiny(y(state::p), tiny), Q = flush_tiny(y(state::q), tiny),
+               R = flush_tiny(y(state::r), tiny);
+  const EulerTrig<Scalar> e = EulerTrig<Scalar>::from_angles(flush_tiny(y(state::theta), tiny),
+                                                             flush_tiny(y(state::phi), tiny),
+                                                             flush_tiny(y(state::psi), tiny));
+
+  // Singularity of eq. (3a-3c): flagged, and the divisor kept finite so the
+  // rejected step produces no NaN.
+  const bool singular = !(std::abs(e.ct) >= Num::euler_cos_limit);
+  flags |= singular ? step_flag::euler_singularity : 0u;
+  const Scalar ct_safe = singular ? std::copysign(Num::euler_cos_limit, e.ct) : e.ct;
+  const Scalar inv_ct = one / ct_safe;
+
+  const Matrix3<Scalar> c_eb = body_to_earth(e);
+
+  // AIR: wind at the canopy centroid and at the payload.
+  const Vector3<Scalar> pos_c(y(state::x1), y(state::y1), y(state::z1));
+  const Vector3<Scalar> pos_p = pos_c + l_ * c_eb.col(2);
+  Vector3<Scalar> wind_c = wind(t_s, pos_c);
+  Vector3<Scalar> wind_p = wind(t_s, pos_p);
+  const bool wind_bad = !std::isfinite(wind_c.sum() + wind_p.sum());
+  if (wind_bad) {  // rejected step; keep the arithmetic finite
+    flags |= step_flag::wind_not_finite;
+    wind_c.setZero();
+    wind_p.setZero();
+  }
+  Vector3<Scalar> rel_c = Vector3<Scalar>(U, V, W) - c_eb.transpose() * wind_c;
+  Vector3<Scalar> rel_p = Vector3<Scalar>(U + Q * l_, V - P * l_, W) - c_eb.transpose() * wind_p;
+  flush_tiny_in_place(rel_c, tiny);
+  flush_tiny_in_place(rel_p, tiny);
+
+  // Canopy: incidence, lateral direction, coefficients.
+  const Scalar lateral2_c = rel_c.x() * rel_c.x() + rel_c.y() * rel_c.y();
+  const Scalar lateral_c = std::sqrt(lateral2_c);
+  const Scalar speed2_c = lateral2_c + rel_c.z() * rel_c.z();
+  const Scalar alpha_c = std::atan2(lateral_c, rel_c.z());
+  // e_lat = (u_c, v_c) / s_c; with s_c = 0 it is taken as zero, so the force
+  // is axial and the moment zero (MODEL.md section 4).
+  const Scalar inv_lateral_c = lateral_c > zero ? one / lateral_c : zero;
+  const Scalar ex = rel_c.x() * inv_lateral_c, ey = rel_c.y() * inv_lateral_c;
+  const AeroSample<Scalar> coef = aero_.lookup(alpha_c);
+  flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
+  const Scalar qs = half_rho_s0_ * speed2_c;  // q_c S0
+  const Vector3<Scalar> f_canopy(-qs * coef.cn * ex, -qs * coef.cn * ey, -qs * coef.ct);
+  const Scalar qsd_cm = qs * d0_ * coef.cm;
+  const Vector3<Scalar> m_canopy(qsd_cm * ey, -qsd_cm * ex, zero);  // e_lat x e_z
+
+  // Payload: drag only, at (0, 0, l).
+  const Scalar speed_p = rel_p.norm();
+  const Vector3<Scalar> f_payload = (-half_rho_cdp_sp_ * speed_p) * rel_p;
+  const Vector3<Scalar> m_payload(-l_ * f_payload.y(), l_ * f_payload.x(), zero);
+
+  // Weight at the mass centre of canopy and payload.
+  const Scalar m = mass_.body_mass_kg, a3 = mass_.A3;
+  const Vector3<Scalar> g_b(-g_ * e.st, g_ * e.sf * e.ct, g_ * e.cf * e.ct);
+  const Vector3<Scalar> m_weight(-a3 * g_b.y(), a3 * g_b.x(), zero);
+
+  const Vector3<Scalar> force = m * g_b + f_canopy + f_payload;
+  const Vector3<Scalar> moment = m_weight + m_canopy + m_payload;
+
+  // Eq. (1): force = mass_matrix * acceleration + velocity products.
+  const Scalar M1 = mass_.M1, M2 = mass_.M2, M3 = mass_.M3;
+  const Scalar I1 = mass_.I1, I2 = mass_.I2, I3 = mass_.I3;
+  const Scalar cross_u = -R * V + Q * W;  // (dU - R V + Q W) without dU
+  const Scalar cross_v = -P * W + R * U;
+  const Scalar cross_w = -Q * U + P * V;
+  Vector6<Scalar> rhs;
+  rhs << force.x() - (M1 * cross_u + R * P * a3),         //
+      force.y() - (M2 * cross_v + R * Q * a3),            //
+      force.z() - (M3 * cross_w - (P * P + Q * Q) * a3),  //
+      moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R),   //
+      moment.y() - (cross_u * a3 + (I1 - I3) * R * P),    //
+      moment.z() - ((I2 - I1) * P * Q);
+  dydt.template head<6>().noalias() = mass_.inverse_mass_matrix * rhs;
+
+  // Eq. (3a-3c) and (3d-3f).
+  const Scalar q_sf_r_cf = Q * e.sf + R * e.cf;
+  dydt(state::theta) = Q * e.cf - R * e.sf;
+  dydt(state::phi) = P + q_sf_r_cf * e.st * inv_ct;
+  dydt(state::psi) = q_sf_r_cf * inv_ct;
+  dydt.template tail<3>().noalias() = c_eb * Vector3<Scalar>(U, V, W);
+
+  flags |= std::isfinite(dydt.sum()) ? 0u : step_flag::state_not_finite;
+
+  diag.cos_theta = e.ct;
+  diag.alpha_c_rad = alpha_c;
+  diag.airspeed_c_m_s = std::sqrt(speed2_c);
+  diag.alpha_p_rad =
+      std::atan2(std::sqrt(rel_p.x() * rel_p.x() + rel_p.y() * rel_p.y()), rel_p.z());
+  diag.airspeed_p_m_s = speed_p;
+  diag.force_body_n = force;
+  diag.moment_body_n_m = moment;
+  return flags;
+}
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_DYNAMICS_HPP

@@ -1,0 +1,105 @@
+// Physical description of the system: canopy, payload, environment.
+#ifndef CHUTEDYN_PARAMETERS_HPP
+#define CHUTEDYN_PARAMETERS_HPP
+
+#include <cmath>
+
+#include "chutedyn/apparent_mass.hpp"
+#include "chutedyn/status.hpp"
+
+namespace chutedyn {
+
+template <typename Scalar>
+struct CanopyParameters {
+  Scalar nominal_diameter_m = 0;              // D0: reference length, S0 = pi D0^2 / 4
+  Scalar inflated_diameter_m = 0;             // Dp: major axis of the included-air spheroid
+  Scalar apex_to_centroid_m = 0;              // d: apex to canopy centroid C along +z
+  Scalar ellipsoid_axis_ratio = Scalar(0.5);  // beta = polar / equatorial semi-axis
+  Scalar mass_kg = 0;                         // acts at C
+  Scalar inertia_equatorial_kg_m2 = 0;        // own inertia about a transverse axis through C
+  Scalar inertia_axial_kg_m2 = 0;             // own inertia about the z axis
+  // When true, apparent_mass replaces Lamb's coefficients for beta.
+  bool override_apparent_mass = false;
+  ApparentMassCoefficients<Scalar> apparent_mass{};
+};
+
+template <typename Scalar>
+struct PayloadParameters {
+  Scalar mass_kg = 0;
+  Scalar distance_m = 0;                // l: from C to the payload along +z
+  Scalar drag_coefficient = 0;          // CDp, constant
+  Scalar reference_area_m2 = 0;         // Sp
+  Scalar inertia_equatorial_kg_m2 = 0;  // own, about its centroid
+  Scalar inertia_axial_kg_m2 = 0;
+};
+
+template <typename Scalar>
+struct EnvironmentParameters {
+  Scalar air_density_kg_m3 = Scalar(1.225);
+  Scalar gravity_m_s2 = Scalar(9.80665);
+};
+
+template <typename Scalar>
+struct Parameters {
+  CanopyParameters<Scalar> canopy{};
+  PayloadParameters<Scalar> payload{};
+  EnvironmentParameters<Scalar> environment{};
+
+  // Checks every field, then the conditions that couple them (M1 I2 > A3^2,
+  // I3 > 0, from the mass properties they give). Returns the first problem.
+  // Defined in mass_properties.hpp, which computes those quantities.
+  Status validate() const;
+
+  // Only the checks of single fields.
+  Status validate_fields() const;
+};
+
+namespace detail {
+template <typename Scalar>
+inline bool positive(Scalar x) {
+  return std::isfinite(x) && x > Scalar(0);
+}
+template <typename Scalar>
+inline bool non_negative(Scalar x) {
+  return std::isfinite(x) && x >= Scalar(0);
+}
+}  // namespace detail
+
+template <typename Scalar>
+Status Parameters<Scalar>::validate_fields() const {
+  using detail::non_negative;
+  using detail::positive;
+  const auto& c = canopy;
+  if (!positive(c.nominal_diameter_m)) return Status::canopy_nominal_diameter_invalid;
+  if (!positive(c.inflated_diameter_m)) return Status::canopy_inflated_diameter_invalid;
+  if (!non_negative(c.apex_to_centroid_m)) return Status::canopy_apex_to_centroid_invalid;
+  if (!(positive(c.ellipsoid_axis_ratio) && c.ellipsoid_axis_ratio <= Scalar(1)))
+    return Status::canopy_axis_ratio_invalid;
+  if (!non_negative(c.mass_kg)) return Status::canopy_mass_invalid;
+  if (!non_negative(c.inertia_equatorial_kg_m2)) return Status::canopy_inertia_equatorial_invalid;
+  if (!non_negative(c.inertia_axial_kg_m2)) return Status::canopy_inertia_axial_invalid;
+  if (c.override_apparent_mass) {
+    const auto& k = c.apparent_mass;
+    if (!(non_negative(k.k1) && non_negative(k.k3) && non_negative(k.k1p) && non_negative(k.k3p)))
+      return Status::apparent_mass_override_invalid;
+  }
+  const auto& p = payload;
+  if (!non_negative(p.mass_kg)) return Status::payload_mass_invalid;
+  if (!non_negative(p.distance_m)) return Status::payload_distance_invalid;
+  if (!non_negative(p.drag_coefficient)) return Status::payload_drag_coefficient_invalid;
+  if (!non_negative(p.reference_area_m2)) return Status::payload_reference_area_invalid;
+  if (!non_negative(p.inertia_equatorial_kg_m2)) return Status::payload_inertia_equatorial_invalid;
+  if (!non_negative(p.inertia_axial_kg_m2)) return Status::payload_inertia_axial_invalid;
+  if (!non_negative(environment.air_density_kg_m3)) return Status::air_density_invalid;
+  if (!non_negative(environment.gravity_m_s2)) return Status::gravity_invalid;
+  if (!(c.mass_kg + p.mass_kg > Scalar(0))) return Status::total_mass_not_positive;
+  return Status::ok;
+}
+
+}  // namespace chutedyn
+
+// Parameters::validate() needs the mass properties; their header includes
+// this one, so it comes last (either include order works).
+#include "chutedyn/mass_properties.hpp"
+
+#endif  // CHUTEDYN_PARAMETERS_HPP

@@ -1,0 +1,176 @@
+// Status codes and per-step flags.
+//
+// The core never throws: every operation that can fail returns a Status that
+// names the problem, and status_name() turns it into text that names the
+// field (the same dotted names as the case-file keys).
+#ifndef CHUTEDYN_STATUS_HPP
+#define CHUTEDYN_STATUS_HPP
+
+#include <cstdint>
+
+namespace chutedyn {
+
+enum class Status : std::uint8_t {
+  ok = 0,
+
+  // Parameters::validate()
+  canopy_nominal_diameter_invalid,
+  canopy_inflated_diameter_invalid,
+  canopy_apex_to_centroid_invalid,
+  canopy_axis_ratio_invalid,
+  canopy_mass_invalid,
+  canopy_inertia_equatorial_invalid,
+  canopy_inertia_axial_invalid,
+  apparent_mass_override_invalid,
+  payload_mass_invalid,
+  payload_distance_invalid,
+  payload_drag_coefficient_invalid,
+  payload_reference_area_invalid,
+  payload_inertia_equatorial_invalid,
+  payload_inertia_axial_invalid,
+  air_density_invalid,
+  gravity_invalid,
+  total_mass_not_positive,
+  pitch_coupling_singular,
+  axial_inertia_not_positive,
+
+  // AeroTableData::validate()
+  table_too_short,
+  table_too_long,
+  table_value_not_finite,
+  table_start_not_zero,
+  table_not_monotonic,
+  table_end_below_90_deg,
+  table_end_above_180_deg,
+
+  // Wind sources with a validate()
+  wind_parameter_invalid,
+
+  // Initialisation and stepping
+  not_initialised,
+  initial_state_not_finite,
+  step_size_invalid,
+  euler_singularity,
+  wind_not_finite,
+  state_not_finite,
+
+  // Variable-step (ADSBH) mode
+  tolerance_invalid,
+  step_size_underflow,
+  time_not_on_grid,
+};
+
+// Human-readable name of a status; never null.
+constexpr const char* status_name(Status s) {
+  switch (s) {
+    case Status::ok:
+      return "ok";
+    case Status::canopy_nominal_diameter_invalid:
+      return "canopy.nominal_diameter must be finite and > 0";
+    case Status::canopy_inflated_diameter_invalid:
+      return "canopy.inflated_diameter must be finite and > 0";
+    case Status::canopy_apex_to_centroid_invalid:
+      return "canopy.apex_to_centroid must be finite and >= 0";
+    case Status::canopy_axis_ratio_invalid:
+      return "canopy.ellipsoid_axis_ratio must be in (0, 1]";
+    case Status::canopy_mass_invalid:
+      return "canopy.mass must be finite and >= 0";
+    case Status::canopy_inertia_equatorial_invalid:
+      return "canopy.inertia_equatorial must be finite and >= 0";
+    case Status::canopy_inertia_axial_invalid:
+      return "canopy.inertia_axial must be finite and >= 0";
+    case Status::apparent_mass_override_invalid:
+      return "canopy.apparent_mass_coefficients must be finite and >= 0";
+    case Status::payload_mass_invalid:
+      return "payload.mass must be finite and >= 0";
+    case Status::payload_distance_invalid:
+      return "payload.distance must be finite and >= 0";
+    case Status::payload_drag_coefficient_invalid:
+      return "payload.drag_coefficient must be finite and >= 0";
+    case Status::payload_reference_area_invalid:
+      return "payload.reference_area must be finite and >= 0";
+    case Status::payload_inertia_equatorial_invalid:
+      return "payload.inertia_equatorial must be finite and >= 0";
+    case Status::payload_inertia_axial_invalid:
+      return "payload.inertia_axial must be finite and >= 0";
+    case Status::air_density_invalid:
+      return "environment.rho must be finite and >= 0";
+    case Status::gravity_invalid:
+      return "environment.g must be finite and >= 0";
+    case Status::total_mass_not_positive:
+      return "canopy.mass + payload.mass must be > 0";
+    case Status::pitch_coupling_singular:
+      return "mass matrix singular: M1*I2 <= A3^2 (payload.mass * payload.distance too large "
+             "for the inertias)";
+    case Status::axial_inertia_not_positive:
+      return "mass matrix singular: I3 <= 0 (canopy.inertia_axial + payload.inertia_axial + "
+             "included air)";
+    case Status::table_too_short:
+      return "canopy.aero_table needs at least 2 points";
+    case Status::table_too_long:
+      return "canopy.aero_table has more points than CHUTEDYN_TABLE_CAPACITY";
+    case Status::table_value_not_finite:
+      return "canopy.aero_table holds a non-finite value";
+    case Status::table_start_not_zero:
+      return "canopy.aero_table must start at alpha = 0 deg";
+    case Status::table_not_monotonic:
+      return "canopy.aero_table angles must be strictly increasing";
+    case Status::table_end_below_90_deg:
+      return "canopy.aero_table must reach alpha = 90 deg (beyond it the table is mirrored)";
+    case Status::table_end_above_180_deg:
+      return "canopy.aero_table must end at or below alpha = 180 deg";
+    case Status::wind_parameter_invalid:
+      return "wind: a parameter is invalid (non-finite, non-positive duration or zero "
+             "direction)";
+    case Status::not_initialised:
+      return "simulator not initialised (init() failed or not called)";
+    case Status::initial_state_not_finite:
+      return "initial state holds a non-finite value";
+    case Status::step_size_invalid:
+      return "integration.step must be finite and > 0";
+    case Status::euler_singularity:
+      return "Euler-angle singularity: |cos(theta)| fell below the limit (theta near +-90 deg); "
+             "state before the step kept";
+    case Status::wind_not_finite:
+      return "wind source returned a non-finite air velocity; state before the step kept";
+    case Status::state_not_finite:
+      return "the step produced a non-finite state; state before the step kept";
+    case Status::tolerance_invalid:
+      return "tolerance must be finite and > 0";
+    case Status::step_size_underflow:
+      return "variable step: error above tolerance at the smallest allowed step; state kept";
+    case Status::time_not_on_grid:
+      return "variable step: target time is not a multiple of the maximum step";
+  }
+  return "unknown status";
+}
+
+// Bits reported by one right-hand-side evaluation and OR-ed over a step.
+// The error bits make a step fail (the state before it is kept); the others
+// are information about a step that succeeded.
+namespace step_flag {
+inline constexpr std::uint32_t euler_singularity = 1u << 0;    // |cos theta| below limit
+inline constexpr std::uint32_t wind_not_finite = 1u << 1;      // wind source gave NaN/inf
+inline constexpr std::uint32_t state_not_finite = 1u << 2;     // derivative or state NaN/inf
+inline constexpr std::uint32_t table_range_left = 1u << 8;     // canopy alpha beyond last angle
+inline constexpr std::uint32_t startup = 1u << 9;              // RK4 start-up step
+inline constexpr std::uint32_t history_restarted = 1u << 10;   // history cleared before step
+inline constexpr std::uint32_t wind_discontinuity = 1u << 11;  // wind source asked a restart
+// Bits 16..31 are reserved for wind sources (sensor health, issue 3).
+inline constexpr std::uint32_t wind_source_first = 1u << 16;
+
+inline constexpr std::uint32_t error_mask = euler_singularity | wind_not_finite | state_not_finite;
+}  // namespace step_flag
+
+// Maps the error bits of a failed step to the status that names the cause.
+// The wind comes first: a bad wind is the cause of whatever follows from it.
+constexpr Status status_from_flags(std::uint32_t flags) {
+  if ((flags & step_flag::wind_not_finite) != 0u) return Status::wind_not_finite;
+  if ((flags & step_flag::euler_singularity) != 0u) return Status::euler_singularity;
+  if ((flags & step_flag::state_not_finite) != 0u) return Status::state_not_finite;
+  return Status::ok;
+}
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_STATUS_HPP

@@ -1,0 +1,98 @@
+# GoogleTest suite. Every test case is registered with ctest by name.
+find_package(GTest)
+if(NOT GTest_FOUND)
+  message(WARNING "GoogleTest not found (apt-get install libgtest-dev): tests are not built")
+  return()
+endif()
+include(GoogleTest)
+if(NOT TARGET chutedyn_cli)
+  message(FATAL_ERROR "the tests run the CLI: configure with CHUTEDYN_BUILD_TOOLS=ON")
+endif()
+find_package(nlohmann_json 3 REQUIRED)
+
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${scratch})
+
+# Everything that needs the case reader, the CLI or both scalars.
+add_executable(chutedyn_tests
+  aero_test.cpp
+  case_file_test.cpp
+  conservation_test.cpp
+  faults_test.cpp
+  free_fall_test.cpp
+  integrator_test.cpp
+  lamb_test.cpp
+  mass_matrix_test.cpp
+  numerics_test.cpp
+  parameters_test.cpp
+  reference_cases_test.cpp
+  version_test.cpp)
+target_link_libraries(chutedyn_tests PRIVATE
+  chutedyn_case nlohmann_json::nlohmann_json GTest::gtest_main chutedyn_warnings)
+target_compile_definitions(chutedyn_tests PRIVATE
+  CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CHUTEDYN_CLI="$<TARGET_FILE:chutedyn_cli>"
+  CHUTEDYN_TEST_SCRATCH="${scratch}"
+  CHUTEDYN_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(chutedyn_tests chutedyn_cli)
+gtest_discover_tests(chutedyn_tests NO_PRETTY_TYPES NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300)
+
+# Allocation counting replaces malloc and operator new for the whole process,
+# which the sanitizers' runtimes also do: only without sanitizers.
+if(NOT CHUTEDYN_SANITIZE)
+  add_executable(chutedyn_alloc_tests no_allocation_test.cpp)
+  target_link_libraries(chutedyn_alloc_tests PRIVATE chutedyn_case GTest::gtest_main
+                        chutedyn_warnings)
+  target_compile_definitions(chutedyn_alloc_tests PRIVATE
+    CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(chutedyn_alloc_tests NO_PRETTY_TYPES DISCOVERY_TIMEOUT 60)
+endif()
+
+# The core under flight-software flags; its object is also checked with nm.
+add_library(chutedyn_restricted_core OBJECT restricted/restricted_core.cpp)
+target_link_libraries(chutedyn_restricted_core PRIVATE chutedyn::chutedyn chutedyn_warnings)
+target_compile_options(chutedyn_restricted_core PRIVATE -fno-exceptions -fno-rtti -UNDEBUG)
+target_compile_definitions(chutedyn_restricted_core PRIVATE EIGEN_NO_MALLOC)
+add_executable(chutedyn_restricted_check restricted/restricted_main.cpp
+               $<TARGET_OBJECTS:chutedyn_restricted_core>)
+target_link_libraries(chutedyn_restricted_check PRIVATE chutedyn_warnings)
+add_test(NAME RestrictedBuild.NoExceptionsNoRttiNoEigenMallocRuns
+         COMMAND chutedyn_restricted_check)
+add_test(NAME RestrictedBuild.ObjectHasNoHeapOrExceptionSymbols
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                 "-DOBJECTS=$<TARGET_OBJECTS:chutedyn_restricted_core>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_object_symbols.cmake)
+
+# One translation unit per public header, including only that header
+# (twice, for the include guard): every header stands on its own.
+file(GLOB public_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib/include
+     ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.hpp)
+set(header_sources "")
+foreach(header IN LISTS public_headers)
+  string(MAKE_C_IDENTIFIER ${header} id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}.cpp)
+  file(CONFIGURE OUTPUT ${src} CONTENT
+       "#include \"${header}\"\n#include \"${header}\"\nint ${id}_compiles = 0;\n")
+  list(APPEND header_sources ${src})
+endforeach()
+add_library(chutedyn_header_check OBJECT ${header_sources})
+target_link_libraries(chutedyn_header_check PRIVATE chutedyn::chutedyn chutedyn_warnings)
+# Built by the test below, so a header that does not stand alone fails a test.
+add_test(NAME Headers.EachPublicHeaderCompilesAlone
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target chutedyn_header_check)
+
+add_test(NAME Readme.MinimalExampleIsTheBuiltExample
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DSOURCE=${PROJECT_SOURCE_DIR}/examples/minimal/minimal_drop.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_readme_example.cmake)
+add_test(NAME Readme.MinimalExampleRuns COMMAND minimal_drop)
+set_tests_properties(Readme.MinimalExampleRuns PROPERTIES
+  PASS_REGULAR_EXPRESSION "t = 40 s: [0-9.]+ m below the start")
+
+add_test(NAME Install.FindPackageFromAnInstallPrefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_consumer.cmake)
+set_tests_properties(Install.FindPackageFromAnInstallPrefix PROPERTIES TIMEOUT 300)

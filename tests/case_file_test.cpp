@@ -1,0 +1,278 @@
+// Bad case files and bad command lines: an error that names the key, the
+// file or the line, a non-zero exit, and nothing written.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "test_support.hpp"
+
+namespace chutedyn::test {
+namespace {
+
+using nlohmann::json;
+
+json reference_json() {
+  return json::parse(read_text(case_path("flat-circular-still-air.json")));
+}
+
+// Writes a case (and a copy of the table it names) into dir.
+std::string write_case(const std::string& dir, const json& j, const std::string& table_text = "") {
+  const std::string table =
+      table_text.empty() ? read_text(case_path("flat-circular.csv")) : table_text;
+  std::ofstream(dir + "/flat-circular.csv") << table;
+  std::ofstream(dir + "/case.json") << j.dump(2);
+  return dir + "/case.json";
+}
+
+struct BadCase {
+  const char* name;
+  std::function<void(json&)> edit;
+  const char* expected;  // substring of the error
+};
+
+TEST(CaseFileTest, ReferenceCasesLoadWithTheirValues) {
+  host::Case c;
+  std::string error;
+  ASSERT_TRUE(host::load_case(case_path("flat-circular-gust.json"), c, error)) << error;
+  EXPECT_EQ(c.name, "flat-circular-gust");
+  EXPECT_EQ(c.table.size(), 19u);
+  EXPECT_EQ(c.wind.type, host::WindType::half_sine_gust);
+  EXPECT_DOUBLE_EQ(c.wind.amplitude, 12.192);
+  EXPECT_DOUBLE_EQ(c.initial[state::theta], 30 * kPi<double> / 180);
+  EXPECT_DOUBLE_EQ(c.initial[state::w], 30.0);
+  EXPECT_DOUBLE_EQ(c.output_interval, 0.1);
+}
+
+TEST(CaseFileTest, DocumentedDefaultsApplyAndNothingElse) {
+  const std::string dir = scratch_dir("defaults");
+  json j = reference_json();
+  j.erase("environment");
+  j["canopy"].erase("ellipsoid_axis_ratio");
+  j.erase("initial");
+  j.erase("description");
+  host::Case c;
+  std::string error;
+  ASSERT_TRUE(host::load_case(write_case(dir, j), c, error)) << error;
+  EXPECT_DOUBLE_EQ(c.rho, 1.225);
+  EXPECT_DOUBLE_EQ(c.g, 9.80665);
+  EXPECT_DOUBLE_EQ(c.ellipsoid_axis_ratio, 0.5);
+  for (double x : c.initial)
+    EXPECT_EQ(x, 0.0);
+}
+
+TEST(CaseFileTest, EachProblemIsNamed) {
+  const std::vector<BadCase> cases = {
+      {"unknown top-level key", [](json& j) { j["colour"] = "red"; }, "colour: unknown key"},
+      {"unknown nested key", [](json& j) { j["canopy"]["mas"] = 8.0; }, "canopy.mas: unknown key"},
+      {"missing required key", [](json& j) { j["payload"].erase("mass"); },
+       "payload.mass: missing required key"},
+      {"missing section", [](json& j) { j.erase("integration"); },
+       "integration: missing required key"},
+      {"missing name", [](json& j) { j.erase("name"); }, "name: missing required key"},
+      {"wrong type", [](json& j) { j["canopy"]["mass"] = "heavy"; },
+       "canopy.mass: expected a number, got a string"},
+      {"boolean is not a number", [](json& j) { j["initial"]["w"] = true; },
+       "initial.w: expected a number, got a boolean"},
+      {"section not an object", [](json& j) { j["payload"] = 3; }, "payload: expected an object"},
+      {"unknown wind type", [](json& j) { j["wind"]["type"] = "hurricane"; },
+       "wind.type: unknown wind type 'hurricane'"},
+      {"key of another wind type",
+       [](json& j) {
+         j["wind"]["velocity"] = {1, 2, 3};
+       },
+       "wind.velocity: unknown key (wind.type is still)"},
+      {"steady without velocity",
+       [](json& j) {
+         j["wind"] = {{"type", "steady"}};
+       },
+       "wind.velocity: missing required key"},
+      {"vector of the wrong size",
+       [](json& j) {
+         j["wind"] = {{"type", "steady"}, {"velocity", {1, 2}}};
+       },
+       "wind.velocity: expected an array of 3 numbers"},
+      {"gust without duration",
+       [](json& j) {
+         j["wind"] = {{"type", "half_sine_gust"},
+                      {"amplitude", 12.0},
+                      {"start", 10.0},
+                      {"direction", {0, 1, 0}}};
+       },
+       "wind.duration: missing required key"},
+      {"gust of zero direction",
+       [](json& j) {
+         j["wind"] = {{"type", "half_sine_gust"},
+                      {"amplitude", 12.0},
+                      {"start", 10.0},
+                      {"duration", 4.0},
+                      {"direction", {0, 0, 0}}};
+       },
+       "wind.direction: must not be zero"},
+      {"negative mass", [](json& j) { j["payload"]["mass"] = -100.0; },
+       "payload.mass must be finite and >= 0"},
+      {"beta out of range", [](json& j) { j["canopy"]["ellipsoid_axis_ratio"] = 1.5; },
+       "canopy.ellipsoid_axis_ratio must be in (0, 1]"},
+      {"zero diameter", [](json& j) { j["canopy"]["nominal_diameter"] = 0.0; },
+       "canopy.nominal_diameter must be finite and > 0"},
+      {"unbalanced mass matrix",
+       [](json& j) {
+         j["environment"]["rho"] = 0.0;
+         j["canopy"]["mass"] = 0.0;
+         j["canopy"]["inertia_equatorial"] = 0.0;
+         j["payload"]["inertia_equatorial"] = 0.0;
+       },
+       "M1*I2 <= A3^2"},
+      {"override incomplete",
+       [](json& j) {
+         j["canopy"]["apparent_mass_coefficients"] = {{"k1", 0.3}};
+       },
+       "canopy.apparent_mass_coefficients.k3: missing required key"},
+      {"output interval not a multiple of the step",
+       [](json& j) { j["integration"]["output_interval"] = 0.015; },
+       "integration.output_interval: must be a positive multiple of integration.step"},
+      {"duration not a multiple of the output interval",
+       [](json& j) { j["integration"]["duration"] = 40.05; }, "integration.duration"},
+      {"zero step", [](json& j) { j["integration"]["step"] = 0.0; },
+       "integration.step: must be > 0"},
+      {"missing table file", [](json& j) { j["canopy"]["aero_table"] = "nowhere.csv"; },
+       "nowhere.csv: cannot open file"},
+  };
+  const std::string dir = scratch_dir("bad-cases");
+  for (const auto& bad : cases) {
+    json j = reference_json();
+    bad.edit(j);
+    const std::string path = write_case(dir, j);
+    host::Case c;
+    std::string error;
+    EXPECT_FALSE(host::load_case(path, c, error)) << bad.name;
+    EXPECT_NE(error.find(bad.expected), std::string::npos) << bad.name << ": got '" << error << "'";
+    EXPECT_EQ(error.rfind(path, 0), 0u) << bad.name << ": the message starts with the file";
+  }
+}
+
+TEST(CaseFileTest, BadTablesNameTheFileAndLine) {
+  const std::string dir = scratch_dir("bad-tables");
+  const std::string good = read_text(case_path("flat-circular.csv"));
+  struct BadTable {
+    std::string text;
+    const char* expected;
+  };
+  const std::vector<BadTable> tables = {
+      {"alpha,CL,CD\n0,0,0.8\n", "flat-circular.csv:1: expected the header"},
+      {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n5,-0.1,x,0\n",
+       "flat-circular.csv:3: expected 4 finite numbers"},
+      {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n5,-0.1,0.7\n", "flat-circular.csv:3: expected 4"},
+      {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n90,0,0.3,0,7\n",
+       "flat-circular.csv:3: unexpected text"},
+      {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n50,0,0.5,0\n45,0,0.5,0\n90,0,0.3,0\n",
+       "strictly increasing"},
+      {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n", "at least 2 points"},
+      {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n60,0,0.4,0\n", "must reach alpha = 90 deg"},
+      {"", "empty table"},
+  };
+  for (const auto& t : tables) {
+    const std::string path = write_case(dir, reference_json(), t.text.empty() ? "\n" : t.text);
+    host::Case c;
+    std::string error;
+    EXPECT_FALSE(host::load_case(path, c, error)) << t.text;
+    EXPECT_NE(error.find(t.expected), std::string::npos) << "got '" << error << "'";
+    EXPECT_NE(error.find("canopy.aero_table"), std::string::npos) << error;
+  }
+  // CRLF line ends and blank lines are fine.
+  std::string crlf;
+  for (char ch : good) {
+    if (ch == '\n') crlf += '\r';
+    crlf += ch;
+  }
+  host::Case c;
+  std::string error;
+  EXPECT_TRUE(host::load_case(write_case(dir, reference_json(), crlf + "\n\n"), c, error)) << error;
+}
+
+TEST(CaseFileTest, InvalidJsonIsReported) {
+  const std::string dir = scratch_dir("bad-json");
+  std::ofstream(dir + "/case.json") << "{ \"name\": \"x\", ";
+  host::Case c;
+  std::string error;
+  EXPECT_FALSE(host::load_case(dir + "/case.json", c, error));
+  EXPECT_NE(error.find("not valid JSON"), std::string::npos) << error;
+  EXPECT_FALSE(host::load_case(dir + "/missing.json", c, error));
+  EXPECT_NE(error.find("missing.json: cannot open file"), std::string::npos) << error;
+}
+
+TEST(CliErrorTest, BadCaseExitsNonZeroAndWritesNothing) {
+  const std::string dir = scratch_dir("cli-bad-case");
+  json j = reference_json();
+  j["payload"]["mas"] = 1.0;
+  const std::string path = write_case(dir, j);
+  const CliResult r = run_cli("run '" + path + "' -o '" + dir + "/out.csv'", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("payload.mas: unknown key"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir + "/out.csv"));
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CliErrorTest, FailedRunExitsNonZeroAndWritesNothing) {
+  // Vacuum, no gravity, pitching through 90 deg: the Euler singularity.
+  const std::string dir = scratch_dir("cli-singular");
+  json j = reference_json();
+  j["environment"] = {{"rho", 0.0}, {"g", 0.0}};
+  j["initial"] = {{"theta_deg", 80.0}, {"q_deg_s", 60.0}};
+  const std::string path = write_case(dir, j);
+  std::ofstream(dir + "/out.csv") << "previous content\n";
+  const CliResult r = run_cli("run '" + path + "' -o '" + dir + "/out.csv'", dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("Euler-angle singularity"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(dir + "/out.csv"), "previous content\n");  // untouched
+  const CliResult to_stdout = run_cli("run '" + path + "'", dir);
+  EXPECT_EQ(to_stdout.exit_code, 3);
+  EXPECT_TRUE(to_stdout.out.empty()) << "no partial CSV on stdout";
+}
+
+TEST(CliErrorTest, BadOptionsAreRefused) {
+  const std::string dir = scratch_dir("cli-options");
+  const std::string c = "'" + case_path("flat-circular-still-air.json") + "'";
+  struct Bad {
+    std::string args;
+    int code;
+    const char* expected;
+  };
+  const std::vector<Bad> bad = {
+      {"", 2, "expected: run CASE.json"},
+      {"fly " + c, 2, "expected: run CASE.json"},
+      {"run " + c + " --scalar quad", 2, "--scalar: expected float or double"},
+      {"run " + c + " --step -1", 2, "--step: expected a number > 0"},
+      {"run " + c + " --step 0.003", 2, "--step: integration.output_interval must be a multiple"},
+      {"run " + c + " --table 1", 2, "--table prints on stdout"},
+      {"run " + c + " --frobnicate", 2, "unknown or incomplete option '--frobnicate'"},
+      {"run " + c + " -o", 2, "unknown or incomplete option '-o'"},
+  };
+  for (const auto& b : bad) {
+    const CliResult r = run_cli(b.args, dir);
+    EXPECT_EQ(r.exit_code, b.code) << b.args;
+    EXPECT_NE(r.err.find(b.expected), std::string::npos) << b.args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << b.args;
+  }
+  const CliResult help = run_cli("--help", dir);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("usage: chutedyn run"), std::string::npos);
+  const CliResult version = run_cli("--version", dir);
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find(CHUTEDYN_VERSION_STRING), std::string::npos);
+}
+
+TEST(CliTest, CsvGoesToStdoutWithoutOutputFile) {
+  const std::string dir = scratch_dir("cli-stdout");
+  const CliResult r = run_cli("run '" + case_path("aeroconical-still-air.json") + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv csv = parse_csv(r.out);
+  EXPECT_EQ(csv.rows.size(), 401u);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+}  // namespace
+}  // namespace chutedyn::test

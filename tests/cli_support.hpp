@@ -1,0 +1,84 @@
+// Running the real command-line tool from a test, and reading its CSV.
+#ifndef CHUTEDYN_TESTS_CLI_SUPPORT_HPP
+#define CHUTEDYN_TESTS_CLI_SUPPORT_HPP
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace chutedyn::test {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// A fresh folder for one test's files, under the build tree.
+inline std::string scratch_dir(const std::string& name) {
+  const std::string dir = std::string(CHUTEDYN_TEST_SCRATCH) + "/" + name;
+  const std::string cmd = "rm -rf '" + dir + "' && mkdir -p '" + dir + "'";
+  if (std::system(cmd.c_str()) != 0) return "/tmp";
+  return dir;
+}
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline bool exists(const std::string& path) {
+  return access(path.c_str(), F_OK) == 0;
+}
+
+// Runs `chutedyn ARGS` through the shell; stdout and stderr captured.
+inline CliResult run_cli(const std::string& args, const std::string& dir) {
+  CliResult r;
+  const std::string out = dir + "/cli.stdout", err = dir + "/cli.stderr";
+  const std::string cmd =
+      std::string("'") + CHUTEDYN_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+// The CSV of MODEL.md section 7: header, then rows of 16 numbers.
+struct Csv {
+  std::string header;
+  std::vector<std::array<double, 16>> rows;
+  // Column indices.
+  static constexpr std::size_t t = 0, x1 = 1, y1 = 2, z1 = 3, u = 4, v = 5, w = 6, p = 7, q = 8,
+                               r = 9, theta = 10, phi = 11, psi = 12, attitude = 13, alpha_c = 14,
+                               airspeed_c = 15;
+};
+
+inline Csv parse_csv(const std::string& text) {
+  Csv csv;
+  std::istringstream in(text);
+  std::getline(in, csv.header);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::array<double, 16> row{};
+    std::istringstream ls(line);
+    std::string cell;
+    for (size_t i = 0; i < 16 && std::getline(ls, cell, ','); ++i)
+      row[i] = std::strtod(cell.c_str(), nullptr);
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+}  // namespace chutedyn::test
+
+#endif  // CHUTEDYN_TESTS_CLI_SUPPORT_HPP

@@ -1,0 +1,239 @@
+// The ABM4 PECE stepper (MODEL.md section 5): convergence order, RK4
+// start-up, the error estimate, and the variable-step (ADSBH) mode.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+
+namespace chutedyn::test {
+namespace {
+
+// y'' = -w^2 y as a first-order system; exact solution a rotation.
+template <typename S>
+struct Oscillator {
+  using Vector = Eigen::Matrix<S, 2, 1>;
+  S omega = S(1.3);
+  int evaluations = 0;
+  std::uint32_t operator()(S /*t*/, const Vector& y, Vector& dydt) {
+    ++evaluations;
+    dydt << y(1), -omega * omega * y(0);
+    return 0;
+  }
+  static Eigen::Vector2d exact(double omega, double t, const Eigen::Vector2d& y0) {
+    const double c = std::cos(omega * t), s = std::sin(omega * t);
+    return {y0(0) * c + y0(1) / omega * s, -y0(0) * omega * s + y0(1) * c};
+  }
+};
+
+template <typename S>
+double oscillator_error(double h, double t_end) {
+  Oscillator<S> sys;
+  Abm4Stepper<S, 2> stepper;
+  Eigen::Matrix<S, 2, 1> y(S(1), S(0.5)), comp = Eigen::Matrix<S, 2, 1>::Zero(), err;
+  const int n = static_cast<int>(std::lround(t_end / h));
+  for (int i = 0; i < n; ++i)
+    stepper.do_step(sys, static_cast<S>(i * h), static_cast<S>(h), y, comp, err);
+  return (y.template cast<double>() - Oscillator<S>::exact(1.3, t_end, {1, 0.5})).norm();
+}
+
+TEST(IntegratorTest, GlobalErrorFallsSixteenfoldWhenTheStepHalves) {
+  // Double only: in float the errors at these steps sit at rounding level.
+  const double e1 = oscillator_error<double>(0.1, 20);
+  const double e2 = oscillator_error<double>(0.05, 20);
+  const double e3 = oscillator_error<double>(0.025, 20);
+  // Fourth order: 2^4 = 16; the ratio approaches it from a few percent away.
+  EXPECT_NEAR(e1 / e2, 16.0, 2.0) << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 16.0, 1.5) << e2 << " " << e3;
+}
+
+TEST(IntegratorTest, FourthOrderOnTheFullModelInVacuumRotation) {
+  // The whole right-hand side (mass matrix, kinematics, Euler angles) on a
+  // smooth motion: a spinning, nutating body with gravity in vacuum.
+  auto run = [](double h) {
+    Parameters<double> p = plain_parameters<double>();
+    p.environment.air_density_kg_m3 = 0;
+    InitialState<double> x0;
+    x0.w_m_s = 5;
+    x0.p_rad_s = 0.3;
+    x0.q_rad_s = -0.2;
+    x0.r_rad_s = 2.0;
+    x0.theta_rad = 0.2;
+    Simulator<double> sim;
+    EXPECT_EQ(sim.init(p, plain_table<double>(), x0, h), Status::ok);
+    const int n = static_cast<int>(std::lround(4.0 / h));
+    for (int i = 0; i < n; ++i)
+      EXPECT_TRUE(sim.step().ok());
+    return StateVector<double>(sim.state());
+  };
+  const StateVector<double> ref = run(0.0025 / 4);
+  const double e1 = (run(0.04) - ref).norm();
+  const double e2 = (run(0.02) - ref).norm();
+  const double e3 = (run(0.01) - ref).norm();
+  EXPECT_NEAR(e1 / e2, 16.0, 3.0) << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 16.0, 3.0) << e2 << " " << e3;
+}
+
+template <typename Scalar>
+class StepperTest : public ::testing::Test {};
+TYPED_TEST_SUITE(StepperTest, Scalars, ScalarNames);
+
+TYPED_TEST(StepperTest, FirstThreeStepsAreRk4ThenAdams) {
+  using S = TypeParam;
+  using V = Eigen::Matrix<S, 2, 1>;
+  Oscillator<S> sys;
+  Abm4Stepper<S, 2> stepper;
+  V y(S(1), S(0.5)), comp = V::Zero(), err;
+  V independent = y;
+  const S h = S(0.1);
+  for (int i = 0; i < 6; ++i) {
+    const int before = sys.evaluations;
+    const std::uint32_t flags = stepper.do_step(sys, S(i) * h, h, y, comp, err);
+    const int used = sys.evaluations - before;
+    if (i < 3) {
+      EXPECT_NE(flags & step_flag::startup, 0u) << i;
+      // RK4 written out independently: k1..k4 on the same history point.
+      const auto f = [&](const V& x) { return V(x(1), -sys.omega * sys.omega * x(0)); };
+      const V k1 = f(independent), k2 = f(independent + h / 2 * k1),
+              k3 = f(independent + h / 2 * k2), k4 = f(independent + h * k3);
+      independent += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      EXPECT_NEAR(d(y(0)), d(independent(0)), 4 * d(std::numeric_limits<S>::epsilon()));
+      EXPECT_NEAR(d(y(1)), d(independent(1)), 4 * d(std::numeric_limits<S>::epsilon()));
+      // f(y0) once, then k2, k3, k4 and f(y_n+1) per step.
+      EXPECT_EQ(used, i == 0 ? 5 : 4);
+    } else {
+      EXPECT_EQ(flags & step_flag::startup, 0u) << i;
+      EXPECT_EQ(used, 2) << "PECE: two evaluations per step";
+    }
+    EXPECT_EQ(stepper.history_size(), std::min(i + 2, 4));
+  }
+}
+
+TEST(IntegratorTest, MilneEstimateTracksTheLocalError) {
+  // The local error of a step is the distance, at t_n+1, between the step's
+  // result and the exact solution through (t_n, y_n).
+  Oscillator<double> sys;
+  Abm4Stepper<double, 2> stepper;
+  Eigen::Vector2d y(1, 0.5), comp = Eigen::Vector2d::Zero(), err;
+  const double h = 0.05;
+  double worst_ratio = 0, best_ratio = 1e9;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector2d before = y + (-comp);  // the compensated state
+    stepper.do_step(sys, i * h, h, y, comp, err);
+    if (i < 3) continue;  // start-up has its own (conservative) estimate
+    const double local = (y - Oscillator<double>::exact(1.3, h, before)).norm();
+    const double estimate = err.norm();
+    worst_ratio = std::max(worst_ratio, estimate / local);
+    best_ratio = std::min(best_ratio, estimate / local);
+  }
+  // "Within a factor of a few": the estimate neither hides nor inflates the error.
+  EXPECT_LT(worst_ratio, 3.0);
+  EXPECT_GT(best_ratio, 1.0 / 3.0);
+}
+
+TEST(IntegratorTest, StartupEstimateIsConservative) {
+  Oscillator<double> sys;
+  Abm4Stepper<double, 2> stepper;
+  Eigen::Vector2d y(1, 0.5), comp = Eigen::Vector2d::Zero(), err;
+  const double h = 0.05;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector2d before = y;
+    stepper.do_step(sys, i * h, h, y, comp, err);
+    const double local = (y - Oscillator<double>::exact(1.3, h, before)).norm();
+    EXPECT_GT(err.norm(), local) << i;
+    EXPECT_LT(err.norm(), 1e-3);
+  }
+}
+
+// y' = exp(-((t - 5) / 0.05)^2): flat, then a sharp bump, then flat again.
+struct Bump {
+  using Vector = Eigen::Matrix<double, 1, 1>;
+  std::uint32_t operator()(double t, const Vector& /*y*/, Vector& dydt) {
+    const double x = (t - 5) / 0.05;
+    dydt(0) = std::exp(-x * x);
+    return 0;
+  }
+  static double exact(double t) {
+    return 0.05 * std::sqrt(kPi<double>) / 2 * (std::erf((t - 5) / 0.05) + std::erf(5 / 0.05));
+  }
+};
+
+TEST(IntegratorTest, VariableStepHalvesAtTheBumpAndDoublesAfterIt) {
+  double previous_error = 1;
+  for (double tol : {1e-8, 1e-10}) {
+    VariableStepOptions<double> o;
+    o.max_step_s = 1.0;
+    o.initial_step_s = 0.25;
+    o.absolute_tolerance = tol;
+    VariableStepIntegrator<double, 1> integrator;
+    ASSERT_EQ(integrator.init(o, 0.0, Bump::Vector::Zero()), Status::ok);
+    Bump sys;
+    ASSERT_EQ(integrator.advance_to(sys, 10.0), Status::ok);
+    EXPECT_EQ(integrator.time_s(), 10.0);  // lands exactly on the target
+    const auto& st = integrator.statistics();
+    EXPECT_GT(st.halvings, 3u);
+    EXPECT_GT(st.doublings, 3u);
+    EXPECT_EQ(integrator.current_step_s(), 1.0);  // back to the largest step
+    // The global error is at most the sum of the accepted local errors, each
+    // estimated below tol; and it follows the tolerance down (measured:
+    // 1.3e-7 at 1e-8 in 162 steps, 1.7e-9 at 1e-10 in 354).
+    const double error = std::abs(integrator.state()(0) - Bump::exact(10.0));
+    EXPECT_LT(error, static_cast<double>(st.accepted) * tol) << "tol " << tol;
+    EXPECT_LT(error, previous_error / 10) << "tol " << tol;
+    previous_error = error;
+  }
+  // Off-grid targets are refused.
+  VariableStepOptions<double> o;
+  o.max_step_s = 1.0;
+  VariableStepIntegrator<double, 1> integrator;
+  ASSERT_EQ(integrator.init(o, 0.0, Bump::Vector::Zero()), Status::ok);
+  Bump sys;
+  EXPECT_EQ(integrator.advance_to(sys, 2.5), Status::time_not_on_grid);
+  o.absolute_tolerance = 0;
+  EXPECT_EQ(integrator.init(o, 0.0, Bump::Vector::Zero()), Status::tolerance_invalid);
+}
+
+TEST(IntegratorTest, VariableStepReportsUnderflowAndKeepsTheState) {
+  VariableStepOptions<double> o;
+  o.max_step_s = 1.0;
+  o.max_halvings = 2;  // smallest step 0.25: far too coarse for the bump
+  o.absolute_tolerance = 1e-12;
+  VariableStepIntegrator<double, 1> integrator;
+  ASSERT_EQ(integrator.init(o, 0.0, Bump::Vector::Zero()), Status::ok);
+  Bump sys;
+  EXPECT_EQ(integrator.advance_to(sys, 10.0), Status::step_size_underflow);
+  EXPECT_LT(integrator.time_s(), 5.0);
+  EXPECT_TRUE(std::isfinite(integrator.state()(0)));
+}
+
+TYPED_TEST(StepperTest, VariableStepSimulatorMatchesTheFixedStepRun) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("flat-circular-still-air.json");
+  VariableStepOptions<S> o;
+  o.max_step_s = S(0.1);
+  o.absolute_tolerance = is_float<S> ? S(1e-5) : S(1e-8);
+  VariableStepSimulator<S> var;
+  ASSERT_EQ(var.init(ref.params, ref.table, ref.initial, o), Status::ok);
+  Simulator<S> fixed;
+  ASSERT_EQ(fixed.init(ref.params, ref.table, ref.initial, S(0.0025)), Status::ok);
+  for (int k = 1; k <= 100; ++k) {  // 10 s
+    ASSERT_EQ(var.advance_to(S(k) * S(0.1)), Status::ok) << k;
+    for (int i = 0; i < 40; ++i)
+      ASSERT_TRUE(fixed.step().ok());
+  }
+  EXPECT_NEAR(d(var.time_s()), 10.0, 1e-5);
+  const double dz = std::abs(d(var.state()(state::z1)) - d(fixed.state()(state::z1)));
+  const double dth = std::abs(d(var.state()(state::theta)) - d(fixed.state()(state::theta)));
+  // Both are integration-accurate; the fixed run's own error at h = 0.0025
+  // is ~1e-7 m here, so the difference is the variable run's error.
+  EXPECT_LT(dz, is_float<S> ? 5e-3 : 1e-4);
+  EXPECT_LT(dth, is_float<S> ? 1e-4 : 1e-5);
+  EXPECT_GT(var.statistics().doublings + var.statistics().halvings, 0u);
+  EXPECT_NEAR(
+      d(var.outputs().attitude_rad),
+      std::acos(std::cos(d(var.state()(state::theta))) * std::cos(d(var.state()(state::phi)))),
+      1e-6);
+}
+
+}  // namespace
+}  // namespace chutedyn::test

@@ -1,0 +1,158 @@
+// Every check of Parameters::validate() and AeroTableData::validate(), each
+// giving the status that names its field.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace chutedyn::test {
+namespace {
+
+template <typename Scalar>
+class ParametersTest : public ::testing::Test {};
+TYPED_TEST_SUITE(ParametersTest, Scalars, ScalarNames);
+
+template <typename Scalar>
+struct Mutation {
+  const char* what;
+  std::function<void(Parameters<Scalar>&)> apply;
+  Status expected;
+};
+
+TYPED_TEST(ParametersTest, ReferenceParametersAreValid) {
+  EXPECT_EQ(plain_parameters<TypeParam>().validate(), Status::ok);
+}
+
+TYPED_TEST(ParametersTest, EachBadFieldIsNamed) {
+  using S = TypeParam;
+  using P = Parameters<S>;
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const S inf = std::numeric_limits<S>::infinity();
+  const std::vector<Mutation<S>> cases = {
+      {"zero nominal diameter", [](P& p) { p.canopy.nominal_diameter_m = 0; },
+       Status::canopy_nominal_diameter_invalid},
+      {"NaN nominal diameter", [&](P& p) { p.canopy.nominal_diameter_m = nan; },
+       Status::canopy_nominal_diameter_invalid},
+      {"zero inflated diameter", [](P& p) { p.canopy.inflated_diameter_m = 0; },
+       Status::canopy_inflated_diameter_invalid},
+      {"negative apex distance", [](P& p) { p.canopy.apex_to_centroid_m = -1; },
+       Status::canopy_apex_to_centroid_invalid},
+      {"beta zero", [](P& p) { p.canopy.ellipsoid_axis_ratio = 0; },
+       Status::canopy_axis_ratio_invalid},
+      {"beta above one", [](P& p) { p.canopy.ellipsoid_axis_ratio = S(1.01); },
+       Status::canopy_axis_ratio_invalid},
+      {"negative canopy mass", [](P& p) { p.canopy.mass_kg = -1; }, Status::canopy_mass_invalid},
+      {"infinite canopy mass", [&](P& p) { p.canopy.mass_kg = inf; }, Status::canopy_mass_invalid},
+      {"negative canopy inertia", [](P& p) { p.canopy.inertia_equatorial_kg_m2 = -1; },
+       Status::canopy_inertia_equatorial_invalid},
+      {"negative canopy axial inertia", [](P& p) { p.canopy.inertia_axial_kg_m2 = -1; },
+       Status::canopy_inertia_axial_invalid},
+      {"negative override coefficient",
+       [](P& p) {
+         p.canopy.override_apparent_mass = true;
+         p.canopy.apparent_mass = {S(0.3), S(-1), S(0.3), S(0)};
+       },
+       Status::apparent_mass_override_invalid},
+      {"negative payload mass", [](P& p) { p.payload.mass_kg = -100; },
+       Status::payload_mass_invalid},
+      {"negative payload distance", [](P& p) { p.payload.distance_m = -1; },
+       Status::payload_distance_invalid},
+      {"negative payload CD", [](P& p) { p.payload.drag_coefficient = -1; },
+       Status::payload_drag_coefficient_invalid},
+      {"NaN payload area", [&](P& p) { p.payload.reference_area_m2 = nan; },
+       Status::payload_reference_area_invalid},
+      {"negative payload inertia", [](P& p) { p.payload.inertia_equatorial_kg_m2 = -1; },
+       Status::payload_inertia_equatorial_invalid},
+      {"negative payload axial inertia", [](P& p) { p.payload.inertia_axial_kg_m2 = -1; },
+       Status::payload_inertia_axial_invalid},
+      {"negative density", [](P& p) { p.environment.air_density_kg_m3 = -1; },
+       Status::air_density_invalid},
+      {"NaN gravity", [&](P& p) { p.environment.gravity_m_s2 = nan; }, Status::gravity_invalid},
+      {"no mass at all",
+       [](P& p) {
+         p.canopy.mass_kg = 0;
+         p.payload.mass_kg = 0;
+       },
+       Status::total_mass_not_positive},
+      // A point payload far from a canopy with no inertia and no air: the
+      // (U, Q) block m*I - A3^2 = m_c*m_p*l^2 + ... vanishes when m_c = 0 and
+      // every own inertia is zero, i.e. M1 I2 = A3^2.
+      {"M1 I2 <= A3^2",
+       [](P& p) {
+         p.environment.air_density_kg_m3 = 0;
+         p.canopy.mass_kg = 0;
+         p.canopy.inertia_equatorial_kg_m2 = 0;
+         p.payload.inertia_equatorial_kg_m2 = 0;
+       },
+       Status::pitch_coupling_singular},
+      {"I3 = 0",
+       [](P& p) {
+         p.environment.air_density_kg_m3 = 0;
+         p.canopy.inertia_axial_kg_m2 = 0;
+         p.payload.inertia_axial_kg_m2 = 0;
+       },
+       Status::axial_inertia_not_positive},
+  };
+  for (const auto& c : cases) {
+    Parameters<S> p = plain_parameters<S>();
+    c.apply(p);
+    EXPECT_EQ(p.validate(), c.expected) << c.what << ": got " << status_name(p.validate());
+    // And the model refuses them with the same status.
+    Model<S> m;
+    EXPECT_EQ(m.init(p, plain_table<S>()), c.expected) << c.what;
+    EXPECT_FALSE(m.initialised());
+  }
+}
+
+TYPED_TEST(ParametersTest, StatusNamesNameTheField) {
+  EXPECT_NE(std::strstr(status_name(Status::canopy_mass_invalid), "canopy.mass"), nullptr);
+  EXPECT_NE(std::strstr(status_name(Status::payload_distance_invalid), "payload.distance"),
+            nullptr);
+  EXPECT_NE(std::strstr(status_name(Status::pitch_coupling_singular), "M1*I2 <= A3^2"), nullptr);
+  EXPECT_NE(std::strstr(status_name(Status::table_not_monotonic), "canopy.aero_table"), nullptr);
+  // Every enumerator has its own text.
+  for (int i = 0; i <= static_cast<int>(Status::time_not_on_grid); ++i) {
+    EXPECT_STRNE(status_name(static_cast<Status>(i)), "unknown status") << i;
+  }
+}
+
+template <typename Scalar>
+AeroTableData<Scalar> table_from_degrees(std::initializer_list<double> alphas) {
+  AeroTableData<Scalar> t;
+  for (double a : alphas)
+    t.add_point(deg_to_rad(static_cast<Scalar>(a)), Scalar(0), Scalar(0.5), Scalar(0));
+  return t;
+}
+
+TYPED_TEST(ParametersTest, TableChecks) {
+  using S = TypeParam;
+  EXPECT_EQ(table_from_degrees<S>({0, 45, 90}).validate(), Status::ok);
+  EXPECT_EQ(table_from_degrees<S>({0, 90, 180}).validate(), Status::ok);
+  EXPECT_EQ(table_from_degrees<S>({0}).validate(), Status::table_too_short);
+  EXPECT_EQ(table_from_degrees<S>({}).validate(), Status::table_too_short);
+  EXPECT_EQ(table_from_degrees<S>({5, 45, 90}).validate(), Status::table_start_not_zero);
+  EXPECT_EQ(table_from_degrees<S>({0, 50, 45, 90}).validate(), Status::table_not_monotonic);
+  EXPECT_EQ(table_from_degrees<S>({0, 45, 45, 90}).validate(), Status::table_not_monotonic);
+  EXPECT_EQ(table_from_degrees<S>({0, 45, 80}).validate(), Status::table_end_below_90_deg);
+  EXPECT_EQ(table_from_degrees<S>({0, 90, 200}).validate(), Status::table_end_above_180_deg);
+  auto t = table_from_degrees<S>({0, 45, 90});
+  t.cd[1] = std::numeric_limits<S>::quiet_NaN();
+  EXPECT_EQ(t.validate(), Status::table_value_not_finite);
+  AeroTableData<S> full;
+  for (std::size_t i = 0; i < kTableCapacity; ++i)
+    ASSERT_EQ(full.add_point(S(i), S(0), S(1), S(0)), Status::ok);
+  EXPECT_EQ(full.add_point(S(0), S(0), S(1), S(0)), Status::table_too_long);
+  // The paper's 19 points fit.
+  EXPECT_GE(kTableCapacity, 19u);
+  // The model refuses a bad table with its status.
+  Model<S> m;
+  EXPECT_EQ(m.init(plain_parameters<S>(), table_from_degrees<S>({0, 50, 45, 90})),
+            Status::table_not_monotonic);
+}
+
+}  // namespace
+}  // namespace chutedyn::test

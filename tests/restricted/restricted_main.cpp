@@ -1,0 +1,27 @@
+// Runs the core built with -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC and
+// checks what it computed. A plain program (GoogleTest needs exceptions and
+// RTTI in the translation units that use it); exit code 0 means pass.
+#include <cmath>
+#include <cstdio>
+
+extern "C" int chutedyn_restricted_descent(int use_float, double* w_final, double* attitude_final);
+
+int main() {
+  // Terminal speed of the restricted build's canopy in axial descent:
+  // sqrt(2 m g / (rho (CT(0) S0 + CDp Sp))) with CT(0) = 0.80, S0 = pi 7.32^2/4.
+  const double s0 = 3.14159265358979 * 7.32 * 7.32 / 4;
+  const double w_terminal = std::sqrt(2 * 108 * 9.80665 / (1.225 * (0.80 * s0 + 0.9 * 0.25)));
+  int failures = 0;
+  for (int use_float = 0; use_float < 2; ++use_float) {
+    double w = 0, attitude = 0;
+    const int status = chutedyn_restricted_descent(use_float, &w, &attitude);
+    // After 60 s a 2 deg start has settled (the 3 m/s gust passed at 10-14 s).
+    const bool ok = status == 0 && std::abs(w - w_terminal) < 0.05 * w_terminal &&
+                    std::isfinite(attitude) && attitude < 0.2;
+    std::printf("%s: status %d, w %.4f m/s (terminal %.4f), attitude %.5f rad: %s\n",
+                use_float ? "float" : "double", status, w, w_terminal, attitude,
+                ok ? "ok" : "FAILED");
+    failures += ok ? 0 : 1;
+  }
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,91 @@
+// Shared helpers of the test suite: the scalar list, tolerances per scalar,
+// and the reference cases read from examples/cases through the host reader.
+#ifndef CHUTEDYN_TESTS_TEST_SUPPORT_HPP
+#define CHUTEDYN_TESTS_TEST_SUPPORT_HPP
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <type_traits>
+
+#include "case_file.hpp"
+#include "chutedyn/chutedyn.hpp"
+
+namespace chutedyn::test {
+
+using Scalars = ::testing::Types<float, double>;
+
+// Names the typed tests by their scalar (FaultsTest/float.X) in ctest.
+struct ScalarNames {
+  template <typename T>
+  static std::string GetName(int /*index*/) {
+    return std::is_same_v<T, float> ? "float" : "double";
+  }
+};
+
+template <typename Scalar>
+constexpr bool is_float = std::is_same_v<Scalar, float>;
+
+inline std::string case_path(const std::string& name) {
+  return std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/" + name;
+}
+
+// The parameters, table and initial state of a reference case, for Scalar.
+template <typename Scalar>
+struct ReferenceCase {
+  host::Case spec;
+  Parameters<Scalar> params;
+  AeroTableData<Scalar> table;
+  InitialState<Scalar> initial;
+};
+
+template <typename Scalar>
+ReferenceCase<Scalar> load_reference(const std::string& file) {
+  ReferenceCase<Scalar> r;
+  std::string error;
+  if (!host::load_case(case_path(file), r.spec, error)) {
+    ADD_FAILURE() << error;
+    return r;
+  }
+  r.params = host::make_parameters<Scalar>(r.spec);
+  EXPECT_EQ(host::make_table<Scalar>(r.spec, r.table), Status::ok);
+  r.initial = host::make_initial_state<Scalar>(r.spec);
+  return r;
+}
+
+// A physically plain set of parameters for analytic tests (no file).
+template <typename Scalar>
+Parameters<Scalar> plain_parameters() {
+  Parameters<Scalar> p;
+  p.canopy.nominal_diameter_m = Scalar(7.32);
+  p.canopy.inflated_diameter_m = Scalar(4.9776);
+  p.canopy.apex_to_centroid_m = Scalar(1.2444);
+  p.canopy.mass_kg = Scalar(8);
+  p.canopy.inertia_equatorial_kg_m2 = Scalar(12);
+  p.canopy.inertia_axial_kg_m2 = Scalar(20);
+  p.payload.mass_kg = Scalar(100);
+  p.payload.distance_m = Scalar(4.5);
+  p.payload.drag_coefficient = Scalar(0.9);
+  p.payload.reference_area_m2 = Scalar(0.25);
+  p.payload.inertia_equatorial_kg_m2 = Scalar(8);
+  p.payload.inertia_axial_kg_m2 = Scalar(2);
+  return p;
+}
+
+// A valid two-point table (for tests where aerodynamics do not matter).
+template <typename Scalar>
+AeroTableData<Scalar> plain_table() {
+  AeroTableData<Scalar> t;
+  t.add_point(Scalar(0), Scalar(0), Scalar(0.8), Scalar(0));
+  t.add_point(kPi<Scalar> / Scalar(2), Scalar(0), Scalar(0.3), Scalar(0));
+  return t;
+}
+
+template <typename Scalar>
+double d(Scalar x) {
+  return static_cast<double>(x);
+}
+
+}  // namespace chutedyn::test
+
+#endif  // CHUTEDYN_TESTS_TEST_SUPPORT_HPP
