@@ -35,8 +35,7 @@ target_compile_definitions(chutedyn_tests PRIVATE
   CHUTEDYN_TEST_SCRATCH="${scratch}"
   CHUTEDYN_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(chutedyn_tests chutedyn_cli)
-gtest_discover_tests(chutedyn_tests NO_PRETTY_TYPES NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 300)
+gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Allocation counting replaces malloc and operator new for the whole process,
 # which the sanitizers' runtimes also do: only without sanitizers.
@@ -46,7 +45,7 @@ if(NOT CHUTEDYN_SANITIZE)
                         chutedyn_warnings)
   target_compile_definitions(chutedyn_alloc_tests PRIVATE
     CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(chutedyn_alloc_tests NO_PRETTY_TYPES DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(chutedyn_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # The core under flight-software flags; its object is also checked with nm.

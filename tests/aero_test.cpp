@@ -11,7 +11,7 @@ namespace {
 
 template <typename Scalar>
 class AeroTest : public ::testing::Test {};
-TYPED_TEST_SUITE(AeroTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(AeroTest, Scalars, );
 
 // A few ULPs of an O(1) coefficient.
 template <typename S>

@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -20,9 +22,15 @@ struct CliResult {
   std::string out, err;
 };
 
-// A fresh folder for one test's files, under the build tree.
+// A fresh folder for files of the running test, under the build tree. The
+// test's own name is part of the path: ctest runs tests in parallel.
 inline std::string scratch_dir(const std::string& name) {
-  const std::string dir = std::string(CHUTEDYN_TEST_SCRATCH) + "/" + name;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string test =
+      info == nullptr ? "none" : std::string(info->test_suite_name()) + "." + info->name();
+  for (char& c : test)
+    if (c == '/') c = '_';
+  const std::string dir = std::string(CHUTEDYN_TEST_SCRATCH) + "/" + test + "/" + name;
   const std::string cmd = "rm -rf '" + dir + "' && mkdir -p '" + dir + "'";
   if (std::system(cmd.c_str()) != 0) return "/tmp";
   return dir;

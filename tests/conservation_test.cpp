@@ -12,7 +12,7 @@ namespace {
 
 template <typename Scalar>
 class ConservationTest : public ::testing::Test {};
-TYPED_TEST_SUITE(ConservationTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(ConservationTest, Scalars, );
 
 TYPED_TEST(ConservationTest, EnergyAndAngularMomentumAreConserved) {
   using S = TypeParam;

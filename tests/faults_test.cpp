@@ -12,7 +12,7 @@ namespace {
 
 template <typename Scalar>
 class FaultsTest : public ::testing::Test {};
-TYPED_TEST_SUITE(FaultsTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(FaultsTest, Scalars, );
 
 // Still air, except NaN in one component from a given time on.
 template <typename S>

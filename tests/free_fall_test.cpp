@@ -12,7 +12,7 @@ namespace {
 
 template <typename Scalar>
 class FreeFallTest : public ::testing::Test {};
-TYPED_TEST_SUITE(FreeFallTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(FreeFallTest, Scalars, );
 
 TYPED_TEST(FreeFallTest, VacuumGivesTheExactParabola) {
   using S = TypeParam;

@@ -76,7 +76,7 @@ TEST(IntegratorTest, FourthOrderOnTheFullModelInVacuumRotation) {
 
 template <typename Scalar>
 class StepperTest : public ::testing::Test {};
-TYPED_TEST_SUITE(StepperTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(StepperTest, Scalars, );
 
 TYPED_TEST(StepperTest, FirstThreeStepsAreRk4ThenAdams) {
   using S = TypeParam;

@@ -47,7 +47,7 @@ Quadrature by_quadrature(double beta) {
 
 template <typename Scalar>
 class LambTest : public ::testing::Test {};
-TYPED_TEST_SUITE(LambTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(LambTest, Scalars, );
 
 TYPED_TEST(LambTest, SphereHasHalfItsVolumeAndNoRotationalInertia) {
   using S = TypeParam;

@@ -13,7 +13,7 @@ namespace {
 
 template <typename Scalar>
 class MassMatrixTest : public ::testing::Test {};
-TYPED_TEST_SUITE(MassMatrixTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(MassMatrixTest, Scalars, );
 
 TYPED_TEST(MassMatrixTest, EffectiveMassesFollowTheFormulas) {
   using S = TypeParam;

@@ -125,7 +125,7 @@ TEST(NoAllocationTest, TheCounterSeesAllocations) {
 
 template <typename Scalar>
 class NoAllocationTest : public ::testing::Test {};
-TYPED_TEST_SUITE(NoAllocationTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(NoAllocationTest, Scalars, );
 
 TYPED_TEST(NoAllocationTest, InitialisationAndOneHundredThousandSteps) {
   using S = TypeParam;

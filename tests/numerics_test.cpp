@@ -12,7 +12,7 @@ namespace {
 
 template <typename Scalar>
 class NumericsTest : public ::testing::Test {};
-TYPED_TEST_SUITE(NumericsTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(NumericsTest, Scalars, );
 
 // FE_UNDERFLOW is raised (IEEE 754) whenever an operation's result is tiny
 // (subnormal or zero from a non-zero exact value) and inexact: exactly the

@@ -14,7 +14,7 @@ namespace {
 
 template <typename Scalar>
 class ParametersTest : public ::testing::Test {};
-TYPED_TEST_SUITE(ParametersTest, Scalars, ScalarNames);
+TYPED_TEST_SUITE(ParametersTest, Scalars, );
 
 template <typename Scalar>
 struct Mutation {

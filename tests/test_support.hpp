@@ -14,14 +14,8 @@
 namespace chutedyn::test {
 
 using Scalars = ::testing::Types<float, double>;
-
-// Names the typed tests by their scalar (FaultsTest/float.X) in ctest.
-struct ScalarNames {
-  template <typename T>
-  static std::string GetName(int /*index*/) {
-    return std::is_same_v<T, float> ? "float" : "double";
-  }
-};
+// TYPED_TEST_SUITE(Name, Scalars, ): the empty third argument keeps clang's
+// -Wpedantic quiet about an empty variadic macro argument list.
 
 template <typename Scalar>
 constexpr bool is_float = std::is_same_v<Scalar, float>;
