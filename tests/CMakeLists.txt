@@ -19,6 +19,7 @@ add_executable(chutedyn_tests
   case_file_test.cpp
   conservation_test.cpp
   faults_test.cpp
+  forces_test.cpp
   free_fall_test.cpp
   integrator_test.cpp
   lamb_test.cpp

@@ -50,7 +50,7 @@ TYPED_TEST(FaultsTest, NonFiniteWindStopsTheStepAndKeepsTheState) {
     EXPECT_NE(r.flags & step_flag::wind_not_finite, 0u);
     expect_same<S>(sim.state(), before);
     EXPECT_EQ(sim.step_count(), steps);
-    EXPECT_TRUE(std::isfinite(d(sim.outputs().air.airspeed_c_m_s)));
+    EXPECT_TRUE(std::isfinite(d(sim.outputs().air.airspeed_c_m_s())));
     // When the wind is good again the run goes on from the kept state.
     sim.wind().bad_from_s = S(1e9);
     EXPECT_TRUE(sim.step().ok());

@@ -135,7 +135,7 @@ TYPED_TEST(FreeFallTest, AxialDescentReachesTheClosedFormTerminalVelocity) {
     EXPECT_EQ(d(y(state::u)), 0.0);
     EXPECT_EQ(d(y(state::theta)), 0.0);
     EXPECT_EQ(d(sim.outputs().air.alpha_c_rad), 0.0);
-    EXPECT_NEAR(d(sim.outputs().air.airspeed_c_m_s), w_terminal,
+    EXPECT_NEAR(d(sim.outputs().air.airspeed_c_m_s()), w_terminal,
                 (is_float<S> ? 2e-6 : 1e-12) * w_terminal);
   }
 }

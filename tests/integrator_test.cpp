@@ -44,6 +44,7 @@ TEST(IntegratorTest, GlobalErrorFallsSixteenfoldWhenTheStepHalves) {
   const double e3 = oscillator_error<double>(0.025, 20);
   // Fourth order: 2^4 = 16; the ratio approaches it from a few percent away.
   EXPECT_NEAR(e1 / e2, 16.0, 2.0) << e1 << " " << e2;
+  RecordProperty("ratios", std::to_string(e1 / e2) + " " + std::to_string(e2 / e3));
   EXPECT_NEAR(e2 / e3, 16.0, 1.5) << e2 << " " << e3;
 }
 
@@ -71,6 +72,7 @@ TEST(IntegratorTest, FourthOrderOnTheFullModelInVacuumRotation) {
   const double e2 = (run(0.02) - ref).norm();
   const double e3 = (run(0.01) - ref).norm();
   EXPECT_NEAR(e1 / e2, 16.0, 3.0) << e1 << " " << e2;
+  RecordProperty("ratios", std::to_string(e1 / e2) + " " + std::to_string(e2 / e3));
   EXPECT_NEAR(e2 / e3, 16.0, 3.0) << e2 << " " << e3;
 }
 
@@ -109,6 +111,26 @@ TYPED_TEST(StepperTest, FirstThreeStepsAreRk4ThenAdams) {
   }
 }
 
+TYPED_TEST(StepperTest, OverflowIsAnErrorAndNothingIsCommitted) {
+  using S = TypeParam;
+  using V = Eigen::Matrix<S, 1, 1>;
+  // Finite derivatives that carry the state past the largest finite value.
+  struct Runaway {
+    std::uint32_t operator()(S /*t*/, const V& /*y*/, V& dydt) {
+      dydt(0) = std::numeric_limits<S>::max() / S(2);
+      return 0;
+    }
+  } sys;
+  Abm4Stepper<S, 1> stepper;
+  V y(std::numeric_limits<S>::max() * S(0.75)), comp = V::Zero(), err = V::Zero();
+  const V before = y;
+  const std::uint32_t flags = stepper.do_step(sys, S(0), S(1), y, comp, err);
+  EXPECT_NE(flags & step_flag::state_not_finite, 0u);
+  EXPECT_EQ(status_from_flags(flags), Status::state_not_finite);
+  EXPECT_EQ(d(y(0)), d(before(0)));
+  EXPECT_EQ(stepper.history_size(), 1);  // only f(t0, y0) from the start
+}
+
 TEST(IntegratorTest, MilneEstimateTracksTheLocalError) {
   // The local error of a step is the distance, at t_n+1, between the step's
   // result and the exact solution through (t_n, y_n).
@@ -127,6 +149,8 @@ TEST(IntegratorTest, MilneEstimateTracksTheLocalError) {
     best_ratio = std::min(best_ratio, estimate / local);
   }
   // "Within a factor of a few": the estimate neither hides nor inflates the error.
+  RecordProperty("estimate_over_error",
+                 std::to_string(best_ratio) + " to " + std::to_string(worst_ratio));
   EXPECT_LT(worst_ratio, 3.0);
   EXPECT_GT(best_ratio, 1.0 / 3.0);
 }

@@ -25,7 +25,7 @@ CsvRow make_row(double t, const StateVector<Scalar>& y, const Outputs<Scalar>& o
           deg(y(state::psi)),
           deg(o.attitude_rad),
           deg(o.air.alpha_c_rad),
-          d(o.air.airspeed_c_m_s)};
+          d(o.air.airspeed_c_m_s())};
 }
 
 TableRow8 table_row(const CsvRow& r) {

@@ -10,6 +10,7 @@
 #define CHUTEDYN_ABM4_HPP
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -99,6 +100,9 @@ class Abm4Stepper {
              (f_pred - Scalar(4) * f0 + Scalar(6) * f1 - Scalar(4) * f2 + f3))
                 .cwiseAbs();
     }
+    // The derivatives were finite, but a state can still overflow (or hold
+    // a non-finite component the derivatives do not depend on).
+    if (!std::isfinite(y_next.sum())) return flags | step_flag::state_not_finite;
     y = y_next;
     compensation = comp_next;
     error_estimate = err;

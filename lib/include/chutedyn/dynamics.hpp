@@ -19,16 +19,25 @@
 
 namespace chutedyn {
 
-// What one evaluation found, besides the derivatives.
+// What one evaluation found, besides the derivatives. Only what the
+// evaluation needs anyway is stored; speeds and the payload's incidence are
+// derived on request, so no evaluation pays for outputs nobody reads.
 template <typename Scalar>
 struct Diagnostics {
-  Scalar alpha_c_rad = 0;     // incidence at the canopy, [0, pi]
-  Scalar airspeed_c_m_s = 0;  // air-relative speed of C
-  Scalar alpha_p_rad = 0;     // incidence at the payload
-  Scalar airspeed_p_m_s = 0;
-  Scalar cos_theta = 1;  // cos of the Euler pitch angle at this state
-  Vector3<Scalar> force_body_n = Vector3<Scalar>::Zero();     // (X, Y, Z)
-  Vector3<Scalar> moment_body_n_m = Vector3<Scalar>::Zero();  // (L, M, N) about C
+  Scalar alpha_c_rad = 0;  // incidence at the canopy, [0, pi]
+  Scalar cos_theta = 1;    // cos of the Euler pitch angle at this state
+  Vector3<Scalar> air_velocity_c_body_m_s = Vector3<Scalar>::Zero();  // C relative to the air
+  Vector3<Scalar> air_velocity_p_body_m_s = Vector3<Scalar>::Zero();  // payload, ditto
+  Vector3<Scalar> force_body_n = Vector3<Scalar>::Zero();             // (X, Y, Z)
+  Vector3<Scalar> moment_body_n_m = Vector3<Scalar>::Zero();          // (L, M, N) about C
+
+  Scalar airspeed_c_m_s() const { return air_velocity_c_body_m_s.norm(); }
+  Scalar airspeed_p_m_s() const { return air_velocity_p_body_m_s.norm(); }
+  // Incidence at the payload, [0, pi], defined as at the canopy.
+  Scalar alpha_p_rad() const {
+    const Vector3<Scalar>& v = air_velocity_p_body_m_s;
+    return std::atan2(std::sqrt(v.x() * v.x() + v.y() * v.y()), v.z());
+  }
 };
 
 template <typename Scalar>
@@ -182,10 +191,8 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
 
   diag.cos_theta = e.ct;
   diag.alpha_c_rad = alpha_c;
-  diag.airspeed_c_m_s = std::sqrt(speed2_c);
-  diag.alpha_p_rad =
-      std::atan2(std::sqrt(rel_p.x() * rel_p.x() + rel_p.y() * rel_p.y()), rel_p.z());
-  diag.airspeed_p_m_s = speed_p;
+  diag.air_velocity_c_body_m_s = rel_c;
+  diag.air_velocity_p_body_m_s = rel_p;
   diag.force_body_n = force;
   diag.moment_body_n_m = moment;
   return flags;

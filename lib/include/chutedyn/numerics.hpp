@@ -22,7 +22,8 @@ struct Numerics {
   //
   // Why: a long symmetric descent decays the lateral states geometrically;
   // once their squares and products reach subnormal numbers every operation
-  // on them costs tens of cycles more (a 30x slower step, measured on x86).
+  // on them costs extra cycles on x86 (measured here: a 2x slower step;
+  // reported up to 30x on other machines; lib/docs/implementation.md).
   // Reading tiny inputs as zero makes their derivatives exactly zero, so a
   // decaying component stops where it is (below the limit) instead of
   // creeping on into subnormals, and every intermediate stays normal: a

@@ -125,9 +125,6 @@ class Simulator {
     Diagnostics<Scalar> diag = diag_;
     detail::ModelSystem<Scalar, Wind> sys{&model_, &wind_, &diag, cos_sign_};
     flags |= stepper_.do_step(sys, t, h_, y_, compensation_, error_);
-    if ((flags & step_flag::error_mask) == 0u && !detail::all_finite(y_)) {
-      flags |= step_flag::state_not_finite;  // cannot happen with finite derivatives
-    }
     result.flags = flags;
     result.status = status_from_flags(flags);
     if (result.status != Status::ok) return result;
