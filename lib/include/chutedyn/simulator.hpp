@@ -128,7 +128,7 @@ class Simulator {
     result.flags = flags;
     result.status = status_from_flags(flags);
     if (result.status != Status::ok) return result;
-    diag_ = diag;  // diagnostics of the final evaluation, at the new state
+    diag_ = diag;  // diagnostics of the final evaluation, at the state reached
     ++steps_;
     result.max_error_estimate = error_.maxCoeff();
     return result;
