@@ -21,6 +21,7 @@ add_executable(chutedyn_tests
   faults_test.cpp
   forces_test.cpp
   free_fall_test.cpp
+  golden_test.cpp
   integrator_test.cpp
   lamb_test.cpp
   mass_matrix_test.cpp

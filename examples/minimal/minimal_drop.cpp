@@ -8,10 +8,8 @@ int main() {
   p.payload = {100.0, 4.5, 0.9, 0.25, 8.0, 2.0};        // mass, l, CDp, Sp, I_eq, I_ax
   AeroTableData<double> table;                          // alpha, CL, CD, CM about the apex
   table.add_point(0.0, 0.0, 0.80, 0.0);
-  table.add_point(deg_to_rad(45.0), -0.32, 0.53, 0.10);
   table.add_point(deg_to_rad(90.0), -0.08, 0.31, 0.20);
-  InitialState<double> x0;
-  x0.w_m_s = 30.0;
+  InitialState<double> x0{0.0, 0.0, 30.0};  // u, v, w in m/s; the rest zero
   x0.theta_rad = deg_to_rad(30.0);
   Simulator<double> sim;  // still air; Simulator<double, MyWind> for your own wind
   if (sim.init(p, table, x0, 0.01) != Status::ok) return 1;
