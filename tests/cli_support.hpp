@@ -32,7 +32,7 @@ inline std::string scratch_dir(const std::string& name) {
     if (c == '/') c = '_';
   const std::string dir = std::string(CHUTEDYN_TEST_SCRATCH) + "/" + test + "/" + name;
   const std::string cmd = "rm -rf '" + dir + "' && mkdir -p '" + dir + "'";
-  if (std::system(cmd.c_str()) != 0) return "/tmp";
+  if (std::system(cmd.c_str()) != 0) ADD_FAILURE() << "cannot create " << dir;
   return dir;
 }
 

@@ -43,8 +43,8 @@ TEST(IntegratorTest, GlobalErrorFallsSixteenfoldWhenTheStepHalves) {
   const double e2 = oscillator_error<double>(0.05, 20);
   const double e3 = oscillator_error<double>(0.025, 20);
   // Fourth order: 2^4 = 16; the ratio approaches it from a few percent away.
-  EXPECT_NEAR(e1 / e2, 16.0, 2.0) << e1 << " " << e2;
   RecordProperty("ratios", std::to_string(e1 / e2) + " " + std::to_string(e2 / e3));
+  EXPECT_NEAR(e1 / e2, 16.0, 2.0) << e1 << " " << e2;
   EXPECT_NEAR(e2 / e3, 16.0, 1.5) << e2 << " " << e3;
 }
 
@@ -71,8 +71,8 @@ TEST(IntegratorTest, FourthOrderOnTheFullModelInVacuumRotation) {
   const double e1 = (run(0.04) - ref).norm();
   const double e2 = (run(0.02) - ref).norm();
   const double e3 = (run(0.01) - ref).norm();
-  EXPECT_NEAR(e1 / e2, 16.0, 3.0) << e1 << " " << e2;
   RecordProperty("ratios", std::to_string(e1 / e2) + " " + std::to_string(e2 / e3));
+  EXPECT_NEAR(e1 / e2, 16.0, 3.0) << e1 << " " << e2;
   EXPECT_NEAR(e2 / e3, 16.0, 3.0) << e2 << " " << e3;
 }
 

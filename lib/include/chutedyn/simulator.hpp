@@ -122,7 +122,7 @@ class Simulator {
     const Scalar t = time_s();
     std::uint32_t flags = wind_begin_step(wind_, t, h_);
     if ((flags & step_flag::wind_discontinuity) != 0u) stepper_.restart();
-    Diagnostics<Scalar> diag = diag_;
+    Diagnostics<Scalar> diag;  // filled by every evaluation; kept if the step succeeds
     detail::ModelSystem<Scalar, Wind> sys{&model_, &wind_, &diag, cos_sign_};
     flags |= stepper_.do_step(sys, t, h_, y_, compensation_, error_);
     result.flags = flags;
