@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.25)
 project(chutedyn
   VERSION 0.1.0
   DESCRIPTION "Real-time six-degree-of-freedom model of a fully deployed parachute"
-  LANGUAGES CXX)
+  LANGUAGES C CXX)
 
 include(GNUInstallDirs)
 
@@ -12,6 +12,10 @@ include(GNUInstallDirs)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# C99 for the port layer's C sources and the C tests.
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
 
 # Optimised with debug info unless asked otherwise: the CLI and the
 # benchmarks are meant to be run, and warnings differ with optimisation.
@@ -35,6 +39,7 @@ option(CHUTEDYN_BUILD_TOOLS "Build the host command-line tool (needs nlohmann-js
        ${_chutedyn_host_default})
 option(CHUTEDYN_BUILD_TESTS "Build the GoogleTest suite (needs googletest)" ${_chutedyn_host_default})
 option(CHUTEDYN_BUILD_BENCH "Build the Catch2 benchmarks (needs catch2)" ${_chutedyn_host_default})
+option(CHUTEDYN_FUZZ "Build the libFuzzer target of the NMEA parser (clang)" OFF)
 set(CHUTEDYN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
 if(CHUTEDYN_SANITIZE)
@@ -45,6 +50,8 @@ endif()
 
 # The core: header-only, Eigen only.
 add_subdirectory(lib)
+# The wind-sensor hook and its backends.
+add_subdirectory(port)
 
 if(CHUTEDYN_BUILD_TOOLS)
   add_subdirectory(examples)

@@ -9,8 +9,8 @@ if(NOT TARGET chutedyn_case)
   return()
 endif()
 
-add_executable(chutedyn_bench step_benchmark.cpp)
-target_link_libraries(chutedyn_bench PRIVATE chutedyn_case Catch2::Catch2 chutedyn_warnings)
+add_executable(chutedyn_bench step_benchmark.cpp wind_benchmark.cpp)
+target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2::Catch2 chutedyn_warnings)
 target_compile_definitions(chutedyn_bench PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)

@@ -20,3 +20,8 @@ install(TARGETS chutedyn_cli)
 # The dozen-line use of the library shown in the README.
 add_executable(minimal_drop minimal/minimal_drop.cpp)
 target_link_libraries(minimal_drop PRIVATE chutedyn::chutedyn chutedyn_warnings)
+
+# Sensor in the loop: log replay and an NMEA byte stream through the port layer.
+add_executable(sensor_in_the_loop sensor/sensor_in_the_loop.cpp)
+target_link_libraries(sensor_in_the_loop PRIVATE chutedyn_case chutedyn_port_host chutedyn_warnings)
+target_compile_definitions(sensor_in_the_loop PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -29,8 +29,7 @@ configure_package_config_file(cmake/chutedynConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chutedyn)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/chutedynConfigVersion.cmake
   VERSION ${PROJECT_VERSION}
-  COMPATIBILITY SameMinorVersion
-  ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion)
 install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/chutedynConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/chutedynConfigVersion.cmake

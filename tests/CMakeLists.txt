@@ -18,6 +18,7 @@ add_executable(chutedyn_tests
   aero_test.cpp
   case_file_test.cpp
   conservation_test.cpp
+  dryden_test.cpp
   faults_test.cpp
   forces_test.cpp
   free_fall_test.cpp
@@ -25,25 +26,31 @@ add_executable(chutedyn_tests
   integrator_test.cpp
   lamb_test.cpp
   mass_matrix_test.cpp
+  nmea_test.cpp
   numerics_test.cpp
   parameters_test.cpp
+  random_test.cpp
   reference_cases_test.cpp
-  version_test.cpp)
+  sensor_wind_test.cpp
+  version_test.cpp
+  wind_cases_test.cpp
+  wind_models_test.cpp)
 target_link_libraries(chutedyn_tests PRIVATE
-  chutedyn_case nlohmann_json::nlohmann_json GTest::gtest_main chutedyn_warnings)
+  chutedyn_case chutedyn_port_host nlohmann_json::nlohmann_json GTest::gtest_main chutedyn_warnings)
 target_compile_definitions(chutedyn_tests PRIVATE
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHUTEDYN_CLI="$<TARGET_FILE:chutedyn_cli>"
+  CHUTEDYN_SENSOR_EXAMPLE="$<TARGET_FILE:sensor_in_the_loop>"
   CHUTEDYN_TEST_SCRATCH="${scratch}"
   CHUTEDYN_PROJECT_VERSION="${PROJECT_VERSION}")
-add_dependencies(chutedyn_tests chutedyn_cli)
+add_dependencies(chutedyn_tests chutedyn_cli sensor_in_the_loop)
 gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Allocation counting replaces malloc and operator new for the whole process,
 # which the sanitizers' runtimes also do: only without sanitizers.
 if(NOT CHUTEDYN_SANITIZE)
   add_executable(chutedyn_alloc_tests no_allocation_test.cpp)
-  target_link_libraries(chutedyn_alloc_tests PRIVATE chutedyn_case GTest::gtest_main
+  target_link_libraries(chutedyn_alloc_tests PRIVATE chutedyn_case chutedyn_port GTest::gtest_main
                         chutedyn_warnings)
   target_compile_definitions(chutedyn_alloc_tests PRIVATE
     CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -51,13 +58,17 @@ if(NOT CHUTEDYN_SANITIZE)
 endif()
 
 # The core under flight-software flags; its object is also checked with nm.
-add_library(chutedyn_restricted_core OBJECT restricted/restricted_core.cpp)
+# The port layer's C source is part of it.
+add_library(chutedyn_restricted_core OBJECT restricted/restricted_core.cpp
+            ${PROJECT_SOURCE_DIR}/port/src/nmea_mwv.c)
+target_include_directories(chutedyn_restricted_core PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
 target_link_libraries(chutedyn_restricted_core PRIVATE chutedyn::chutedyn chutedyn_warnings)
-target_compile_options(chutedyn_restricted_core PRIVATE -fno-exceptions -fno-rtti -UNDEBUG)
+target_compile_options(chutedyn_restricted_core PRIVATE
+  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti> -UNDEBUG)
 target_compile_definitions(chutedyn_restricted_core PRIVATE EIGEN_NO_MALLOC)
 add_executable(chutedyn_restricted_check restricted/restricted_main.cpp
                $<TARGET_OBJECTS:chutedyn_restricted_core>)
-target_link_libraries(chutedyn_restricted_check PRIVATE chutedyn_warnings)
+target_link_libraries(chutedyn_restricted_check PRIVATE chutedyn_warnings m)
 add_test(NAME RestrictedBuild.NoExceptionsNoRttiNoEigenMallocRuns
          COMMAND chutedyn_restricted_check)
 add_test(NAME RestrictedBuild.ObjectHasNoHeapOrExceptionSymbols
@@ -69,16 +80,26 @@ add_test(NAME RestrictedBuild.ObjectHasNoHeapOrExceptionSymbols
 # (twice, for the include guard): every header stands on its own.
 file(GLOB public_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib/include
      ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.hpp)
+file(GLOB_RECURSE port_headers RELATIVE ${PROJECT_SOURCE_DIR}/port/include
+     ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.h ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.hpp)
 set(header_sources "")
-foreach(header IN LISTS public_headers)
+foreach(header IN LISTS public_headers port_headers)
   string(MAKE_C_IDENTIFIER ${header} id)
   set(src ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}.cpp)
   file(CONFIGURE OUTPUT ${src} CONTENT
        "#include \"${header}\"\n#include \"${header}\"\nint ${id}_compiles = 0;\n")
   list(APPEND header_sources ${src})
+  # The C headers must also compile as C.
+  if(header MATCHES "\\.h$")
+    set(csrc ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}_c.c)
+    file(CONFIGURE OUTPUT ${csrc} CONTENT
+         "#include \"${header}\"\n#include \"${header}\"\nint ${id}_c_compiles = 0;\n")
+    list(APPEND header_sources ${csrc})
+  endif()
 endforeach()
 add_library(chutedyn_header_check OBJECT ${header_sources})
 target_link_libraries(chutedyn_header_check PRIVATE chutedyn::chutedyn chutedyn_warnings)
+target_include_directories(chutedyn_header_check PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
 # Built by the test below, so a header that does not stand alone fails a test.
 add_test(NAME Headers.EachPublicHeaderCompilesAlone
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target chutedyn_header_check)
@@ -97,3 +118,11 @@ add_test(NAME Install.FindPackageFromAnInstallPrefix
                  -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_consumer.cmake)
 set_tests_properties(Install.FindPackageFromAnInstallPrefix PROPERTIES TIMEOUT 300)
+
+# The port layer from real C: compiled as C99, not C++.
+add_executable(chutedyn_port_c_test c/port_c_test.c)
+target_link_libraries(chutedyn_port_c_test PRIVATE chutedyn_port chutedyn_warnings)
+set_target_properties(chutedyn_port_c_test PROPERTIES LINKER_LANGUAGE C)
+add_test(NAME PortC.HookAndNmeaParserFromC COMMAND chutedyn_port_c_test)
+set_tests_properties(PortC.HookAndNmeaParserFromC PROPERTIES
+  PASS_REGULAR_EXPRESSION "^25 checks, 0 failed")

@@ -40,8 +40,9 @@ TEST(CaseFileTest, ReferenceCasesLoadWithTheirValues) {
   ASSERT_TRUE(host::load_case(case_path("flat-circular-gust.json"), c, error)) << error;
   EXPECT_EQ(c.name, "flat-circular-gust");
   EXPECT_EQ(c.table.size(), 19u);
-  EXPECT_EQ(c.wind.type, host::WindType::half_sine_gust);
-  EXPECT_DOUBLE_EQ(c.wind.amplitude, 12.192);
+  ASSERT_EQ(c.wind.sources.size(), 1u);
+  EXPECT_EQ(c.wind.sources[0].type, host::WindType::half_sine_gust);
+  EXPECT_DOUBLE_EQ(c.wind.sources[0].amplitude, 12.192);
   EXPECT_DOUBLE_EQ(c.initial[state::theta], 30 * kPi<double> / 180);
   EXPECT_DOUBLE_EQ(c.initial[state::w], 30.0);
   EXPECT_DOUBLE_EQ(c.output_interval, 0.1);
@@ -112,6 +113,82 @@ TEST(CaseFileTest, EachProblemIsNamed) {
                       {"direction", {0, 0, 0}}};
        },
        "wind.direction: must not be zero"},
+      {"1-cos gust without rise time",
+       [](json& j) {
+         j["wind"] = {{"type", "one_minus_cosine_gust"},
+                      {"amplitude", 5.0},
+                      {"start", 1.0},
+                      {"direction", {1, 0, 0}}};
+       },
+       "wind.rise_time: missing required key"},
+      {"1-cos gust of unknown shape",
+       [](json& j) {
+         j["wind"] = {{"type", "one_minus_cosine_gust"},
+                      {"amplitude", 5.0},
+                      {"rise_time", 1.0},
+                      {"start", 1.0},
+                      {"direction", {1, 0, 0}},
+                      {"shape", "square"}};
+       },
+       "wind.shape: expected \"ramp\" or \"pulse\""},
+      {"profile not monotonic",
+       [](json& j) {
+         j["wind"] = {{"type", "profile"},
+                      {"points", {{0, 1, 0, 0}, {100, 2, 0, 0}, {50, 3, 0, 0}}}};
+       },
+       "wind.points[2]: altitudes must be strictly increasing"},
+      {"profile point of 3 numbers",
+       [](json& j) {
+         j["wind"] = {{"type", "profile"}, {"points", {{0, 1, 0, 0}, {100, 2, 0}}}};
+       },
+       "wind.points[1]: expected [altitude, vx, vy, vz]"},
+      {"profile of one point",
+       [](json& j) {
+         j["wind"] = {{"type", "profile"}, {"points", {{0, 1, 0, 0}}}};
+       },
+       "wind.points: needs at least 2 points"},
+      {"dryden without seed",
+       [](json& j) {
+         j["wind"] = {{"type", "dryden"}, {"intensity", "light"}};
+       },
+       "wind.seed: missing required key"},
+      {"dryden with a negative seed",
+       [](json& j) {
+         j["wind"] = {{"type", "dryden"}, {"seed", -3}, {"intensity", "light"}};
+       },
+       "wind.seed: expected a non-negative integer"},
+      {"dryden with both intensity and w20",
+       [](json& j) {
+         j["wind"] = {{"type", "dryden"}, {"seed", 1}, {"intensity", "light"}, {"w20", 3.0}};
+       },
+       "wind.intensity: give exactly one of"},
+      {"dryden of unknown intensity",
+       [](json& j) {
+         j["wind"] = {{"type", "dryden"}, {"seed", 1}, {"intensity", "brisk"}};
+       },
+       "wind.intensity: expected \"light\""},
+      {"sum inside a sum",
+       [](json& j) {
+         j["wind"] = {{"type", "sum"}, {"sources", {{{"type", "sum"}}}}};
+       },
+       "wind.sources[0].type: a sum cannot hold a sum"},
+      {"bad source in a sum names its index",
+       [](json& j) {
+         j["wind"] = {{"type", "sum"},
+                      {"sources", {{{"type", "still"}}, {{"type", "steady"}, {"speed", 3}}}}};
+       },
+       "wind.sources[1].speed: unknown key (wind.sources[1].type is steady)"},
+      {"two profiles in a sum",
+       [](json& j) {
+         const json p = {{"type", "profile"}, {"points", {{0, 1, 0, 0}, {100, 2, 0, 0}}}};
+         j["wind"] = {{"type", "sum"}, {"sources", {p, p}}};
+       },
+       "wind.sources[1]: a sum holds at most one profile"},
+      {"empty sum",
+       [](json& j) {
+         j["wind"] = {{"type", "sum"}, {"sources", json::array()}};
+       },
+       "wind.sources: expected a non-empty array"},
       {"negative mass", [](json& j) { j["payload"]["mass"] = -100.0; },
        "payload.mass must be finite and >= 0"},
       {"beta out of range", [](json& j) { j["canopy"]["ellipsoid_axis_ratio"] = 1.5; },

@@ -177,7 +177,7 @@ struct HeldWind {
   bool jump_next = false;
   S held = 0;
   mutable int evaluations = 0;
-  std::uint32_t begin_step(S t, S /*h*/) {
+  std::uint32_t begin_step(S t, S /*h*/, const WindStepContext<S>& /*context*/) {
     ++begin_calls;
     held = t < S(0.5) ? S(0) : S(3);
     const bool jump = jump_next;

@@ -6,6 +6,14 @@
 #include <cstdlib>
 #include <new>
 
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "chutedyn/port/nmea_mwv.h"
+#include "chutedyn/port/sensor_wind.hpp"
+#include "chutedyn/port/wind_log_replay.hpp"
 #include "test_support.hpp"
 
 extern "C" {
@@ -163,6 +171,90 @@ TYPED_TEST(NoAllocationTest, VariableStepMode) {
     failures += sim.init(ref.params, ref.table, ref.initial, o) == Status::ok ? 0 : 1;
     for (int k = 1; k <= 200; ++k)
       failures += sim.advance_to(S(k) * S(0.1)) == Status::ok ? 0 : 1;
+    allocations = window.count();
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(allocations, 0);
+}
+
+// Every wind model of the wind issue in one sum (Dryden, profile, both
+// gusts, steady), and a sensor adapter fed with NMEA bytes whose fallback is
+// that sum: 10^4 steps, resets, the parser and the log replay.
+TYPED_TEST(NoAllocationTest, WindModelsSensorAdapterAndNmeaStream) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("flat-circular-still-air.json");
+  // Prepared outside the window: the byte stream and a wind log.
+  std::string stream;
+  for (int k = 0; k < 1000; ++k) {
+    char body[64], line[80];
+    std::snprintf(body, sizeof body, "WIMWV,%03d.0,T,%d.5,M,A", (k * 7) % 360, 3 + k % 5);
+    unsigned x = 0;
+    for (const char* p = body; *p != '\0'; ++p)
+      x ^= static_cast<unsigned char>(*p);
+    std::snprintf(line, sizeof line, "$%s*%02X\r\n", body, x);
+    stream += line;
+    if (k % 97 == 0) stream += "$WIMWV,bad*00\r\n";  // a corrupt sentence now and then
+  }
+  std::vector<chutedyn_wind_sample> log(500);
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    log[k] = chutedyn_wind_sample{};
+    log[k].timestamp_us = k * 20000;
+    log[k].velocity_earth_m_s[1] = static_cast<float>(k % 7);
+    log[k].valid = 1;
+  }
+  long allocations = -1;
+  int failures = 0;
+  {
+    CountingWindow window;
+    WindMix<S> mix;
+    WindProfile<S> profile;
+    profile.set_origin_altitude_m(S(320));
+    profile.add_point(S(0), Vector3<S>(0, 0, 0));
+    profile.add_point(S(400), Vector3<S>(2, 8, 0));
+    DrydenConfig<S> dc;
+    dc.w20_m_s = dryden_w20_m_s<S>(TurbulenceLevel::moderate);
+    dc.origin_altitude_m = S(320);
+    mix.add_steady(Vector3<S>(1, 0, 0));
+    failures += mix.set_profile(profile) == Status::ok ? 0 : 1;
+    failures += mix.set_dryden(DrydenTurbulence<S>(dc)) == Status::ok ? 0 : 1;
+    failures += mix.add_half_sine_gust(
+                    HalfSineGust<S>::make(S(5), S(2), S(3), Vector3<S>(0, 1, 0))) == Status::ok
+                    ? 0
+                    : 1;
+    failures += mix.add_one_minus_cosine_gust(OneMinusCosineGust<S>::make(
+                    S(4), S(1), S(5), Vector3<S>(1, 0, 0))) == Status::ok
+                    ? 0
+                    : 1;
+    chutedyn_nmea_wind_sensor nmea;
+    chutedyn_nmea_wind_sensor_init(&nmea, 0.0f);
+    using Wind = SensorWind<S, WindMix<S>>;
+    Simulator<S, Wind> sim;
+    failures += sim.init(ref.params, ref.table, ref.initial, S(0.01),
+                         Wind(chutedyn_nmea_wind_sensor_hook(&nmea), SensorWindConfig<S>(), mix)) ==
+                        Status::ok
+                    ? 0
+                    : 1;
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(stream.data());
+    std::size_t fed = 0;
+    for (int i = 0; i < 10000; ++i) {
+      // About 4 sentences a second arrive in uneven chunks; a dropout from 20 to 25 s.
+      const std::size_t chunk = (i >= 2000 && i < 2500) ? 0 : static_cast<std::size_t>(i % 23);
+      if (fed + chunk <= stream.size()) {
+        chutedyn_nmea_wind_sensor_feed(&nmea, bytes + fed, chunk,
+                                       static_cast<std::uint64_t>(i) * 10000u);
+        fed += chunk;
+      }
+      failures += sim.step().ok() ? 0 : 1;
+    }
+    failures += sim.reset() == Status::ok ? 0 : 1;
+    WindLogReplay replay(log.data(), log.size());
+    Simulator<S, SensorWind<S>> replayed;
+    failures += replayed.init(ref.params, ref.table, ref.initial, S(0.01),
+                              SensorWind<S>(replay.hook(), SensorWindConfig<S>())) == Status::ok
+                    ? 0
+                    : 1;
+    for (int i = 0; i < 2000; ++i)
+      failures += replayed.step().ok() ? 0 : 1;
     allocations = window.count();
   }
   EXPECT_EQ(failures, 0);

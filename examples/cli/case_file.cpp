@@ -193,40 +193,174 @@ bool read_initial(const json& j, Case& c, std::string& err) {
          r.number("y1", x[state::y1], false) && r.number("z1", x[state::z1], false);
 }
 
-bool read_wind(const json& j, Case& c, std::string& err) {
-  Reader r(j, "wind", err);
+bool nonzero(const std::array<double, 3>& v) {
+  return v[0] != 0 || v[1] != 0 || v[2] != 0;
+}
+
+// One source object; `where` is its dotted name (wind, wind.sources[2]).
+bool read_wind_source(const json& j, const std::string& where, WindSourceSpec& w,
+                      std::string& err) {
+  Reader r(j, where, err);
   std::string type;
   if (!r.text("type", type, true)) return false;
-  CaseWindSpec& w = c.wind;
+  const std::string context = where + ".type is " + type;
+  const auto fail = [&](const char* key, const char* what) {
+    err = r.key(key) + ": " + what;
+    return false;
+  };
   if (type == "still") {
     w.type = WindType::still;
-    return r.only({"type"}, "wind.type is still");
+    return r.only({"type"}, context.c_str());
   }
   if (type == "steady") {
     w.type = WindType::steady;
-    return r.only({"type", "velocity"}, "wind.type is steady") &&
-           r.vector3("velocity", w.velocity, true);
+    return r.only({"type", "velocity"}, context.c_str()) && r.vector3("velocity", w.velocity, true);
   }
   if (type == "half_sine_gust") {
     w.type = WindType::half_sine_gust;
     if (!(r.only({"type", "amplitude", "duration", "start", "direction", "steady"},
-                 "wind.type is half_sine_gust") &&
+                 context.c_str()) &&
           r.number("amplitude", w.amplitude, true) && r.number("duration", w.duration, true) &&
           r.number("start", w.start, true) && r.vector3("direction", w.direction, true) &&
           r.vector3("steady", w.steady, false)))
       return false;
-    if (!(w.duration > 0)) {
-      err = "wind.duration: must be > 0";
-      return false;
-    }
-    if (w.direction[0] == 0 && w.direction[1] == 0 && w.direction[2] == 0) {
-      err = "wind.direction: must not be zero";
-      return false;
-    }
+    if (!(w.duration > 0)) return fail("duration", "must be > 0");
+    if (!nonzero(w.direction)) return fail("direction", "must not be zero");
     return true;
   }
-  err = "wind.type: unknown wind type '" + type + "' (still, steady, half_sine_gust)";
+  if (type == "one_minus_cosine_gust") {
+    w.type = WindType::one_minus_cosine_gust;
+    std::string shape = "ramp";
+    if (!(r.only({"type", "amplitude", "rise_time", "start", "direction", "shape"},
+                 context.c_str()) &&
+          r.number("amplitude", w.amplitude, true) && r.number("rise_time", w.rise_time, true) &&
+          r.number("start", w.start, true) && r.vector3("direction", w.direction, true) &&
+          r.text("shape", shape, false)))
+      return false;
+    if (!(w.rise_time > 0)) return fail("rise_time", "must be > 0");
+    if (!nonzero(w.direction)) return fail("direction", "must not be zero");
+    if (shape != "ramp" && shape != "pulse") return fail("shape", "expected \"ramp\" or \"pulse\"");
+    w.pulse = shape == "pulse";
+    return true;
+  }
+  if (type == "profile") {
+    w.type = WindType::profile;
+    if (!r.only({"type", "points"}, context.c_str())) return false;
+    if (!j.contains("points")) return fail("points", "missing required key");
+    const json& pts = j.at("points");
+    if (!pts.is_array()) return fail("points", "expected an array of [altitude, vx, vy, vz]");
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const json& p = pts[i];
+      const std::string at = r.key("points") + "[" + std::to_string(i) + "]";
+      bool ok = p.is_array() && p.size() == 4;
+      std::array<double, 4> row{};
+      for (size_t k = 0; ok && k < 4; ++k) {
+        ok = p[k].is_number() && std::isfinite(p[k].get<double>());
+        if (ok) row[k] = p[k].get<double>();
+      }
+      if (!ok) {
+        err = at + ": expected [altitude, vx, vy, vz] as 4 finite numbers";
+        return false;
+      }
+      if (i > 0 && !(row[0] > w.points.back()[0])) {
+        err = at + ": altitudes must be strictly increasing";
+        return false;
+      }
+      w.points.push_back(row);
+    }
+    if (w.points.size() < 2) return fail("points", "needs at least 2 points");
+    if (w.points.size() > kWindProfileCapacity)
+      return fail("points", "more points than CHUTEDYN_WIND_PROFILE_CAPACITY (64)");
+    return true;
+  }
+  if (type == "dryden") {
+    w.type = WindType::dryden;
+    if (!r.only({"type", "seed", "intensity", "w20", "heading_deg", "airspeed_floor"},
+                context.c_str()))
+      return false;
+    if (!j.contains("seed")) return fail("seed", "missing required key");
+    const json& seed = j.at("seed");
+    if (!seed.is_number_unsigned()) return fail("seed", "expected a non-negative integer");
+    w.seed = seed.get<std::uint64_t>();
+    const bool has_intensity = r.has("intensity"), has_w20 = r.has("w20");
+    if (has_intensity == has_w20)
+      return fail("intensity", "give exactly one of intensity (light, moderate, severe) and w20");
+    if (has_intensity) {
+      std::string level;
+      if (!r.text("intensity", level, true)) return false;
+      if (level == "light") {
+        w.w20 = dryden_w20_m_s<double>(TurbulenceLevel::light);
+      } else if (level == "moderate") {
+        w.w20 = dryden_w20_m_s<double>(TurbulenceLevel::moderate);
+      } else if (level == "severe") {
+        w.w20 = dryden_w20_m_s<double>(TurbulenceLevel::severe);
+      } else {
+        return fail("intensity", "expected \"light\", \"moderate\" or \"severe\"");
+      }
+    } else if (!r.number("w20", w.w20, true)) {
+      return false;
+    }
+    if (!(w.w20 >= 0)) return fail("w20", "must be >= 0");
+    if (!(r.degrees("heading_deg", w.heading) &&
+          r.number("airspeed_floor", w.airspeed_floor, false)))
+      return false;
+    if (!(w.airspeed_floor > 0)) return fail("airspeed_floor", "must be > 0");
+    return true;
+  }
+  err = r.key("type") + ": unknown wind type '" + type +
+        "' (still, steady, half_sine_gust, one_minus_cosine_gust, profile, dryden, sum)";
   return false;
+}
+
+bool read_wind(const json& j, Case& c, std::string& err) {
+  Reader r(j, "wind", err);
+  std::string type;
+  if (!r.text("type", type, true)) return false;
+  c.wind.sources.clear();
+  if (type != "sum") {
+    WindSourceSpec w;
+    if (!read_wind_source(j, "wind", w, err)) return false;
+    c.wind.sources.push_back(w);
+    return true;
+  }
+  if (!r.only({"type", "sources"}, "wind.type is sum")) return false;
+  if (!j.contains("sources")) {
+    err = "wind.sources: missing required key";
+    return false;
+  }
+  const json& list = j.at("sources");
+  if (!list.is_array() || list.empty()) {
+    err = "wind.sources: expected a non-empty array of wind objects";
+    return false;
+  }
+  size_t profiles = 0, drydens = 0, half_sines = 0, one_minus_cosines = 0;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "wind.sources[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) {
+      err = where + ": expected an object, got " + type_name(list[i]);
+      return false;
+    }
+    if (list[i].contains("type") && list[i].at("type") == "sum") {
+      err = where + ".type: a sum cannot hold a sum";
+      return false;
+    }
+    WindSourceSpec w;
+    if (!read_wind_source(list[i], where, w, err)) return false;
+    profiles += w.type == WindType::profile ? 1 : 0;
+    drydens += w.type == WindType::dryden ? 1 : 0;
+    half_sines += w.type == WindType::half_sine_gust ? 1 : 0;
+    one_minus_cosines += w.type == WindType::one_minus_cosine_gust ? 1 : 0;
+    if (profiles > 1 || drydens > 1) {
+      err = where + ": a sum holds at most one profile and one dryden source";
+      return false;
+    }
+    if (half_sines > WindMix<double>::kMaxGusts || one_minus_cosines > WindMix<double>::kMaxGusts) {
+      err = where + ": a sum holds at most 4 gusts of each kind";
+      return false;
+    }
+    c.wind.sources.push_back(w);
+  }
+  return true;
 }
 
 bool read_integration(const json& j, Case& c, std::string& err) {
@@ -265,7 +399,8 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
     const json* e = r.object("environment", false);
     if (e == nullptr) return false;
     Reader re(*e, "environment", err);
-    if (!(re.only({"rho", "g"}) && re.number("rho", c.rho, false) && re.number("g", c.g, false)))
+    if (!(re.only({"rho", "g", "origin_altitude"}) && re.number("rho", c.rho, false) &&
+          re.number("g", c.g, false) && re.number("origin_altitude", c.origin_altitude, false)))
       return false;
   }
   const json* canopy = r.object("canopy", true);

@@ -17,20 +17,31 @@ struct TableRow {
   double alpha_deg, cl, cd, cm_apex;
 };
 
-enum class WindType { still, steady, half_sine_gust };
+enum class WindType { still, steady, half_sine_gust, one_minus_cosine_gust, profile, dryden };
+
+// One wind source of the case (a "sum" is a list of these).
+struct WindSourceSpec {
+  WindType type = WindType::still;
+  std::array<double, 3> velocity{};                 // steady
+  double amplitude = 0, duration = 0, start = 0;    // half_sine_gust (and start for 1-cos)
+  std::array<double, 3> direction{};                // both gusts
+  std::array<double, 3> steady{};                   // half_sine_gust
+  double rise_time = 0;                             // one_minus_cosine_gust
+  bool pulse = false;                               // one_minus_cosine_gust shape
+  std::vector<std::array<double, 4>> points;        // profile: altitude, vx, vy, vz
+  std::uint64_t seed = 1;                           // dryden
+  double w20 = 0, heading = 0, airspeed_floor = 1;  // dryden (heading in rad)
+};
 
 struct CaseWindSpec {
-  WindType type = WindType::still;
-  std::array<double, 3> velocity{};               // steady
-  double amplitude = 0, duration = 0, start = 0;  // half_sine_gust
-  std::array<double, 3> direction{};
-  std::array<double, 3> steady{};
+  std::vector<WindSourceSpec> sources;  // empty: still air
 };
 
 struct Case {
   std::string path;  // the case file as given
   std::string name, description;
   double rho = 1.225, g = 9.80665;
+  double origin_altitude = 0;  // altitude above ground of the Earth origin, m
   double nominal_diameter = 0, inflated_diameter = 0, apex_to_centroid = 0;
   double ellipsoid_axis_ratio = 0.5;
   double canopy_mass = 0, canopy_inertia_equatorial = 0, canopy_inertia_axial = 0;
@@ -112,50 +123,74 @@ InitialState<Scalar> make_initial_state(const Case& c) {
   return x;
 }
 
-// The case's wind as one source type (host side; the choice is made once,
-// at construction, and the call is a switch on it).
+// The case's wind as a WindMix (a fixed-slot sum, no heap).
 template <typename Scalar>
-class CaseWind {
- public:
-  CaseWind() = default;
-  explicit CaseWind(const CaseWindSpec& w) : type_(w.type) {
-    const auto v = [](const std::array<double, 3>& a) {
-      return Vector3<Scalar>(static_cast<Scalar>(a[0]), static_cast<Scalar>(a[1]),
-                             static_cast<Scalar>(a[2]));
-    };
-    steady_.velocity_earth_m_s = v(w.velocity);
-    gust_ = HalfSineGust<Scalar>::make(static_cast<Scalar>(w.amplitude),
-                                       static_cast<Scalar>(w.duration),
-                                       static_cast<Scalar>(w.start), v(w.direction), v(w.steady));
-  }
-  Vector3<Scalar> operator()(Scalar t, const Vector3<Scalar>& x) const {
-    switch (type_) {
-      case WindType::steady:
-        return steady_(t, x);
-      case WindType::half_sine_gust:
-        return gust_(t, x);
+Status make_wind(const Case& c, WindMix<Scalar>& mix) {
+  mix = WindMix<Scalar>{};
+  const auto s = [](double x) { return static_cast<Scalar>(x); };
+  const auto v = [&](const std::array<double, 3>& a) {
+    return Vector3<Scalar>(s(a[0]), s(a[1]), s(a[2]));
+  };
+  for (const WindSourceSpec& w : c.wind.sources) {
+    Status st = Status::ok;
+    switch (w.type) {
       case WindType::still:
         break;
-    }
-    return Vector3<Scalar>::Zero();
-  }
-  Status validate() const {
-    switch (type_) {
       case WindType::steady:
-        return steady_.validate();
-      case WindType::half_sine_gust:
-        return gust_.validate();
-      case WindType::still:
+        mix.add_steady(v(w.velocity));
         break;
+      case WindType::half_sine_gust:
+        st = mix.add_half_sine_gust(HalfSineGust<Scalar>::make(
+            s(w.amplitude), s(w.duration), s(w.start), v(w.direction), v(w.steady)));
+        break;
+      case WindType::one_minus_cosine_gust:
+        st = mix.add_one_minus_cosine_gust(OneMinusCosineGust<Scalar>::make(
+            s(w.amplitude), s(w.rise_time), s(w.start), v(w.direction),
+            w.pulse ? GustShape::pulse : GustShape::ramp));
+        break;
+      case WindType::profile: {
+        WindProfile<Scalar> p;
+        p.set_origin_altitude_m(s(c.origin_altitude));
+        for (const auto& pt : w.points) {
+          st = p.add_point(s(pt[0]), Vector3<Scalar>(s(pt[1]), s(pt[2]), s(pt[3])));
+          if (st != Status::ok) return st;
+        }
+        st = mix.set_profile(p);
+        break;
+      }
+      case WindType::dryden: {
+        DrydenConfig<Scalar> d;
+        d.seed = w.seed;
+        d.w20_m_s = s(w.w20);
+        d.origin_altitude_m = s(c.origin_altitude);
+        d.mean_wind_heading_rad = s(w.heading);
+        d.airspeed_floor_m_s = s(w.airspeed_floor);
+        st = mix.set_dryden(DrydenTurbulence<Scalar>(d));
+        break;
+      }
     }
-    return Status::ok;
+    if (st != Status::ok) return st;
   }
+  return mix.validate();
+}
 
- private:
-  WindType type_ = WindType::still;
-  SteadyWind<Scalar> steady_{};
-  HalfSineGust<Scalar> gust_{};
+// The same sum without the per-step hook, for the variable-step mode (which
+// repeats steps and so needs a wind that is a pure function of time and
+// place): a case with Dryden turbulence is refused there.
+template <typename Scalar>
+struct StaticWind {
+  WindMix<Scalar> mix;
+  Vector3<Scalar> operator()(Scalar t, const Vector3<Scalar>& x, std::uint32_t& flags) const {
+    return mix(t, x, flags);
+  }
+  Status validate() const { return mix.validate(); }
 };
+
+inline bool case_has_turbulence(const Case& c) {
+  for (const WindSourceSpec& w : c.wind.sources)
+    if (w.type == WindType::dryden) return true;
+  return false;
+}
 
 }  // namespace chutedyn::host
 

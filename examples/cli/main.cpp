@@ -2,6 +2,7 @@
 //
 //   chutedyn run CASE.json [-o OUT.csv] [--scalar float|double] [--step H]
 //                [--adaptive TOL] [--table INTERVAL] [--plot PREFIX]
+//   chutedyn compare CASE.json CASE.json... --plot PREFIX [--scalar float|double]
 //
 // Nothing is written unless the whole run succeeded: the CSV is built in
 // memory and written to a temporary file that is renamed into place.
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "case_file.hpp"
 #include "plot.hpp"
@@ -34,6 +36,9 @@ const char* const kUsage =
     "  --table INTERVAL     print the paper's OUT table (Earth coordinates, Euler angles,\n"
     "                       attitude) every INTERVAL s on stdout (needs -o for the CSV)\n"
     "  --plot PREFIX        render PREFIX-trajectory.png and PREFIX-attitude.png (gnuplot)\n"
+    "usage: chutedyn compare CASE.json CASE.json... --plot PREFIX [--scalar float|double]\n"
+    "  runs every case and overlays them in PREFIX-trajectory.png and PREFIX-attitude.png;\n"
+    "  each run's CSV is written to PREFIX-NAME.csv (NAME: the case's name)\n"
     "  chutedyn --help | --version\n";
 
 int usage_error(const std::string& message) {
@@ -66,6 +71,58 @@ bool write_file_atomically(const std::string& path, const std::string& content,
   return true;
 }
 
+int compare(int argc, char** argv, bool use_float) {
+  using namespace chutedyn::host;
+  std::vector<std::string> paths;
+  std::string prefix;
+  RunOptions options;
+  options.use_float = use_float;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--plot" && i + 1 < argc) {
+      prefix = argv[++i];
+    } else if (arg == "--scalar" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      if (v != "float" && v != "double") return usage_error("--scalar: expected float or double");
+      options.use_float = v == "float";
+    } else if (!arg.empty() && arg[0] == '-') {
+      return usage_error("unknown or incomplete option '" + arg + "'");
+    } else {
+      paths.push_back(arg);
+    }
+  }
+  if (paths.size() < 2) return usage_error("compare: give at least two case files");
+  if (prefix.empty()) return usage_error("compare: --plot PREFIX is required");
+  std::vector<Case> cases(paths.size());
+  std::vector<RunOutput> runs(paths.size());
+  std::string error;
+  for (size_t i = 0; i < paths.size(); ++i) {
+    if (!load_case(paths[i], cases[i], error)) {
+      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+      return kExitUsage;
+    }
+    const RunStatus rs = run_case(cases[i], options, runs[i], error);
+    if (rs != RunStatus::ok) {
+      std::fprintf(stderr, "chutedyn: %s: %s\n", paths[i].c_str(), error.c_str());
+      return rs == RunStatus::bad_option ? kExitUsage : kExitRun;
+    }
+  }
+  std::vector<PlotSeries> series;
+  for (size_t i = 0; i < paths.size(); ++i) {
+    if (!write_file_atomically(prefix + "-" + cases[i].name + ".csv",
+                               format_csv(runs[i], options.use_float), error)) {
+      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+      return kExitOutput;
+    }
+    series.push_back(PlotSeries{cases[i].name, &runs[i]});
+  }
+  if (!write_plots(prefix, "comparison", series, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,6 +135,8 @@ int main(int argc, char** argv) {
     std::printf("chutedyn %s (default scalar %s)\n", CHUTEDYN_VERSION_STRING, CHUTEDYN_SCALAR_NAME);
     return 0;
   }
+  if (argc >= 2 && std::strcmp(argv[1], "compare") == 0)
+    return compare(argc, argv, std::strcmp(CHUTEDYN_SCALAR_NAME, "float") == 0);
   if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage_error("expected: run CASE.json");
 
   std::string case_path = argv[2], output_path, plot_prefix;
@@ -131,6 +190,19 @@ int main(int argc, char** argv) {
                  "chutedyn: note: the canopy's incidence went beyond the table's last angle; "
                  "mirrored coefficients were used there\n");
   }
+  using namespace chutedyn;
+  if ((run.wind_flags & wind_flag::profile_range_left) != 0u)
+    std::fprintf(stderr,
+                 "chutedyn: note: the wind profile's altitude range was left; its end "
+                 "value was used there\n");
+  if ((run.wind_flags & wind_flag::turbulence_altitude_limited) != 0u)
+    std::fprintf(stderr,
+                 "chutedyn: note: the Dryden model is defined from 10 to 1000 ft; outside "
+                 "that the scales of the nearest limit were used\n");
+  if ((run.wind_flags & wind_flag::turbulence_airspeed_floored) != 0u)
+    std::fprintf(stderr,
+                 "chutedyn: note: the airspeed fell below the Dryden airspeed floor; the "
+                 "floor was used for the time constants\n");
   const std::string csv = format_csv(run, options.use_float);
   if (output_path.empty()) {
     std::fwrite(csv.data(), 1, csv.size(), stdout);

@@ -54,10 +54,12 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
   whole_multiple(c.duration, h, total);
   AeroTableData<Scalar> table;
   Status s = make_table<Scalar>(c, table);
-  Simulator<Scalar, CaseWind<Scalar>> sim;
+  WindMix<Scalar> wind;
+  if (s == Status::ok) s = make_wind<Scalar>(c, wind);
+  Simulator<Scalar, WindMix<Scalar>> sim;
   if (s == Status::ok)
     s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c),
-                 static_cast<Scalar>(h), CaseWind<Scalar>(c.wind));
+                 static_cast<Scalar>(h), wind);
   if (s != Status::ok) {
     error = std::string("initialisation failed: ") + status_name(s);
     return RunStatus::failed;
@@ -76,6 +78,7 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
       return RunStatus::failed;
     }
     out.table_range_left = out.table_range_left || (r.flags & step_flag::table_range_left) != 0u;
+    out.wind_flags |= r.flags & ~(step_flag::wind_source_first - 1u);
   }
   out.steps = sim.step_count();
   return RunStatus::ok;
@@ -94,12 +97,19 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
   vo.max_step_s = static_cast<Scalar>(c.output_interval);
   vo.initial_step_s = static_cast<Scalar>(o.step_s > 0 ? o.step_s : c.step);
   vo.absolute_tolerance = static_cast<Scalar>(o.adaptive_tolerance);
+  if (case_has_turbulence(c)) {
+    error =
+        "--adaptive: dryden turbulence is advanced once per fixed step; run it without "
+        "--adaptive";
+    return RunStatus::bad_option;
+  }
   AeroTableData<Scalar> table;
   Status s = make_table<Scalar>(c, table);
-  VariableStepSimulator<Scalar, CaseWind<Scalar>> sim;
+  StaticWind<Scalar> wind;
+  if (s == Status::ok) s = make_wind<Scalar>(c, wind.mix);
+  VariableStepSimulator<Scalar, StaticWind<Scalar>> sim;
   if (s == Status::ok)
-    s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c), vo,
-                 CaseWind<Scalar>(c.wind));
+    s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c), vo, wind);
   if (s != Status::ok) {
     error = std::string("initialisation failed: ") + status_name(s);
     return RunStatus::failed;

@@ -30,6 +30,7 @@ struct RunOutput {
   std::uint64_t steps = 0;        // accepted steps
   std::uint64_t rejected = 0;     // variable-step mode
   bool table_range_left = false;  // some step had alpha beyond the table
+  std::uint32_t wind_flags = 0;   // wind_flag bits seen in any step (fixed-step mode)
 };
 
 inline constexpr const char* kCsvHeader =

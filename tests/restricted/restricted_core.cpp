@@ -2,8 +2,12 @@
 // -fno-rtti -DEIGEN_NO_MALLOC (Eigen then asserts on any heap use). This file
 // includes nothing but the core and the C library, so its object can be
 // checked for references to malloc, operator new and the exception runtime.
+#include <chutedyn/port/nmea_mwv.h>
 #include <chutedyn/chutedyn.hpp>
+#include <chutedyn/port/sensor_wind.hpp>
+#include <chutedyn/port/wind_log_replay.hpp>
 #include <cmath>
+#include <cstring>
 
 namespace {
 
@@ -35,7 +39,67 @@ int run_descent(double* w_final, double* attitude_final) {
   return 0;
 }
 
+// The wind issue's models and the sensor adapter under the same flags: a
+// sensor fed by an NMEA stream, with every wind model summed as its
+// fallback, and a log replay. Returns the number of failed steps, or a
+// negative number if initialisation failed.
+template <typename S>
+int run_sensor_drop(double* y1_final) {
+  using namespace chutedyn;
+  Parameters<S> p;
+  p.canopy = {S(7.32), S(4.9776), S(1.2444), S(0.5), S(8), S(12), S(20)};
+  p.payload = {S(100), S(4.5), S(0.9), S(0.25), S(8), S(2)};
+  AeroTableData<S> table;
+  table.add_point(S(0), S(0), S(0.80), S(0));
+  table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
+  InitialState<S> x0;
+  x0.w_m_s = S(7);
+  WindMix<S> mix;
+  WindProfile<S> profile;
+  profile.set_origin_altitude_m(S(300));
+  profile.add_point(S(0), Vector3<S>(S(0), S(0), S(0)));
+  profile.add_point(S(400), Vector3<S>(S(0), S(6), S(0)));
+  DrydenConfig<S> dc;
+  dc.w20_m_s = dryden_w20_m_s<S>(TurbulenceLevel::light);
+  dc.origin_altitude_m = S(300);
+  if (mix.set_profile(profile) != Status::ok ||
+      mix.set_dryden(DrydenTurbulence<S>(dc)) != Status::ok)
+    return -1;
+  chutedyn_nmea_wind_sensor nmea;
+  chutedyn_nmea_wind_sensor_init(&nmea, 0.0f);
+  using Wind = SensorWind<S, WindMix<S>>;
+  Simulator<S, Wind> sim;
+  if (sim.init(p, table, x0, S(0.01),
+               Wind(chutedyn_nmea_wind_sensor_hook(&nmea), SensorWindConfig<S>(), mix)) !=
+      Status::ok)
+    return -2;
+  const char* line = "$WIMWV,270.0,T,4.0,M,A*27\r\n";  // 4 m/s from the west
+  int failures = 0;
+  for (int i = 0; i < 2000; ++i) {
+    if (i % 10 == 0 && i < 1000)  // the sensor stops at 10 s: the fallback takes over
+      chutedyn_nmea_wind_sensor_feed(&nmea, reinterpret_cast<const std::uint8_t*>(line),
+                                     std::strlen(line), static_cast<std::uint64_t>(i) * 10000u);
+    failures += sim.step().ok() ? 0 : 1;
+  }
+  chutedyn_wind_sample samples[2] = {};
+  samples[1].timestamp_us = 1000000;
+  samples[0].valid = samples[1].valid = 1;
+  WindLogReplay replay(samples, 2);
+  Simulator<S, SensorWind<S>> replayed;
+  if (replayed.init(p, table, x0, S(0.01), SensorWind<S>(replay.hook(), SensorWindConfig<S>())) !=
+      Status::ok)
+    return -3;
+  for (int i = 0; i < 300; ++i)
+    failures += replayed.step().ok() ? 0 : 1;
+  *y1_final = static_cast<double>(sim.state()(state::y1));
+  return failures;
+}
+
 }  // namespace
+
+extern "C" int chutedyn_restricted_sensor_drop(int use_float, double* y1_final) {
+  return use_float != 0 ? run_sensor_drop<float>(y1_final) : run_sensor_drop<double>(y1_final);
+}
 
 extern "C" int chutedyn_restricted_descent(int use_float, double* w_final, double* attitude_final) {
   return use_float != 0 ? run_descent<float>(w_final, attitude_final)

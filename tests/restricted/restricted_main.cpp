@@ -5,6 +5,7 @@
 #include <cstdio>
 
 extern "C" int chutedyn_restricted_descent(int use_float, double* w_final, double* attitude_final);
+extern "C" int chutedyn_restricted_sensor_drop(int use_float, double* y1_final);
 
 int main() {
   // Terminal speed of the restricted build's canopy in axial descent:
@@ -21,6 +22,18 @@ int main() {
     std::printf("%s: status %d, w %.4f m/s (terminal %.4f), attitude %.5f rad: %s\n",
                 use_float ? "float" : "double", status, w, w_terminal, attitude,
                 ok ? "ok" : "FAILED");
+    failures += ok ? 0 : 1;
+  }
+  for (int use_float = 0; use_float < 2; ++use_float) {
+    // 10 s of a 4 m/s east wind from the sensor, then the fallback's profile
+    // (3.5 falling to 2.4 m/s east at the heights passed) plus light
+    // turbulence: the air moves about 70 m east; the canopy starts at rest
+    // and lags it by a few seconds.
+    double y1 = 0;
+    const int failed = chutedyn_restricted_sensor_drop(use_float, &y1);
+    const bool ok = failed == 0 && y1 > 40 && y1 < 75;
+    std::printf("%s: sensor drop: %d failed steps, y1 %.2f m: %s\n", use_float ? "float" : "double",
+                failed, y1, ok ? "ok" : "FAILED");
     failures += ok ? 0 : 1;
   }
   return failures == 0 ? 0 : 1;

@@ -11,11 +11,15 @@
 #include "chutedyn/apparent_mass.hpp"
 #include "chutedyn/attitude.hpp"
 #include "chutedyn/compensated_sum.hpp"
+#include "chutedyn/deterministic_math.hpp"
+#include "chutedyn/dryden.hpp"
 #include "chutedyn/dynamics.hpp"
+#include "chutedyn/gusts.hpp"
 #include "chutedyn/mass_properties.hpp"
 #include "chutedyn/numerics.hpp"
 #include "chutedyn/parameters.hpp"
 #include "chutedyn/profile.hpp"
+#include "chutedyn/random.hpp"
 #include "chutedyn/rk4.hpp"
 #include "chutedyn/simulator.hpp"
 #include "chutedyn/status.hpp"
@@ -24,5 +28,7 @@
 #include "chutedyn/variable_step.hpp"
 #include "chutedyn/version.hpp"
 #include "chutedyn/wind.hpp"
+#include "chutedyn/wind_profile.hpp"
+#include "chutedyn/wind_sum.hpp"
 
 #endif  // CHUTEDYN_CHUTEDYN_HPP

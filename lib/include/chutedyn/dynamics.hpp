@@ -123,8 +123,8 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   // AIR: wind at the canopy centroid and at the payload.
   const Vector3<Scalar> pos_c(y(state::x1), y(state::y1), y(state::z1));
   const Vector3<Scalar> pos_p = pos_c + l_ * c_eb.col(2);
-  Vector3<Scalar> wind_c = wind(t_s, pos_c);
-  Vector3<Scalar> wind_p = wind(t_s, pos_p);
+  Vector3<Scalar> wind_c = wind_at(wind, t_s, pos_c, flags);
+  Vector3<Scalar> wind_p = wind_at(wind, t_s, pos_p, flags);
   const bool wind_bad = !std::isfinite(wind_c.sum() + wind_p.sum());
   if (wind_bad) {  // rejected step; keep the arithmetic finite
     flags |= step_flag::wind_not_finite;

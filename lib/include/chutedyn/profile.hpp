@@ -20,6 +20,12 @@
 #define CHUTEDYN_TABLE_CAPACITY 32
 #endif
 
+// Maximum number of altitude points of a wind profile (a dropsonde sounding
+// thinned to the levels that matter). A profile costs 4 * this scalars.
+#ifndef CHUTEDYN_WIND_PROFILE_CAPACITY
+#define CHUTEDYN_WIND_PROFILE_CAPACITY 64
+#endif
+
 namespace chutedyn {
 
 using Real = CHUTEDYN_DEFAULT_SCALAR;
@@ -27,6 +33,9 @@ using Real = CHUTEDYN_DEFAULT_SCALAR;
 inline constexpr std::size_t kTableCapacity = CHUTEDYN_TABLE_CAPACITY;
 static_assert(kTableCapacity >= 19, "the paper's 19-point tables must fit");
 static_assert(kTableCapacity <= 1024, "table capacity is searched in at most 10 halvings");
+inline constexpr std::size_t kWindProfileCapacity = CHUTEDYN_WIND_PROFILE_CAPACITY;
+static_assert(kWindProfileCapacity >= 2 && kWindProfileCapacity <= 1024,
+              "a wind profile holds 2 to 1024 points");
 
 }  // namespace chutedyn
 

@@ -25,6 +25,10 @@ struct StepResult {
   Scalar max_error_estimate = 0;  // largest component of error_estimate()
 
   bool ok() const { return status == Status::ok; }
+  // The wind source reported a sensor fault in this step (wind_flag bits).
+  bool wind_sensor_fault() const { return (flags & wind_flag::sensor_fault_mask) != 0u; }
+  // The wind was not the sensor's current reading (held or fallback).
+  bool wind_degraded() const { return (flags & wind_flag::sensor_degraded_mask) != 0u; }
 };
 
 // The paper's outputs at the current state (MODEL.md section 7).
@@ -98,9 +102,11 @@ class Simulator {
     return s;
   }
 
-  // Back to the initial state and time; restarts the history.
+  // Back to the initial state and time, and the wind source to its start
+  // (its reset(), if it has one); restarts the history.
   Status reset() {
     if (!initialised_) return Status::not_initialised;
+    wind_reset(wind_);
     const Status s = restart_at(t0_, initial_);
     if (s == Status::ok) steps_ = 0;
     return s;
@@ -120,7 +126,11 @@ class Simulator {
     StepResult<Scalar> result;
     if (!initialised_) return result;
     const Scalar t = time_s();
-    std::uint32_t flags = wind_begin_step(wind_, t, h_);
+    std::uint32_t flags = 0;
+    if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
+      const WindStepContext<Scalar> context{&y_, diag_.airspeed_c_m_s()};
+      flags = wind_begin_step(wind_, t, h_, context);
+    }
     if ((flags & step_flag::wind_discontinuity) != 0u) stepper_.restart();
     Diagnostics<Scalar> diag;  // filled by every evaluation; kept if the step succeeds
     detail::ModelSystem<Scalar, Wind> sys{&model_, &wind_, &diag, cos_sign_};

@@ -45,6 +45,14 @@ enum class Status : std::uint8_t {
 
   // Wind sources with a validate()
   wind_parameter_invalid,
+  wind_profile_too_short,
+  wind_profile_too_long,
+  wind_profile_value_not_finite,
+  wind_profile_not_monotonic,
+  turbulence_parameter_invalid,
+  wind_sum_full,
+  sensor_config_invalid,
+  sensor_missing_read,
 
   // Initialisation and stepping
   not_initialised,
@@ -122,6 +130,24 @@ constexpr const char* status_name(Status s) {
     case Status::wind_parameter_invalid:
       return "wind: a parameter is invalid (non-finite, non-positive duration or zero "
              "direction)";
+    case Status::wind_profile_too_short:
+      return "wind profile needs at least 2 points";
+    case Status::wind_profile_too_long:
+      return "wind profile has more points than CHUTEDYN_WIND_PROFILE_CAPACITY";
+    case Status::wind_profile_value_not_finite:
+      return "wind profile holds a non-finite value";
+    case Status::wind_profile_not_monotonic:
+      return "wind profile altitudes must be strictly increasing";
+    case Status::turbulence_parameter_invalid:
+      return "dryden: w20 must be finite and >= 0, airspeed_floor and the altitude limits "
+             "finite and > 0";
+    case Status::wind_sum_full:
+      return "wind sum: no free slot of that kind (see WindMix capacities)";
+    case Status::sensor_config_invalid:
+      return "wind sensor: limits must be finite and > 0 (max_speed, max_rate, stale_timeout), "
+             "hold_time >= 0";
+    case Status::sensor_missing_read:
+      return "wind sensor: the read function pointer is null";
     case Status::not_initialised:
       return "simulator not initialised (init() failed or not called)";
     case Status::initial_state_not_finite:

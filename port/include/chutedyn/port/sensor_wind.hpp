@@ -1,0 +1,262 @@
+// SensorWind: a wind source for the simulator that reads a wind sensor
+// through the C hook (wind_sensor.h) once per step, checks every sample, and
+// falls back deliberately when the sensor fails.
+//
+// Per step (begin_step), in this order:
+//   1. read(): OK, or NO_DATA / ERROR (wind_flag::sensor_no_sample).
+//   2. A sample whose timestamp equals the last one is a repeat (nothing
+//      new); an older one is wind_flag::sensor_time_regressed and ignored.
+//   3. A new sample is checked: the sensor's own valid flag (sensor_invalid),
+//      NaN or infinite components (sensor_not_finite), speed above
+//      max_speed_m_s (sensor_too_large), change since the last good sample
+//      faster than max_rate_m_s2 (sensor_rate_exceeded, using the samples'
+//      timestamps). A sample that passes becomes the last good one.
+//   4. No new timestamp for longer than stale_timeout_s: sensor_stale.
+//   5. The wind used: the last good sample, while it is younger than
+//      hold_time_s (flagged sensor_holding_last_good whenever the sensor is
+//      stale or its newest sample was rejected); after that, or before the
+//      first good sample, the fallback source (sensor_using_fallback), any
+//      chutedyn wind source (still air, a forecast profile, ...). Fresh good
+//      data takes over again at once.
+// The step therefore never receives a non-finite wind from the sensor, and
+// every fault and every fallback is visible in the step's flags and in the
+// counters of health().
+//
+// Sampling (SampleHold):
+//   zero_order_hold: the value chosen at the start of the step is held
+//     through all of its evaluations. A change larger than restart_jump_m_s
+//     (default 0: any change) restarts the integration history
+//     (step_flag::wind_discontinuity), so the Adams polynomials never
+//     straddle a jump; the step after a change is then an RK4 start-up step.
+//   linear_interpolation (default): the wind moves linearly from its value at
+//     the start of the step to the new target over the interval between the
+//     sensor's last two samples (at least one step), so it is continuous, the
+//     history stays valid, and nothing restarts. The cost is a delay of one
+//     sample interval.
+// Time: the adapter counts time in steps (n h), so the staleness and hold
+// timeouts do not depend on the sensor's clock; the now_us passed to read()
+// is the simulation time in microseconds.
+#ifndef CHUTEDYN_PORT_SENSOR_WIND_HPP
+#define CHUTEDYN_PORT_SENSOR_WIND_HPP
+
+#include <cmath>
+#include <cstdint>
+
+#include "chutedyn/port/wind_sensor.h"
+#include "chutedyn/status.hpp"
+#include "chutedyn/types.hpp"
+#include "chutedyn/wind.hpp"
+
+namespace chutedyn {
+
+enum class SampleHold : std::uint8_t { zero_order_hold, linear_interpolation };
+
+template <typename Scalar>
+struct SensorWindConfig {
+  SampleHold mode = SampleHold::linear_interpolation;
+  Scalar max_speed_m_s = 75;             // above: sensor_too_large
+  Scalar max_rate_m_s2 = 100;            // |dv/dt| between good samples above: sensor_rate_exceeded
+  Scalar stale_timeout_s = Scalar(0.5);  // no new sample for longer: sensor_stale
+  Scalar hold_time_s = 2;                // last good value used this long after it arrived
+  Scalar restart_jump_m_s = 0;           // zero_order_hold: restart the history on a larger change
+};
+
+// Counters since init() or reset(); flags of the last step.
+struct SensorWindHealth {
+  std::uint32_t last_flags = 0;
+  std::uint32_t samples_accepted = 0;
+  std::uint32_t no_sample = 0, invalid = 0, not_finite = 0, too_large = 0, rate_exceeded = 0,
+                time_regressed = 0;
+  std::uint32_t stale_steps = 0, holding_steps = 0, fallback_steps = 0;
+  std::uint32_t history_restarts = 0;
+};
+
+template <typename Scalar, class Fallback = StillAir<Scalar>>
+class SensorWind {
+ public:
+  SensorWind() = default;
+  SensorWind(const chutedyn_wind_sensor& sensor, const SensorWindConfig<Scalar>& config,
+             const Fallback& fallback = Fallback())
+      : sensor_(sensor), config_(config), fallback_(fallback) {}
+
+  Status validate() const {
+    const SensorWindConfig<Scalar>& c = config_;
+    if (sensor_.read == nullptr) return Status::sensor_missing_read;
+    const bool ok = std::isfinite(c.max_speed_m_s) && c.max_speed_m_s > Scalar(0) &&
+                    std::isfinite(c.max_rate_m_s2) && c.max_rate_m_s2 > Scalar(0) &&
+                    std::isfinite(c.stale_timeout_s) && c.stale_timeout_s > Scalar(0) &&
+                    std::isfinite(c.hold_time_s) && c.hold_time_s >= Scalar(0) &&
+                    std::isfinite(c.restart_jump_m_s) && c.restart_jump_m_s >= Scalar(0);
+    return ok ? wind_validate(fallback_) : Status::sensor_config_invalid;
+  }
+
+  void reset() {
+    if (sensor_.reset != nullptr) sensor_.reset(sensor_.context);
+    wind_reset(fallback_);
+    health_ = SensorWindHealth{};
+    have_timestamp_ = have_good_ = have_previous_good_ = last_new_rejected_ = false;
+    last_timestamp_us_ = good_timestamp_us_ = previous_good_timestamp_us_ = 0;
+    since_new_s_ = since_good_s_ = 0;
+    good_ = from_ = to_ = Vector3<Scalar>::Zero();
+    to_is_fallback_ = true;
+    ramp_start_s_ = 0;
+    ramp_inv_s_ = 0;
+  }
+
+  std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& context) {
+    std::uint32_t flags = 0;
+    const Vector3<Scalar> position =
+        context.state != nullptr
+            ? Vector3<Scalar>((*context.state)(state::x1), (*context.state)(state::y1),
+                              (*context.state)(state::z1))
+            : Vector3<Scalar>::Zero();
+    // The fallback's own per-step work (a turbulence model advances) runs
+    // every step, used or not, so it is ready and the cost is constant.
+    flags |= wind_begin_step(fallback_, t_s, step_s, context);
+    std::uint32_t ignored = 0;
+    const Vector3<Scalar> now_value = current(t_s, position, ignored);
+    const bool fresh = read_and_check(t_s, step_s, flags);
+
+    // Choose the target.
+    const bool stale = since_new_s_ > config_.stale_timeout_s;
+    if (stale) {
+      flags |= wind_flag::sensor_stale;
+      ++health_.stale_steps;
+    }
+    const bool hold = have_good_ && since_good_s_ <= config_.hold_time_s;
+    Scalar ramp_s = step_s;
+    if (hold) {
+      if (!fresh && (stale || last_new_rejected_ || (flags & wind_flag::sensor_fault_mask) != 0u)) {
+        flags |= wind_flag::sensor_holding_last_good;
+        ++health_.holding_steps;
+      }
+      if (fresh && have_previous_good_) {
+        const Scalar interval_s =
+            static_cast<Scalar>(good_timestamp_us_ - previous_good_timestamp_us_) * Scalar(1e-6);
+        ramp_s = interval_s > step_s ? interval_s : step_s;
+      }
+    } else {
+      flags |= wind_flag::sensor_using_fallback;
+      ++health_.fallback_steps;
+    }
+    const bool target_changes = fresh || (hold == to_is_fallback_);
+    if (target_changes) {
+      from_ = now_value;
+      to_ = good_;
+      to_is_fallback_ = !hold;
+      ramp_start_s_ = t_s;
+      ramp_inv_s_ = Scalar(1) / ramp_s;
+    }
+    if (config_.mode == SampleHold::zero_order_hold) {
+      // Held at the target from the start of the step: a jump restarts.
+      ramp_inv_s_ = 0;
+      const Vector3<Scalar> next_value = current(t_s, position, ignored);
+      if ((next_value - now_value).norm() > config_.restart_jump_m_s) {
+        flags |= step_flag::wind_discontinuity;
+        ++health_.history_restarts;
+      }
+    }
+    health_.last_flags = flags;
+    return flags;
+  }
+
+  Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& position,
+                             std::uint32_t& flags) const {
+    return current(t_s, position, flags);
+  }
+  Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& position) const {
+    std::uint32_t flags = 0;
+    return current(t_s, position, flags);
+  }
+
+  const SensorWindHealth& health() const { return health_; }
+  const SensorWindConfig<Scalar>& config() const { return config_; }
+  Fallback& fallback() { return fallback_; }
+
+ private:
+  // The wind at (t, position) under the current target and ramp.
+  Vector3<Scalar> current(Scalar t_s, const Vector3<Scalar>& position, std::uint32_t& flags) const {
+    const Vector3<Scalar> target = to_is_fallback_ ? wind_at(fallback_, t_s, position, flags) : to_;
+    if (config_.mode == SampleHold::zero_order_hold) {
+      return to_is_fallback_ ? target : to_;
+    }
+    Scalar f = (t_s - ramp_start_s_) * ramp_inv_s_;
+    f = (ramp_inv_s_ == Scalar(0) || f > Scalar(1)) ? Scalar(1) : (f < Scalar(0) ? Scalar(0) : f);
+    return from_ + f * (target - from_);
+  }
+
+  // Reads the sensor and checks a new sample; true if one was accepted.
+  bool read_and_check(Scalar t_s, Scalar step_s, std::uint32_t& flags) {
+    since_new_s_ += step_s;
+    since_good_s_ += step_s;
+    chutedyn_wind_sample s{};
+    // Simulation time in microseconds (as precise as t itself).
+    const Scalar now_us = t_s * Scalar(1e6);
+    const std::uint64_t now =
+        now_us > Scalar(0) ? static_cast<std::uint64_t>(now_us + Scalar(0.5)) : 0u;
+    const chutedyn_wind_read_result r = sensor_.read(sensor_.context, now, &s);
+    if (r != CHUTEDYN_WIND_READ_OK) {
+      flags |= wind_flag::sensor_no_sample;
+      ++health_.no_sample;
+      return false;
+    }
+    if (have_timestamp_ && s.timestamp_us == last_timestamp_us_) return false;  // a repeat
+    if (have_timestamp_ && s.timestamp_us < last_timestamp_us_) {
+      flags |= wind_flag::sensor_time_regressed;
+      ++health_.time_regressed;
+      return false;
+    }
+    have_timestamp_ = true;
+    last_timestamp_us_ = s.timestamp_us;
+    since_new_s_ = 0;
+    const Vector3<Scalar> v(static_cast<Scalar>(s.velocity_earth_m_s[0]),
+                            static_cast<Scalar>(s.velocity_earth_m_s[1]),
+                            static_cast<Scalar>(s.velocity_earth_m_s[2]));
+    std::uint32_t fault = 0;
+    if (s.valid == 0u) {
+      fault = wind_flag::sensor_invalid;
+      ++health_.invalid;
+    } else if (!std::isfinite(v.sum())) {
+      fault = wind_flag::sensor_not_finite;
+      ++health_.not_finite;
+    } else if (v.norm() > config_.max_speed_m_s) {
+      fault = wind_flag::sensor_too_large;
+      ++health_.too_large;
+    } else if (have_good_) {
+      const Scalar dt_s = static_cast<Scalar>(s.timestamp_us - good_timestamp_us_) * Scalar(1e-6);
+      if ((v - good_).norm() > config_.max_rate_m_s2 * dt_s) {
+        fault = wind_flag::sensor_rate_exceeded;
+        ++health_.rate_exceeded;
+      }
+    }
+    flags |= fault;
+    last_new_rejected_ = fault != 0u;
+    if (fault != 0u) return false;
+    have_previous_good_ = have_good_;
+    previous_good_timestamp_us_ = good_timestamp_us_;
+    good_ = v;
+    good_timestamp_us_ = s.timestamp_us;
+    have_good_ = true;
+    since_good_s_ = 0;
+    ++health_.samples_accepted;
+    return true;
+  }
+
+  chutedyn_wind_sensor sensor_{nullptr, nullptr, nullptr};
+  SensorWindConfig<Scalar> config_{};
+  Fallback fallback_{};
+  SensorWindHealth health_{};
+  bool have_timestamp_ = false, have_good_ = false, have_previous_good_ = false,
+       last_new_rejected_ = false;
+  std::uint64_t last_timestamp_us_ = 0, good_timestamp_us_ = 0, previous_good_timestamp_us_ = 0;
+  Scalar since_new_s_ = 0, since_good_s_ = 0;
+  Vector3<Scalar> good_ = Vector3<Scalar>::Zero();
+  Vector3<Scalar> from_ = Vector3<Scalar>::Zero();
+  Vector3<Scalar> to_ = Vector3<Scalar>::Zero();
+  bool to_is_fallback_ = true;
+  Scalar ramp_start_s_ = 0, ramp_inv_s_ = 0;
+};
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_PORT_SENSOR_WIND_HPP

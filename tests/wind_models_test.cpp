@@ -1,0 +1,219 @@
+// The deterministic wind models: 1-cosine gust, altitude profile, sums.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+
+namespace chutedyn::test {
+namespace {
+
+template <typename Scalar>
+class WindModelsTest : public ::testing::Test {};
+TYPED_TEST_SUITE(WindModelsTest, Scalars, );
+
+TYPED_TEST(WindModelsTest, OneMinusCosineGustHasTheMilSpecShape) {
+  using S = TypeParam;
+  const double tol = is_float<S> ? 2e-5 : 1e-12;
+  const auto ramp = OneMinusCosineGust<S>::make(S(10), S(2), S(5), Vector3<S>(0, 3, 4));
+  ASSERT_EQ(ramp.validate(), Status::ok);
+  EXPECT_NEAR(d(ramp.gust_speed_m_s(S(4.9))), 0.0, tol);
+  EXPECT_NEAR(d(ramp.gust_speed_m_s(S(5))), 0.0, tol);
+  EXPECT_NEAR(d(ramp.gust_speed_m_s(S(5.5))), 5 * (1 - std::cos(kPi<double> / 4)), 10 * tol);
+  EXPECT_NEAR(d(ramp.gust_speed_m_s(S(6))), 5.0, 10 * tol);
+  EXPECT_NEAR(d(ramp.gust_speed_m_s(S(7))), 10.0, 10 * tol);
+  EXPECT_NEAR(d(ramp.gust_speed_m_s(S(100))), 10.0, tol);  // the ramp stays on
+  const Vector3<S> v = ramp(S(7), Vector3<S>::Zero());
+  EXPECT_NEAR(d(v.y()), 6.0, 10 * tol);  // along the normalised direction
+  EXPECT_NEAR(d(v.z()), 8.0, 10 * tol);
+  const auto pulse =
+      OneMinusCosineGust<S>::make(S(10), S(2), S(5), Vector3<S>(1, 0, 0), GustShape::pulse);
+  EXPECT_NEAR(d(pulse.gust_speed_m_s(S(7))), 10.0, 10 * tol);
+  EXPECT_NEAR(d(pulse.gust_speed_m_s(S(8))), 5.0, 10 * tol);
+  EXPECT_NEAR(d(pulse.gust_speed_m_s(S(9))), 0.0, 10 * tol);
+  EXPECT_NEAR(d(pulse.gust_speed_m_s(S(9.5))), 0.0, tol);
+  // Continuous everywhere: no jump larger than slope * dt.
+  double worst = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const S t0 = S(4) + S(0.0003) * static_cast<S>(i), t1 = t0 + S(0.0003);
+    worst = std::max(worst, std::abs(d(pulse.gust_speed_m_s(t1) - pulse.gust_speed_m_s(t0))));
+  }
+  EXPECT_LT(worst, 10 * kPi<double> / 4 * 0.0003 * 1.01 + 1e-5);  // max slope vm pi / (2 tr)
+  EXPECT_EQ(OneMinusCosineGust<S>::make(S(1), S(0), S(0), Vector3<S>(1, 0, 0)).validate(),
+            Status::wind_parameter_invalid);
+  EXPECT_EQ(OneMinusCosineGust<S>::make(S(1), S(1), S(0), Vector3<S>::Zero()).validate(),
+            Status::wind_parameter_invalid);
+}
+
+template <typename S>
+WindProfile<S> sounding() {
+  // A dropsonde-like profile: calm at the ground, veering and rising.
+  WindProfile<S> p;
+  p.set_origin_altitude_m(S(1000));
+  p.add_point(S(0), Vector3<S>(0, 0, 0));
+  p.add_point(S(100), Vector3<S>(2, 1, 0));
+  p.add_point(S(350), Vector3<S>(5, 4, S(0.5)));
+  p.add_point(S(1200), Vector3<S>(9, 3, 0));
+  return p;
+}
+
+TYPED_TEST(WindModelsTest, ProfileInterpolatesLinearlyInAltitude) {
+  using S = TypeParam;
+  const WindProfile<S> p = sounding<S>();
+  ASSERT_EQ(p.validate(), Status::ok);
+  std::uint32_t flags = 0;
+  const double tol = is_float<S> ? 1e-5 : 1e-13;
+  // z1 = 1000 - h: the Earth origin is 1000 m up.
+  Vector3<S> v = p(S(0), Vector3<S>(0, 0, S(900)), flags);  // h = 100
+  EXPECT_NEAR(d(v.x()), 2.0, tol);
+  EXPECT_NEAR(d(v.y()), 1.0, tol);
+  v = p(S(0), Vector3<S>(0, 0, S(775)), flags);  // h = 225: halfway 100..350
+  EXPECT_NEAR(d(v.x()), 3.5, tol);
+  EXPECT_NEAR(d(v.y()), 2.5, tol);
+  EXPECT_NEAR(d(v.z()), 0.25, tol);
+  v = p(S(0), Vector3<S>(0, 0, S(-50)), flags);  // h = 1050
+  EXPECT_NEAR(d(v.x()), 5 + 4 * 700.0 / 850.0, 10 * tol);
+  EXPECT_EQ(flags, 0u);
+  // Below the ground and above the top: the end value, flagged.
+  v = p(S(0), Vector3<S>(0, 0, S(1010)), flags);
+  EXPECT_EQ(flags, wind_flag::profile_range_left);
+  EXPECT_NEAR(d(v.norm()), 0.0, tol);
+  flags = 0;
+  v = p(S(0), Vector3<S>(0, 0, S(-500)), flags);
+  EXPECT_EQ(flags, wind_flag::profile_range_left);
+  EXPECT_NEAR(d(v.x()), 9.0, tol);
+}
+
+TYPED_TEST(WindModelsTest, ProfileLookupFindsEveryIntervalOfAFullTable) {
+  using S = TypeParam;
+  WindProfile<S> p;
+  // Uneven spacing, full capacity.
+  for (std::size_t i = 0; i < kWindProfileCapacity; ++i) {
+    const S h = static_cast<S>(i * i) + static_cast<S>(i);
+    ASSERT_EQ(p.add_point(h, Vector3<S>(h, 0, 0)), Status::ok);
+  }
+  ASSERT_EQ(p.validate(), Status::ok);
+  EXPECT_EQ(p.add_point(S(1e6), Vector3<S>::Zero()), Status::wind_profile_too_long);
+  std::uint32_t flags = 0;
+  const double top = d(static_cast<S>((kWindProfileCapacity - 1) * kWindProfileCapacity));
+  for (int k = 0; k <= 4000; ++k) {
+    const double h = top * k / 4000.0;
+    const Vector3<S> v = p.at_altitude(static_cast<S>(h), flags);
+    ASSERT_NEAR(d(v.x()), d(static_cast<S>(h)), is_float<S> ? 2e-3 : 1e-9) << h;
+  }
+  EXPECT_EQ(flags, 0u);
+}
+
+TYPED_TEST(WindModelsTest, ProfileErrorsAreNamed) {
+  using S = TypeParam;
+  WindProfile<S> p;
+  EXPECT_EQ(p.validate(), Status::wind_profile_too_short);
+  p.add_point(S(0), Vector3<S>::Zero());
+  p.add_point(S(0), Vector3<S>::Zero());
+  EXPECT_EQ(p.validate(), Status::wind_profile_not_monotonic);
+  p.clear();
+  p.add_point(S(0), Vector3<S>::Zero());
+  p.add_point(S(10), Vector3<S>(std::numeric_limits<S>::quiet_NaN(), 0, 0));
+  EXPECT_EQ(p.validate(), Status::wind_profile_value_not_finite);
+  WindProfile<S, 2> small;
+  small.add_point(S(0), Vector3<S>::Zero());
+  small.add_point(S(1), Vector3<S>::Zero());
+  EXPECT_EQ(small.add_point(S(2), Vector3<S>::Zero()), Status::wind_profile_too_long);
+}
+
+// A profile that is the same at every altitude is a steady wind: the run is
+// identical to the bit.
+TYPED_TEST(WindModelsTest, UniformProfileRunsExactlyLikeSteadyWind) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("flat-circular-still-air.json");
+  const Vector3<S> wind(S(3), S(-2), S(0.5));
+  WindProfile<S> p;
+  p.add_point(S(-5000), wind);
+  p.add_point(S(5000), wind);
+  Simulator<S, WindProfile<S>> a;
+  Simulator<S, SteadyWind<S>> b;
+  ASSERT_EQ(a.init(ref.params, ref.table, ref.initial, S(0.01), p), Status::ok);
+  ASSERT_EQ(b.init(ref.params, ref.table, ref.initial, S(0.01), SteadyWind<S>{wind}), Status::ok);
+  for (int i = 0; i < 2000; ++i) {
+    ASSERT_EQ(a.step().flags, b.step().flags);
+  }
+  for (int i = 0; i < kStateSize; ++i)
+    EXPECT_EQ(d(a.state()(i)), d(b.state()(i)));
+}
+
+// The profile's range flag reaches the step's flags, and the step still
+// succeeds (the end value is used).
+TYPED_TEST(WindModelsTest, LeavingTheProfileIsVisibleInTheStepFlags) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("flat-circular-still-air.json");
+  WindProfile<S> p;
+  p.set_origin_altitude_m(S(30));  // the ground is 30 m below the start
+  p.add_point(S(0), Vector3<S>(1, 0, 0));
+  p.add_point(S(100), Vector3<S>(4, 0, 0));
+  Simulator<S, WindProfile<S>> sim;
+  ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), p), Status::ok);
+  int first_flagged = -1;
+  for (int i = 0; i < 1000 && first_flagged < 0; ++i) {
+    const StepResult<S> r = sim.step();
+    ASSERT_TRUE(r.ok());
+    if ((r.flags & wind_flag::profile_range_left) != 0u) first_flagged = i;
+  }
+  ASSERT_GT(first_flagged, 0);
+  // The payload (4.5 m from C along the axis) reaches h = 0 first; within one
+  // step of travel (about 0.3 m at 30 m/s) of the step that saw it.
+  const StateVector<S> y = sim.state();
+  const double payload_z1 =
+      d(y(state::z1)) + 4.5 * std::cos(d(y(state::theta))) * std::cos(d(y(state::phi)));
+  EXPECT_NEAR(payload_z1, 30.0, 0.35);
+  EXPECT_LT(d(y(state::z1)), 30.0 - 3.0);
+}
+
+TYPED_TEST(WindModelsTest, SumsAddTheirPartsAndPassTheHooks) {
+  using S = TypeParam;
+  const auto gust = HalfSineGust<S>::make(S(12), S(4), S(1), Vector3<S>(0, 1, 0));
+  const auto omc = OneMinusCosineGust<S>::make(S(5), S(1), S(0), Vector3<S>(1, 0, 0));
+  DrydenConfig<S> dc;
+  dc.w20_m_s = S(8);
+  dc.origin_altitude_m = S(200);
+  using Sum = WindSum<S, SteadyWind<S>, HalfSineGust<S>, OneMinusCosineGust<S>, WindProfile<S>,
+                      DrydenTurbulence<S>>;
+  Sum sum(SteadyWind<S>{Vector3<S>(1, 2, 3)}, gust, omc, sounding<S>(), DrydenTurbulence<S>(dc));
+  WindMix<S> mix;
+  mix.add_steady(Vector3<S>(1, 2, 3));
+  ASSERT_EQ(mix.add_half_sine_gust(gust), Status::ok);
+  ASSERT_EQ(mix.add_one_minus_cosine_gust(omc), Status::ok);
+  ASSERT_EQ(mix.set_profile(sounding<S>()), Status::ok);
+  ASSERT_EQ(mix.set_dryden(DrydenTurbulence<S>(dc)), Status::ok);
+  EXPECT_EQ(mix.set_dryden(DrydenTurbulence<S>(dc)), Status::wind_sum_full);
+  EXPECT_EQ(sum.validate(), Status::ok);
+  EXPECT_EQ(mix.validate(), Status::ok);
+  StateVector<S> y = StateVector<S>::Zero();
+  y(state::z1) = S(-100);  // 300 m up
+  const WindStepContext<S> ctx{&y, S(10)};
+  for (int k = 0; k < 300; ++k) {
+    const S t = static_cast<S>(k) * S(0.01);
+    EXPECT_EQ(sum.begin_step(t, S(0.01), ctx), mix.begin_step(t, S(0.01), ctx));
+    const Vector3<S> x(0, 0, S(-100));
+    std::uint32_t f1 = 0, f2 = 0;
+    const Vector3<S> a = sum(t + S(0.005), x, f1), b = mix(t + S(0.005), x, f2);
+    std::uint32_t none = 0;
+    const Vector3<S> parts = Vector3<S>(1, 2, 3) + gust(t + S(0.005), x) + omc(t + S(0.005), x) +
+                             sounding<S>()(t + S(0.005), x, none) +
+                             sum.template part<4>()(t + S(0.005), x);
+    const double tol = is_float<S> ? 1e-5 : 1e-12;
+    EXPECT_NEAR(d((a - parts).norm()), 0.0, tol);
+    EXPECT_NEAR(d((a - b).norm()), 0.0, tol);
+    EXPECT_EQ(f1, f2);
+  }
+  // A bad part is reported by the sum.
+  WindMix<S> bad;
+  ASSERT_EQ(bad.add_half_sine_gust(HalfSineGust<S>::make(S(1), S(0), S(0), Vector3<S>(1, 0, 0))),
+            Status::ok);
+  EXPECT_EQ(bad.validate(), Status::wind_parameter_invalid);
+  for (std::size_t i = 1; i < WindMix<S>::kMaxGusts; ++i)
+    ASSERT_EQ(bad.add_half_sine_gust(gust), Status::ok);
+  EXPECT_EQ(bad.add_half_sine_gust(gust), Status::wind_sum_full);
+}
+
+}  // namespace
+}  // namespace chutedyn::test
