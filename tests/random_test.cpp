@@ -64,7 +64,7 @@ TYPED_TEST_SUITE(DeterministicMathTest, Scalars, );
 // within 1 ulp): 4 eps relative, plus an absolute eps near sin/cos zeros.
 TYPED_TEST(DeterministicMathTest, AgreesWithTheCLibrary) {
   using S = TypeParam;
-  const double eps = std::numeric_limits<S>::epsilon();
+  const double eps = static_cast<double>(std::numeric_limits<S>::epsilon());
   double worst_log = 0, worst_exp = 0, worst_trig = 0;
   for (int i = 1; i <= 20000; ++i) {
     const S x = static_cast<S>(std::pow(10.0, -30.0 + 60.0 * i / 20000.0));

@@ -141,6 +141,41 @@ TYPED_TEST(WindModelsTest, UniformProfileRunsExactlyLikeSteadyWind) {
     EXPECT_EQ(d(a.state()(i)), d(b.state()(i)));
 }
 
+template <typename S>
+Vector3<S> east_three(S /*t*/, const Vector3<S>& /*x*/) {
+  return Vector3<S>(0, 3, 0);
+}
+
+// Plain C++ callables are wind sources: a function pointer (a captureless
+// lambda converts to one) and a functor. (A capturing lambda is not default
+// constructible in C++17; wrap its state in a struct.)
+TYPED_TEST(WindModelsTest, PlainCallablesAreWindSources) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("flat-circular-still-air.json");
+  using Fn = Vector3<S> (*)(S, const Vector3<S>&);
+  struct Functor {
+    Vector3<S> operator()(S /*t*/, const Vector3<S>& /*x*/) const { return Vector3<S>(0, 3, 0); }
+  };
+  Simulator<S, Fn> a;
+  Simulator<S, Functor> b;
+  Simulator<S, SteadyWind<S>> c;
+  const Fn lambda = [](S, const Vector3<S>&) { return Vector3<S>(0, 3, 0); };
+  ASSERT_EQ(a.init(ref.params, ref.table, ref.initial, S(0.01), lambda), Status::ok);
+  ASSERT_EQ(b.init(ref.params, ref.table, ref.initial, S(0.01)), Status::ok);
+  ASSERT_EQ(c.init(ref.params, ref.table, ref.initial, S(0.01), SteadyWind<S>{Vector3<S>(0, 3, 0)}),
+            Status::ok);
+  for (int i = 0; i < 500; ++i) {
+    ASSERT_TRUE(a.step().ok());
+    ASSERT_TRUE(b.step().ok());
+    ASSERT_TRUE(c.step().ok());
+  }
+  EXPECT_EQ(d(a.state()(state::y1)), d(c.state()(state::y1)));
+  EXPECT_EQ(d(b.state()(state::y1)), d(c.state()(state::y1)));
+  EXPECT_GT(d(c.state()(state::y1)), 1.0);  // 5 s in a 3 m/s wind, starting at rest
+  Simulator<S, Fn> f;
+  ASSERT_EQ(f.init(ref.params, ref.table, ref.initial, S(0.01), &east_three<S>), Status::ok);
+}
+
 // The profile's range flag reaches the step's flags, and the step still
 // succeeds (the end value is used).
 TYPED_TEST(WindModelsTest, LeavingTheProfileIsVisibleInTheStepFlags) {
