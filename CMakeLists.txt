@@ -65,3 +65,11 @@ endif()
 if(CHUTEDYN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Cross builds (toolchains/): the example firmware and the core's tests on
+# the target, run by ctest through CMAKE_CROSSCOMPILING_EMULATOR.
+if(CMAKE_CROSSCOMPILING)
+  enable_testing()
+  add_subdirectory(examples/firmware)
+  add_subdirectory(tests/target)
+endif()

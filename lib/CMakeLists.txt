@@ -9,6 +9,15 @@ target_include_directories(chutedyn INTERFACE
 target_link_libraries(chutedyn INTERFACE Eigen3::Eigen)
 target_compile_features(chutedyn INTERFACE cxx_std_17)
 target_compile_definitions(chutedyn INTERFACE CHUTEDYN_DEFAULT_SCALAR=${CHUTEDYN_SCALAR})
+# The core's arithmetic is specified without fused multiply-add contraction:
+# GCC contracts a * b + c by default in C++ (also with -std=c++17) wherever
+# the target has FMA (Cortex-M4F and M7, x86-64 with -mfma), which changes
+# results in the last bits from one target to the next. Off, the same
+# operations round the same way everywhere: the turbulence is bit-identical
+# across platforms (tests/determinism_golden.hpp) and firmware and host runs
+# differ only through the C library's transcendental functions.
+target_compile_options(chutedyn INTERFACE
+  $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>)
 
 # Warning set of the project's own code (not exported): the core's headers
 # must compile cleanly under it, float code must not promote to double.

@@ -3,20 +3,27 @@
 #                        C++ adapter and log replay (headers); no heap, builds
 #                        for any target.
 #   chutedyn_port_host   host only: loading wind logs from files.
-add_library(chutedyn_port STATIC src/nmea_mwv.c)
+add_library(chutedyn_port STATIC src/nmea_mwv.c src/sim_uart.c)
 add_library(chutedyn::port ALIAS chutedyn_port)
 target_include_directories(chutedyn_port PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(chutedyn_port PUBLIC chutedyn::chutedyn PRIVATE $<BUILD_INTERFACE:chutedyn_warnings>)
-if(NOT CMAKE_CROSSCOMPILING)
-  target_link_libraries(chutedyn_port PUBLIC m)
-endif()
+target_link_libraries(chutedyn_port PUBLIC m)
 set_target_properties(chutedyn_port PROPERTIES OUTPUT_NAME chutedyn_port EXPORT_NAME port)
 
 install(DIRECTORY include/chutedyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         PATTERN host EXCLUDE)
 install(TARGETS chutedyn_port EXPORT chutedynTargets)
+
+# Cortex-M backend: SysTick tick source (start-up, FPU enable and
+# semihosting come from picolibc's crt0 and libsemihost).
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
+  add_library(chutedyn_port_cortex_m STATIC cortex_m/systick.c)
+  add_library(chutedyn::port_cortex_m ALIAS chutedyn_port_cortex_m)
+  target_link_libraries(chutedyn_port_cortex_m PUBLIC chutedyn_port
+                        PRIVATE $<BUILD_INTERFACE:chutedyn_warnings>)
+endif()
 
 if(NOT CMAKE_CROSSCOMPILING)
   add_library(chutedyn_port_host STATIC host/wind_log.cpp)

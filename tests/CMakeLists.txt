@@ -126,3 +126,12 @@ set_target_properties(chutedyn_port_c_test PROPERTIES LINKER_LANGUAGE C)
 add_test(NAME PortC.HookAndNmeaParserFromC COMMAND chutedyn_port_c_test)
 set_tests_properties(PortC.HookAndNmeaParserFromC PROPERTIES
   PASS_REGULAR_EXPRESSION "^25 checks, 0 failed")
+
+# The target suite (tests/target) also runs on the host, with the build's
+# default scalar, so a failure there is seen before the emulator.
+add_executable(chutedyn_target_tests_host target/target_tests.cpp)
+target_link_libraries(chutedyn_target_tests_host PRIVATE chutedyn::chutedyn chutedyn_port
+                      chutedyn_warnings)
+add_test(NAME TargetSuite.OnTheHost COMMAND chutedyn_target_tests_host)
+set_tests_properties(TargetSuite.OnTheHost PROPERTIES
+  PASS_REGULAR_EXPRESSION "\n13 tests run, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")

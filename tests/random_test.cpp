@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "chutedyn/random.hpp"
+#include "determinism_golden.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {
@@ -43,17 +44,15 @@ TEST(RandomTest, Xoshiro128StarStarMatchesTheReferenceAlgorithm) {
   }
 }
 
-// A regression guard for the promise "a seed gives the same sequence
-// everywhere": these values were produced by this generator; the embedded
-// targets (issue 4) must reproduce them.
-TEST(RandomTest, SeedOneGivesTheRecordedSequence) {
-  Xoshiro128StarStar g(1);
-  const std::uint32_t first[4] = {g.next(), g.next(), g.next(), g.next()};
-  Xoshiro128StarStar again(1);
-  for (std::uint32_t v : first)
-    EXPECT_EQ(again.next(), v);
+// "A seed gives the same sequence on every platform": the recorded bits of
+// tests/determinism_golden.hpp, which the emulated Cortex-M targets must
+// reproduce too (tests/target).
+TEST(RandomTest, SeedsGiveTheRecordedSequenceAndTurbulence) {
+  EXPECT_TRUE(golden::xoshiro_matches_recording());
+  EXPECT_TRUE(golden::dryden_matches_recording<float>());
+  EXPECT_TRUE(golden::dryden_matches_recording<double>());
   Xoshiro128StarStar other(2);
-  EXPECT_NE(other.next(), first[0]);
+  EXPECT_NE(other.next(), golden::kXoshiroSeed1[0]);
 }
 
 template <typename Scalar>

@@ -3,6 +3,8 @@
 //   chutedyn run CASE.json [-o OUT.csv] [--scalar float|double] [--step H]
 //                [--adaptive TOL] [--table INTERVAL] [--plot PREFIX]
 //   chutedyn compare CASE.json CASE.json... --plot PREFIX [--scalar float|double]
+//   chutedyn diff A.csv B.csv [--position-m P] [--velocity-m-s V] [--rate-deg-s R]
+//                 [--angle-deg A]
 //
 // Nothing is written unless the whole run succeeded: the CSV is built in
 // memory and written to a temporary file that is renamed into place.
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "case_file.hpp"
+#include "csv_diff.hpp"
 #include "plot.hpp"
 #include "run_case.hpp"
 
@@ -39,6 +42,10 @@ const char* const kUsage =
     "usage: chutedyn compare CASE.json CASE.json... --plot PREFIX [--scalar float|double]\n"
     "  runs every case and overlays them in PREFIX-trajectory.png and PREFIX-attitude.png;\n"
     "  each run's CSV is written to PREFIX-NAME.csv (NAME: the case's name)\n"
+    "usage: chutedyn diff A.csv B.csv [--position-m P] [--velocity-m-s V] [--rate-deg-s R]\n"
+    "                     [--angle-deg A]\n"
+    "  compares two CSVs row by row ('#' lines skipped); exit 0 if every difference is within\n"
+    "  its tolerance (default 0), 5 if not; prints the worst difference per column\n"
     "  chutedyn --help | --version\n";
 
 int usage_error(const std::string& message) {
@@ -69,6 +76,44 @@ bool write_file_atomically(const std::string& path, const std::string& content,
     return false;
   }
   return true;
+}
+
+constexpr int kExitDifferent = 5;  // diff: outside the tolerances
+
+int diff(int argc, char** argv) {
+  using namespace chutedyn::host;
+  if (argc < 4) return usage_error("diff: expected two CSV files");
+  CsvTolerances tol;
+  for (int i = 4; i < argc; ++i) {
+    const std::string arg = argv[i];
+    double* target = arg == "--position-m"     ? &tol.position_m
+                     : arg == "--velocity-m-s" ? &tol.velocity_m_s
+                     : arg == "--rate-deg-s"   ? &tol.rate_deg_s
+                     : arg == "--angle-deg"    ? &tol.angle_deg
+                                               : nullptr;
+    if (target == nullptr || i + 1 >= argc || !parse_number(argv[i + 1], *target) ||
+        !(*target >= 0))
+      return usage_error("diff: unknown option or bad tolerance '" + arg + "'");
+    ++i;
+  }
+  std::string text[2];
+  for (int k = 0; k < 2; ++k) {
+    FILE* f = std::fopen(argv[2 + k], "rb");
+    if (f == nullptr) {
+      std::fprintf(stderr, "chutedyn: %s: cannot open file\n", argv[2 + k]);
+      return kExitUsage;
+    }
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
+      text[k].append(buf, n);
+    std::fclose(f);
+  }
+  const CsvDiffResult r = diff_csv(text[0], text[1], tol);
+  std::fputs(r.report.c_str(), stdout);
+  if (!r.report.empty() && r.report.back() != '\n') std::fputc('\n', stdout);
+  if (!r.comparable) return kExitUsage;
+  return r.within ? 0 : kExitDifferent;
 }
 
 int compare(int argc, char** argv, bool use_float) {
@@ -135,6 +180,7 @@ int main(int argc, char** argv) {
     std::printf("chutedyn %s (default scalar %s)\n", CHUTEDYN_VERSION_STRING, CHUTEDYN_SCALAR_NAME);
     return 0;
   }
+  if (argc >= 2 && std::strcmp(argv[1], "diff") == 0) return diff(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "compare") == 0)
     return compare(argc, argv, std::strcmp(CHUTEDYN_SCALAR_NAME, "float") == 0);
   if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage_error("expected: run CASE.json");

@@ -11,8 +11,8 @@
 // scalar itself (1 / n computed by the compiler with IEEE rounding, which
 // is the same everywhere), so no division is left at run time. The
 // guarantee holds when the compiler does not contract a * b + c into a fused
-// multiply-add: GCC in ISO mode (-std=c++17, as this project builds) does
-// not; with clang pass -ffp-contract=off.
+// multiply-add: the chutedyn::chutedyn CMake target passes -ffp-contract=off
+// (GCC contracts by default in C++ where the FPU has FMA, as on Cortex-M4F).
 #ifndef CHUTEDYN_DETERMINISTIC_MATH_HPP
 #define CHUTEDYN_DETERMINISTIC_MATH_HPP
 

@@ -217,8 +217,12 @@ class DrydenTurbulence {
 
  private:
   void set_heading() {
-    const Scalar c = std::cos(config_.mean_wind_heading_rad);
-    const Scalar s = std::sin(config_.mean_wind_heading_rad);
+    // Through det::sincos_turn, not the C library: the axes, like the noise,
+    // are then the same to the bit on every platform.
+    Scalar turn = config_.mean_wind_heading_rad / (Scalar(2) * kPi<Scalar>);
+    turn -= std::floor(turn);  // [0, 1): floor is exact
+    Scalar s = 0, c = 0;
+    det::sincos_turn(turn < Scalar(1) ? turn : Scalar(0), s, c);
     u_axis_ = Vector3<Scalar>(c, s, 0);
     v_axis_ = Vector3<Scalar>(-s, c, 0);
   }

@@ -1,0 +1,216 @@
+// Example firmware: the project's flat-circular-still-air case, its numbers
+// compiled in (drop_case.hpp is generated from the case file at build time),
+// flown at 100 Hz on a Cortex-M, the CSV of MODEL.md section 7 printed over
+// semihosting, exit status 0 on success.
+//
+// The wind comes the way flight software gets it: an anemometer (simulated)
+// sends NMEA 0183 MWV sentences over a 4800 baud UART (simulated, a FIFO),
+// the firmware drains the bytes every step into the NMEA sensor backend, and
+// the simulator reads it through the checked SensorWind adapter. The case is
+// still air, so the sensor reports calm, and the trajectory must be the host
+// CLI's still-air run (CI compares them).
+//
+// After the CSV, lines starting with '#' report the cost per step measured
+// with SysTick (under QEMU's -icount shift=0: 1 ns per instruction) and the
+// stack high-water mark of step() (stack painting).
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+#include "chutedyn/chutedyn.hpp"
+#include "chutedyn/port/cortex_m/systick.h"
+#include "chutedyn/port/nmea_mwv.h"
+#include "chutedyn/port/sensor_wind.hpp"
+#include "chutedyn/port/sim_uart.h"
+#include "drop_case.hpp"
+
+namespace {
+
+using S = chutedyn::Real;
+using Wind = chutedyn::SensorWind<S>;
+
+// Static storage: the simulator is the firmware's largest object and does not
+// belong on the stack.
+chutedyn::Simulator<S, Wind> g_sim;
+chutedyn_nmea_wind_sensor g_anemometer;
+chutedyn_sim_uart g_uart;
+
+constexpr S c(double x) {
+  return static_cast<S>(x);
+}
+
+chutedyn::Parameters<S> parameters() {
+  namespace k = drop_case;
+  chutedyn::Parameters<S> p;
+  p.environment.air_density_kg_m3 = c(k::rho);
+  p.environment.gravity_m_s2 = c(k::g);
+  p.canopy.nominal_diameter_m = c(k::nominal_diameter);
+  p.canopy.inflated_diameter_m = c(k::inflated_diameter);
+  p.canopy.apex_to_centroid_m = c(k::apex_to_centroid);
+  p.canopy.ellipsoid_axis_ratio = c(k::ellipsoid_axis_ratio);
+  p.canopy.mass_kg = c(k::canopy_mass);
+  p.canopy.inertia_equatorial_kg_m2 = c(k::canopy_inertia_equatorial);
+  p.canopy.inertia_axial_kg_m2 = c(k::canopy_inertia_axial);
+  p.payload.mass_kg = c(k::payload_mass);
+  p.payload.distance_m = c(k::payload_distance);
+  p.payload.drag_coefficient = c(k::payload_drag_coefficient);
+  p.payload.reference_area_m2 = c(k::payload_reference_area);
+  p.payload.inertia_equatorial_kg_m2 = c(k::payload_inertia_equatorial);
+  p.payload.inertia_axial_kg_m2 = c(k::payload_inertia_axial);
+  return p;
+}
+
+chutedyn::InitialState<S> initial_state() {
+  namespace k = drop_case;
+  using chutedyn::deg_to_rad;
+  chutedyn::InitialState<S> x;
+  x.u_m_s = c(k::initial_u);
+  x.v_m_s = c(k::initial_v);
+  x.w_m_s = c(k::initial_w);
+  x.p_rad_s = deg_to_rad(c(k::initial_p_deg_s));
+  x.q_rad_s = deg_to_rad(c(k::initial_q_deg_s));
+  x.r_rad_s = deg_to_rad(c(k::initial_r_deg_s));
+  x.theta_rad = deg_to_rad(c(k::initial_theta_deg));
+  x.phi_rad = deg_to_rad(c(k::initial_phi_deg));
+  x.psi_rad = deg_to_rad(c(k::initial_psi_deg));
+  x.x1_m = c(k::initial_x1);
+  x.y1_m = c(k::initial_y1);
+  x.z1_m = c(k::initial_z1);
+  return x;
+}
+
+// The row format of the host CLI (examples/cli/run_case.cpp).
+void print_row(double t) {
+  using namespace chutedyn;
+  const StateVector<S>& y = g_sim.state();
+  const Outputs<S> o = g_sim.outputs();
+  const auto d = [](S x) { return static_cast<double>(x); };
+  const auto deg = [](S x) { return static_cast<double>(rad_to_deg(x)); };
+  const double row[16] = {t,
+                          d(y(state::x1)),
+                          d(y(state::y1)),
+                          d(y(state::z1)),
+                          d(y(state::u)),
+                          d(y(state::v)),
+                          d(y(state::w)),
+                          deg(y(state::p)),
+                          deg(y(state::q)),
+                          deg(y(state::r)),
+                          deg(y(state::theta)),
+                          deg(y(state::phi)),
+                          deg(y(state::psi)),
+                          deg(o.attitude_rad),
+                          deg(o.air.alpha_c_rad),
+                          d(o.air.airspeed_c_m_s())};
+  const char* fmt = sizeof(S) == 4 ? "%.9g" : "%.12g";
+  for (int i = 0; i < 16; ++i) {
+    if (i > 0) std::fputc(',', stdout);
+    std::printf(i == 0 ? "%.10g" : fmt, row[i]);
+  }
+  std::fputc('\n', stdout);
+}
+
+// Stack painting: fill the stack below the current stack pointer with a
+// pattern, run one step, and find the deepest word overwritten. No
+// interrupt uses this stack (SysTick runs without its interrupt).
+constexpr std::uint32_t kPaint = 0xC0FFEE11u;
+constexpr std::uintptr_t kPaintBytes = 16 * 1024;  // within the 64 KiB stack
+constexpr std::uintptr_t kPaintGap = 64;           // clear of this frame's calls
+
+inline std::uintptr_t stack_pointer() {
+  std::uintptr_t sp;
+  __asm__ volatile("mov %0, sp" : "=r"(sp));
+  return sp;
+}
+
+void paint_stack(std::uintptr_t top) {
+  auto* p = reinterpret_cast<volatile std::uint32_t*>(top - kPaintBytes);
+  auto* end = reinterpret_cast<volatile std::uint32_t*>(top - kPaintGap);
+  for (; p < end; ++p)
+    *p = kPaint;
+}
+
+std::size_t painted_depth_bytes(std::uintptr_t top) {
+  auto* p = reinterpret_cast<volatile std::uint32_t*>(top - kPaintBytes);
+  auto* end = reinterpret_cast<volatile std::uint32_t*>(top - kPaintGap);
+  while (p < end && *p == kPaint)
+    ++p;
+  return top - reinterpret_cast<std::uintptr_t>(p);
+}
+
+__attribute__((noinline)) chutedyn::StepResult<S> one_step() {
+  return g_sim.step();
+}
+
+}  // namespace
+
+int main() {
+  using namespace chutedyn;
+  chutedyn_systick clock;
+  chutedyn_systick_start(&clock);
+
+  AeroTableData<S> table;
+  for (int i = 0; i < drop_case::table_rows; ++i) {
+    const double* r = drop_case::table[i];
+    if (table.add_point(deg_to_rad(c(r[0])), c(r[1]), c(r[2]), c(r[3])) != Status::ok) return 2;
+  }
+  chutedyn_nmea_wind_sensor_init(&g_anemometer, 0.0f);
+  chutedyn_sim_uart_init(&g_uart, 4800);
+  const S h = c(drop_case::step_s);
+  const Status s =
+      g_sim.init(parameters(), table, initial_state(), h,
+                 Wind(chutedyn_nmea_wind_sensor_hook(&g_anemometer), SensorWindConfig<S>()));
+  if (s != Status::ok) {
+    std::printf("# init failed: %s\n", status_name(s));
+    return 2;
+  }
+  const long steps = static_cast<long>(drop_case::duration_s / drop_case::step_s + 0.5);
+  const long every = static_cast<long>(drop_case::output_interval_s / drop_case::step_s + 0.5);
+  const auto step_us = static_cast<std::uint32_t>(drop_case::step_s * 1e6 + 0.5);
+  // The anemometer's sentence for calm air, sent at 10 Hz.
+  const char* calm = "$WIMWV,000.0,T,0.00,M,A*00\r\n";
+  char sentence[40];
+  std::strcpy(sentence, calm);
+  unsigned sum = 0;
+  for (const char* p = sentence + 1; *p != '*'; ++p)
+    sum ^= static_cast<unsigned char>(*p);
+  std::snprintf(sentence + std::strlen(sentence) - 4, 5, "%02X\r\n", sum & 0xffu);
+
+  std::puts("t,x1,y1,z1,u,v,w,p,q,r,theta,phi,psi,attitude,alpha_c,airspeed_c");
+  print_row(0.0);
+  std::uint64_t total = 0, worst = 0, best = ~0ull;
+  std::size_t stack_bytes = 0;
+  for (long n = 1; n <= steps; ++n) {
+    if (n % 10 == 1)
+      chutedyn_sim_uart_send(&g_uart, reinterpret_cast<const std::uint8_t*>(sentence),
+                             std::strlen(sentence));
+    std::uint8_t bytes[16];
+    const std::size_t got = chutedyn_sim_uart_receive(&g_uart, bytes, sizeof bytes, step_us);
+    chutedyn_nmea_wind_sensor_feed(&g_anemometer, bytes, got,
+                                   static_cast<std::uint64_t>(n - 1) * step_us);
+    const std::uintptr_t top = stack_pointer();
+    if (n == steps / 2) paint_stack(top);
+    const std::uint64_t t0 = chutedyn_systick_now(&clock);
+    const StepResult<S> r = one_step();
+    const std::uint64_t dt = chutedyn_systick_now(&clock) - t0;
+    if (n == steps / 2) stack_bytes = painted_depth_bytes(top);
+    if (!r.ok()) {
+      std::printf("# step %ld failed: %s\n", n, status_name(r.status));
+      return 3;
+    }
+    total += dt;
+    worst = dt > worst ? dt : worst;
+    best = dt < best ? dt : best;
+    if (n % every == 0) print_row(static_cast<double>(n) * drop_case::step_s);
+  }
+  std::printf("# scalar %s, %ld steps, sizeof(Simulator) %u bytes\n",
+              sizeof(S) == 4 ? "float" : "double", steps, static_cast<unsigned>(sizeof(g_sim)));
+  std::printf("# SysTick ticks per step: mean %.2f, min %llu, max %llu\n",
+              static_cast<double>(total) / static_cast<double>(steps),
+              static_cast<unsigned long long>(best), static_cast<unsigned long long>(worst));
+  std::printf("# stack of one step (painted): %u bytes\n", static_cast<unsigned>(stack_bytes));
+  std::printf("# NMEA sentences %lu, wind samples accepted %lu\n",
+              static_cast<unsigned long>(g_anemometer.parser.counters.mwv),
+              static_cast<unsigned long>(g_sim.wind().health().samples_accepted));
+  return 0;
+}

@@ -1,0 +1,31 @@
+# Shared part of the Cortex-M toolchain files: Debian's gcc-arm-none-eabi
+# with picolibc (packages gcc-arm-none-eabi, picolibc-arm-none-eabi,
+# libstdc++-arm-none-eabi-picolibc), semihosting start-up and I/O for the
+# emulated runs, and QEMU (qemu-system-arm) as the emulator ctest uses.
+#
+# Set before including: CHUTEDYN_CPU_FLAGS, CHUTEDYN_QEMU_MACHINE,
+# CHUTEDYN_QEMU_CPU, CHUTEDYN_TARGET_SCALAR.
+set(CMAKE_SYSTEM_NAME Generic)
+set(CMAKE_SYSTEM_PROCESSOR arm)
+set(CMAKE_C_COMPILER arm-none-eabi-gcc)
+set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
+set(CMAKE_ASM_COMPILER arm-none-eabi-gcc)
+# No executable can run at configure time: test the compiler with a library.
+set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
+
+# Flight-software flags: no exceptions, no RTTI, sections for --gc-sections.
+set(CMAKE_C_FLAGS_INIT "${CHUTEDYN_CPU_FLAGS} --specs=picolibc.specs -ffunction-sections -fdata-sections")
+set(CMAKE_CXX_FLAGS_INIT
+    "${CHUTEDYN_CPU_FLAGS} --specs=picolibcpp.specs -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics")
+# The MPS2 boards' memory (QEMU hw/arm/mps2.c): 4 MiB of SSRAM1 at 0 for
+# code, 4 MiB of SSRAM2/3 at 0x20000000 for data; a 64 KiB stack.
+set(CMAKE_EXE_LINKER_FLAGS_INIT
+    "--crt0=semihost --oslib=semihost -Wl,--gc-sections -Wl,--defsym=__flash=0x00000000 -Wl,--defsym=__flash_size=0x00400000 -Wl,--defsym=__ram=0x20000000 -Wl,--defsym=__ram_size=0x00400000 -Wl,--defsym=__stack_size=0x00010000")
+
+# Eigen is header-only: the host's copy serves the target too.
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+
+set(CHUTEDYN_SCALAR ${CHUTEDYN_TARGET_SCALAR} CACHE STRING "Default scalar of chutedyn::Real")
+set(CMAKE_CROSSCOMPILING_EMULATOR
+    ${CMAKE_CURRENT_LIST_DIR}/qemu-run;${CHUTEDYN_QEMU_MACHINE};${CHUTEDYN_QEMU_CPU}
+    CACHE STRING "How ctest runs a target program")
