@@ -3,9 +3,30 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(chutedyn INTERFACE)
 add_library(chutedyn::chutedyn ALIAS chutedyn)
-target_include_directories(chutedyn INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+option(CHUTEDYN_SINGLE_HEADER
+       "Build everything against the amalgamation lib/single_include/chutedyn/chutedyn.hpp" OFF)
+if(CHUTEDYN_SINGLE_HEADER)
+  # Every core header name then forwards to the single header, so code that
+  # includes chutedyn/dryden.hpp (the tests, port/) builds against it too.
+  file(GLOB core_headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include/chutedyn
+       ${CMAKE_CURRENT_SOURCE_DIR}/include/chutedyn/*.hpp)
+  set(forwarders ${CMAKE_CURRENT_BINARY_DIR}/single_header_forwarders)
+  foreach(header IN LISTS core_headers)
+    if(NOT header STREQUAL "chutedyn.hpp")
+      file(CONFIGURE OUTPUT ${forwarders}/chutedyn/${header} CONTENT
+           "// Single-header build: every core header is the amalgamation.\n#include \"chutedyn/chutedyn.hpp\"\n")
+    endif()
+  endforeach()
+  target_include_directories(chutedyn INTERFACE
+    $<BUILD_INTERFACE:${forwarders}>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/single_include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  message(STATUS "chutedyn: building against the single header")
+else()
+  target_include_directories(chutedyn INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endif()
 target_link_libraries(chutedyn INTERFACE Eigen3::Eigen)
 target_compile_features(chutedyn INTERFACE cxx_std_17)
 target_compile_definitions(chutedyn INTERFACE CHUTEDYN_DEFAULT_SCALAR=${CHUTEDYN_SCALAR})

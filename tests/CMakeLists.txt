@@ -18,6 +18,7 @@ add_executable(chutedyn_tests
   aero_test.cpp
   case_file_test.cpp
   conservation_test.cpp
+  csv_diff_test.cpp
   dryden_test.cpp
   faults_test.cpp
   forces_test.cpp
@@ -135,3 +136,8 @@ target_link_libraries(chutedyn_target_tests_host PRIVATE chutedyn::chutedyn chut
 add_test(NAME TargetSuite.OnTheHost COMMAND chutedyn_target_tests_host)
 set_tests_properties(TargetSuite.OnTheHost PROPERTIES
   PASS_REGULAR_EXPRESSION "\n13 tests run, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")
+
+add_test(NAME SingleHeader.IsCurrent
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/single_header
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_single_header.cmake)

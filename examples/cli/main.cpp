@@ -84,7 +84,7 @@ int diff(int argc, char** argv) {
   using namespace chutedyn::host;
   if (argc < 4) return usage_error("diff: expected two CSV files");
   CsvTolerances tol;
-  for (int i = 4; i < argc; ++i) {
+  for (int i = 4; i < argc; i += 2) {  // option, value
     const std::string arg = argv[i];
     double* target = arg == "--position-m"     ? &tol.position_m
                      : arg == "--velocity-m-s" ? &tol.velocity_m_s
@@ -94,7 +94,6 @@ int diff(int argc, char** argv) {
     if (target == nullptr || i + 1 >= argc || !parse_number(argv[i + 1], *target) ||
         !(*target >= 0))
       return usage_error("diff: unknown option or bad tolerance '" + arg + "'");
-    ++i;
   }
   std::string text[2];
   for (int k = 0; k < 2; ++k) {

@@ -61,3 +61,8 @@ endif()
 add_test(NAME Firmware.HasNoHeapOrExceptionSymbols
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:drop_firmware>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware_symbols.cmake)
+
+# The core alone, for the resource report (bench/target_resources.sh).
+add_library(chutedyn_core_object OBJECT core_object.cpp)
+target_link_libraries(chutedyn_core_object PRIVATE chutedyn::chutedyn chutedyn_port chutedyn_warnings)
+target_compile_options(chutedyn_core_object PRIVATE -fstack-usage -fcallgraph-info=su)

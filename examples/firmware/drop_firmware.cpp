@@ -142,6 +142,14 @@ __attribute__((noinline)) chutedyn::StepResult<S> one_step() {
   return g_sim.step();
 }
 
+// Calibration of the tick source: a loop of exactly two instructions per
+// iteration (subs, bne), so ticks per known instruction count give the
+// instructions per tick (40 under QEMU -icount shift=0 at 25 MHz).
+constexpr std::uint32_t kSpinIterations = 100000;
+__attribute__((noinline)) void spin(std::uint32_t n) {
+  __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
+}
+
 }  // namespace
 
 int main() {
@@ -209,6 +217,12 @@ int main() {
               static_cast<double>(total) / static_cast<double>(steps),
               static_cast<unsigned long long>(best), static_cast<unsigned long long>(worst));
   std::printf("# stack of one step (painted): %u bytes\n", static_cast<unsigned>(stack_bytes));
+  const std::uint64_t c0 = chutedyn_systick_now(&clock);
+  spin(kSpinIterations);
+  const std::uint64_t c1 = chutedyn_systick_now(&clock);
+  std::printf("# calibration: %lu instructions in %llu ticks\n",
+              static_cast<unsigned long>(2 * kSpinIterations),
+              static_cast<unsigned long long>(c1 - c0));
   std::printf("# NMEA sentences %lu, wind samples accepted %lu\n",
               static_cast<unsigned long>(g_anemometer.parser.counters.mwv),
               static_cast<unsigned long>(g_sim.wind().health().samples_accepted));

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Resource report of the core on the Cortex-M targets, per target and scalar:
+#   - flash and RAM of the core's object (examples/firmware/core_object.cpp:
+#     the simulator as the firmware uses it, with the sensor adapter), and of
+#     the whole example firmware (arm-none-eabi-size);
+#   - sizeof the simulator object;
+#   - the stack of one step(): the worst static call path from GCC's
+#     -fcallgraph-info=su (frames of the core's own functions; the C
+#     library's sinf/atan2f/... are external and not in it), and the depth
+#     measured on the emulated target by stack painting (everything);
+#   - instructions per step: QEMU with -icount shift=0 (every instruction
+#     takes 1 ns of virtual time), SysTick counting the 25 MHz processor
+#     clock around each step() of the 40 s reference drop, calibrated by a
+#     loop of known length (200000 instructions), averaged over the 4000
+#     steps; min and max are single steps (resolution 40 instructions).
+#
+#   bench/target_resources.sh            all four combinations, writes bench/TARGETS.md
+#   bench/target_resources.sh --check    only the presets' builds (build-cortex-m4f float,
+#                                        build-cortex-m7 double); fails if a budget is exceeded
+#
+# Needs gcc-arm-none-eabi, picolibc-arm-none-eabi, libstdc++-arm-none-eabi-picolibc and
+# qemu-system-arm (toolchains/README.md).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+check=0
+[ "${1:-}" = "--check" ] && check=1
+
+# Stack budgets of one step (painted, bytes): about 1.25 times what was
+# measured when they were set (M4F float 868, M7 double 1640).
+budget_stack() {
+  case "$1-$2" in
+    cortex-m4f-float) echo 1088 ;;
+    cortex-m4f-double) echo 2304 ;;
+    cortex-m7-float) echo 1088 ;;
+    cortex-m7-double) echo 2048 ;;
+  esac
+}
+
+machine_of() { [ "$1" = cortex-m4f ] && echo "mps2-an386 cortex-m4" || echo "mps2-an500 cortex-m7"; }
+
+if [ $check = 1 ]; then
+  combos="cortex-m4f:float:build-cortex-m4f cortex-m7:double:build-cortex-m7"
+else
+  combos="cortex-m4f:float:build-resources/cortex-m4f-float cortex-m4f:double:build-resources/cortex-m4f-double cortex-m7:float:build-resources/cortex-m7-float cortex-m7:double:build-resources/cortex-m7-double"
+fi
+
+rows=""
+failed=0
+for combo in $combos; do
+  IFS=: read -r target scalar dir <<<"$combo"
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    cmake -S . -B "$dir" --toolchain "toolchains/$target.cmake" -DCHUTEDYN_SCALAR="$scalar" \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHUTEDYN_WERROR=ON >/dev/null
+  fi
+  cmake --build "$dir" -j2 --target drop_firmware chutedyn_core_object >/dev/null
+  elf="$dir/examples/firmware/drop_firmware.elf"
+  obj=$(find "$dir/examples/firmware/CMakeFiles/chutedyn_core_object.dir" -name 'core_object.cpp.obj')
+  ci=$(find "$dir/examples/firmware/CMakeFiles/chutedyn_core_object.dir" -name 'core_object.cpp.ci')
+  read -r core_text core_data core_bss _ < <(arm-none-eabi-size "$obj" | tail -n 1)
+  read -r fw_text fw_data fw_bss _ < <(arm-none-eabi-size "$elf" | tail -n 1)
+  read -r static_stack dynamic externals < <(awk -v ROOT=chutedyn_core_step -f bench/worst_stack.awk "$ci")
+  # shellcheck disable=SC2046
+  report=$(QEMU_ICOUNT=1 toolchains/qemu-run $(machine_of "$target") "$elf" | grep '^#')
+  sizeof=$(sed -n 's/.*sizeof(Simulator) \([0-9]*\) bytes/\1/p' <<<"$report")
+  read -r mean tmin tmax < <(sed -n 's/# SysTick ticks per step: mean \([0-9.]*\), min \([0-9]*\), max \([0-9]*\)/\1 \2 \3/p' <<<"$report")
+  painted=$(sed -n 's/# stack of one step (painted): \([0-9]*\) bytes/\1/p' <<<"$report")
+  read -r cal_instr cal_ticks < <(sed -n 's/# calibration: \([0-9]*\) instructions in \([0-9]*\) ticks/\1 \2/p' <<<"$report")
+  per_tick=$(awk -v i="$cal_instr" -v t="$cal_ticks" 'BEGIN { printf "%.3f", i / t }')
+  instr_mean=$(awk -v m="$mean" -v k="$per_tick" 'BEGIN { printf "%.0f", m * k }')
+  instr_min=$(awk -v m="$tmin" -v k="$per_tick" 'BEGIN { printf "%.0f", m * k }')
+  instr_max=$(awk -v m="$tmax" -v k="$per_tick" 'BEGIN { printf "%.0f", m * k }')
+  budget=$(budget_stack "$target" "$scalar")
+  verdict="ok"
+  if [ "$painted" -gt "$budget" ]; then verdict="OVER BUDGET"; failed=1; fi
+  if ! cmake -DNM=arm-none-eabi-nm -DELF="$elf" -P examples/firmware/check_firmware_symbols.cmake >/dev/null 2>&1; then
+    verdict="HEAP OR EXCEPTION SYMBOLS"; failed=1
+  fi
+  printf '%s %s: core object text %s data %s bss %s; firmware text %s data %s bss %s; sizeof(Simulator) %s;\n  stack of step(): static %s B (+ external: %s), painted %s B (budget %s): %s;\n  instructions per step: mean %s, min %s, max %s (%s instructions per tick)\n' \
+    "$target" "$scalar" "$core_text" "$core_data" "$core_bss" "$fw_text" "$fw_data" "$fw_bss" "$sizeof" \
+    "$static_stack" "${externals:-none}" "$painted" "$budget" "$verdict" "$instr_mean" "$instr_min" "$instr_max" "$per_tick"
+  rows+="| $target | $scalar | $core_text | $((core_data + core_bss)) | $fw_text | $((fw_data + fw_bss)) | $sizeof | $static_stack | $painted ($budget) | $instr_mean | $instr_min / $instr_max |"$'\n'
+done
+
+if [ $check = 0 ]; then
+  {
+    echo "# Resources on the Cortex-M targets"
+    echo
+    echo "Generated by \`bench/target_resources.sh\` ($(date -u +%Y-%m-%d), $(arm-none-eabi-gcc --version | head -n 1), $(qemu-system-arm --version | head -n 1)); the method of each column is at the top of the script."
+    echo "Core: the simulator with the sensor adapter as the firmware uses it (\`examples/firmware/core_object.cpp\`). Firmware: \`drop_firmware.elf\` with picolibc's printf, libm and start-up. Sizes in bytes; RAM = data + bss (the firmware's simulator is a static object; the 64 KiB stack is extra)."
+    echo "Stack of one step: static = the worst call path of the core's own frames (-fcallgraph-info=su), without the C library's sinf/cosf/atan2f/sqrtf; painted = measured on the target, everything included, and the budget CI enforces. Instructions per step: QEMU -icount shift=0, SysTick around each of the 4000 steps of the 40 s reference drop, calibrated on a 200000-instruction loop; mean over the run, min/max of single steps (40-instruction resolution; max is an RK4 start-up step)."
+    echo
+    echo "| target | scalar | core flash | core RAM | firmware flash | firmware RAM | sizeof(Simulator) | stack static | stack painted (budget) | instructions/step | min / max |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    printf '%s' "$rows"
+  } > bench/TARGETS.md
+  echo "wrote bench/TARGETS.md"
+fi
+exit $failed
