@@ -9,12 +9,30 @@ if(NOT TARGET chutedyn_case)
   return()
 endif()
 
-add_executable(chutedyn_bench step_benchmark.cpp wind_benchmark.cpp)
-target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2::Catch2 chutedyn_warnings)
+find_package(Boost 1.74)
+if(NOT Boost_FOUND)
+  message(WARNING "Boost not found (apt-get install libboost-dev): benchmarks are not built")
+  return()
+endif()
+
+add_executable(chutedyn_bench step_benchmark.cpp wind_benchmark.cpp integrator_comparison.cpp
+               jitter.cpp)
+target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2::Catch2
+                      Boost::headers chutedyn_warnings)
 target_compile_definitions(chutedyn_bench PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# odeint copies steppers whose scratch std::arrays are not initialised until
+# first use; GCC then warns inside boost's headers. Not our code, only here.
+target_compile_options(chutedyn_bench PRIVATE
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized -Wno-maybe-uninitialized>)
 
 if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
   # Only proves the benchmarks run; timings are never asserted in a test.
   add_test(NAME Bench.BenchmarksRun
            COMMAND chutedyn_bench "[benchmark]" --benchmark-samples 2 --benchmark-resamples 10)
+  add_test(NAME Bench.RatioTableRuns COMMAND chutedyn_bench "[ratios]")
+  set_tests_properties(Bench.RatioTableRuns PROPERTIES
+    PASS_REGULAR_EXPRESSION "double, median of 41 interleaved rounds")
+  add_test(NAME Bench.JitterRuns COMMAND chutedyn_bench "[jitter]")
+  set_tests_properties(Bench.JitterRuns PROPERTIES
+    PASS_REGULAR_EXPRESSION "worst: symmetric, decaying, gusts.*\n.*\ndouble" TIMEOUT 300)
 endif()
