@@ -25,6 +25,11 @@ target_compile_definitions(chutedyn_bench PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT
 target_compile_options(chutedyn_bench PRIVATE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized -Wno-maybe-uninitialized>)
 
+# A fixed amount of work for callgrind (bench/callgrind_counts.sh).
+add_executable(chutedyn_step_count step_count.cpp)
+target_link_libraries(chutedyn_step_count PRIVATE chutedyn_case chutedyn_warnings)
+target_compile_definitions(chutedyn_step_count PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
   # Only proves the benchmarks run; timings are never asserted in a test.
   add_test(NAME Bench.BenchmarksRun
@@ -32,6 +37,8 @@ if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
   add_test(NAME Bench.RatioTableRuns COMMAND chutedyn_bench "[ratios]")
   set_tests_properties(Bench.RatioTableRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "double, median of 41 interleaved rounds")
+  add_test(NAME Bench.StepCountRuns COMMAND chutedyn_step_count float 100 worst)
+  set_tests_properties(Bench.StepCountRuns PROPERTIES PASS_REGULAR_EXPRESSION "^100 steps")
   add_test(NAME Bench.JitterRuns COMMAND chutedyn_bench "[jitter]")
   set_tests_properties(Bench.JitterRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "worst: symmetric, decaying, gusts.*\n.*\ndouble" TIMEOUT 300)
