@@ -112,6 +112,13 @@ TARGET_TEST(TableInterpolatesLinearlyAndMirrors) {
   const AeroSample<S> a = model.aero().lookup(S(0));
   const AeroSample<S> b = model.aero().lookup(deg_to_rad(S(45)));
   CHECK_NEAR(mid.cn, 0.5 * (static_cast<double>(a.cn) + static_cast<double>(b.cn)), 1e-5);
+  CHECK(!mid.beyond_table);
+  // Past the last angle (90 deg) the table is mirrored: CN(pi - a), -CT, -CM.
+  const AeroSample<S> back = model.aero().lookup(deg_to_rad(S(157.5)));
+  CHECK(back.beyond_table);
+  CHECK_NEAR(back.cn, mid.cn, 1e-5);
+  CHECK_NEAR(back.ct, -mid.ct, 1e-5);
+  CHECK_NEAR(back.cm, -mid.cm, 1e-5);
 }
 
 TARGET_TEST(BadParametersAreNamed) {
