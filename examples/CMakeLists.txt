@@ -25,3 +25,22 @@ target_link_libraries(minimal_drop PRIVATE chutedyn::chutedyn chutedyn_warnings)
 add_executable(sensor_in_the_loop sensor/sensor_in_the_loop.cpp)
 target_link_libraries(sensor_in_the_loop PRIVATE chutedyn_case chutedyn_port_host chutedyn_warnings)
 target_compile_definitions(sensor_in_the_loop PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Real time: a fixed-rate loop against the monotonic clock, the trainer
+# datagram and its receiver (Linux/POSIX host code).
+add_library(chutedyn_realtime STATIC realtime/fixed_rate_loop.cpp realtime/trainer_frame.cpp)
+target_include_directories(chutedyn_realtime PUBLIC realtime)
+target_link_libraries(chutedyn_realtime PUBLIC chutedyn::chutedyn PRIVATE chutedyn_warnings)
+add_executable(realtime_drop realtime/realtime_drop.cpp)
+target_link_libraries(realtime_drop PRIVATE chutedyn_case chutedyn_realtime chutedyn_warnings)
+target_compile_definitions(realtime_drop PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(trainer_receiver realtime/trainer_receiver.cpp)
+target_link_libraries(trainer_receiver PRIVATE chutedyn_realtime chutedyn_warnings)
+
+# The C API example of examples/README.md, compiled as C99. Written as a
+# user writes it, with plain double literals: with a float library they
+# narrow to float, which -Wconversion would flag, so it gets -Wall -Wextra.
+add_executable(c_drop c_api/c_drop.c)
+target_link_libraries(c_drop PRIVATE chutedyn::c)
+target_compile_options(c_drop PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${CHUTEDYN_WERROR}>:-Werror>)
+set_target_properties(c_drop PROPERTIES LINKER_LANGUAGE C)

@@ -47,10 +47,27 @@ target_compile_options(chutedyn_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion
   $<$<BOOL:${CHUTEDYN_WERROR}>:-Werror>)
 
+# chutedyn::c: the C API (include/chutedyn/chutedyn.h) and its small
+# compiled part, for the build's scalar. Flight-software flags: no
+# exceptions, no RTTI; its object is checked for heap and exception symbols.
+add_library(chutedyn_c STATIC src/chutedyn_c.cpp)
+add_library(chutedyn::c ALIAS chutedyn_c)
+target_link_libraries(chutedyn_c PUBLIC chutedyn PRIVATE $<BUILD_INTERFACE:chutedyn_warnings>)
+target_compile_options(chutedyn_c PRIVATE -fno-exceptions -fno-rtti)
+if(CHUTEDYN_SCALAR STREQUAL "double")
+  target_compile_definitions(chutedyn_c PUBLIC CHUTEDYN_C_REAL_DOUBLE=1)
+else()
+  target_compile_definitions(chutedyn_c PUBLIC CHUTEDYN_C_REAL_DOUBLE=0)
+endif()
+if(NOT CMAKE_CROSSCOMPILING)
+  target_link_libraries(chutedyn_c PUBLIC m)
+endif()
+set_target_properties(chutedyn_c PROPERTIES EXPORT_NAME c OUTPUT_NAME chutedyn_c)
+
 # Installation and the CMake package.
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/chutedyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS chutedyn EXPORT chutedynTargets)
+install(TARGETS chutedyn chutedyn_c EXPORT chutedynTargets)
 install(EXPORT chutedynTargets
   NAMESPACE chutedyn::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chutedyn)

@@ -33,11 +33,14 @@ add_executable(chutedyn_tests
   random_test.cpp
   reference_cases_test.cpp
   sensor_wind_test.cpp
+  snapshot_test.cpp
+  trainer_frame_test.cpp
   version_test.cpp
   wind_cases_test.cpp
   wind_models_test.cpp)
 target_link_libraries(chutedyn_tests PRIVATE
-  chutedyn_case chutedyn_port_host nlohmann_json::nlohmann_json GTest::gtest_main chutedyn_warnings)
+  chutedyn_case chutedyn_port_host chutedyn_realtime nlohmann_json::nlohmann_json GTest::gtest_main
+  chutedyn_warnings)
 target_compile_definitions(chutedyn_tests PRIVATE
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHUTEDYN_CLI="$<TARGET_FILE:chutedyn_cli>"
@@ -51,8 +54,8 @@ gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # which the sanitizers' runtimes also do: only without sanitizers.
 if(NOT CHUTEDYN_SANITIZE)
   add_executable(chutedyn_alloc_tests no_allocation_test.cpp)
-  target_link_libraries(chutedyn_alloc_tests PRIVATE chutedyn_case chutedyn_port GTest::gtest_main
-                        chutedyn_warnings)
+  target_link_libraries(chutedyn_alloc_tests PRIVATE chutedyn_case chutedyn_port chutedyn::c
+                        GTest::gtest_main chutedyn_warnings)
   target_compile_definitions(chutedyn_alloc_tests PRIVATE
     CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(chutedyn_alloc_tests DISCOVERY_TIMEOUT 60)
@@ -80,7 +83,7 @@ add_test(NAME RestrictedBuild.ObjectHasNoHeapOrExceptionSymbols
 # One translation unit per public header, including only that header
 # (twice, for the include guard): every header stands on its own.
 file(GLOB public_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib/include
-     ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.hpp)
+     ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.hpp ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.h)
 file(GLOB_RECURSE port_headers RELATIVE ${PROJECT_SOURCE_DIR}/port/include
      ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.h ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.hpp)
 set(header_sources "")
@@ -113,6 +116,14 @@ add_test(NAME Readme.MinimalExampleRuns COMMAND minimal_drop)
 set_tests_properties(Readme.MinimalExampleRuns PROPERTIES
   PASS_REGULAR_EXPRESSION "t = 40 s: [0-9.]+ m below the start")
 
+add_test(NAME ExamplesReadme.CExampleIsTheBuiltExample
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/examples/README.md
+                 -DSOURCE=${PROJECT_SOURCE_DIR}/examples/c_api/c_drop.c -DMARKER=c-example -DFENCE=c
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_readme_example.cmake)
+add_test(NAME ExamplesReadme.CExampleRuns COMMAND c_drop)
+set_tests_properties(ExamplesReadme.CExampleRuns PROPERTIES
+  PASS_REGULAR_EXPRESSION "^ok: x1 1[0-9][0-9]\\.[0-9] m, z1 3[0-9][0-9]\\.[0-9] m")
+
 add_test(NAME Install.FindPackageFromAnInstallPrefix
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
@@ -127,6 +138,41 @@ set_target_properties(chutedyn_port_c_test PROPERTIES LINKER_LANGUAGE C)
 add_test(NAME PortC.HookAndNmeaParserFromC COMMAND chutedyn_port_c_test)
 set_tests_properties(PortC.HookAndNmeaParserFromC PROPERTIES
   PASS_REGULAR_EXPRESSION "^25 checks, 0 failed")
+
+# The C API from real C, with the header's scalar matching the library's
+# (every call and error path), and with the other scalar (refused).
+add_executable(chutedyn_c_api_test c/c_api_test.c)
+target_link_libraries(chutedyn_c_api_test PRIVATE chutedyn::c chutedyn_warnings)
+set_target_properties(chutedyn_c_api_test PROPERTIES LINKER_LANGUAGE C)
+add_test(NAME CApi.EveryCallAndErrorPathFromC COMMAND chutedyn_c_api_test)
+set_tests_properties(CApi.EveryCallAndErrorPathFromC PROPERTIES
+  PASS_REGULAR_EXPRESSION "^[0-9]+ checks, 0 failed")
+add_executable(chutedyn_c_api_mismatch_test c/c_api_mismatch_test.c)
+target_link_libraries(chutedyn_c_api_mismatch_test PRIVATE chutedyn::c chutedyn_warnings)
+set_target_properties(chutedyn_c_api_mismatch_test PROPERTIES LINKER_LANGUAGE C)
+add_test(NAME CApi.HeaderOfTheOtherScalarIsRefused COMMAND chutedyn_c_api_mismatch_test)
+set_tests_properties(CApi.HeaderOfTheOtherScalarIsRefused PROPERTIES
+  PASS_REGULAR_EXPRESSION "^[0-9]+ checks, 0 failed")
+add_test(NAME CApi.ObjectHasNoHeapOrExceptionSymbols
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                 "-DOBJECTS=$<TARGET_FILE:chutedyn_c>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_object_symbols.cmake)
+
+# The real-time examples: 100 Hz and 1 kHz loops (against the CLI's run),
+# a clean stop on SIGINT, the trainer datagrams over loopback.
+set(realtime_script ${CMAKE_CURRENT_SOURCE_DIR}/cmake/realtime_examples.sh)
+add_test(NAME Realtime.FixedRateLoopAt100HzAnd1kHz
+         COMMAND ${realtime_script} loop $<TARGET_FILE:realtime_drop> $<TARGET_FILE:chutedyn_cli>
+                 ${PROJECT_SOURCE_DIR}/examples/cases/flat-circular-still-air.json)
+add_test(NAME Realtime.StopsCleanlyOnSigint
+         COMMAND ${realtime_script} sigint $<TARGET_FILE:realtime_drop>)
+add_test(NAME Realtime.TrainerDatagramsOverLoopback
+         COMMAND ${realtime_script} loopback $<TARGET_FILE:realtime_drop>
+                 $<TARGET_FILE:trainer_receiver> 49517)
+set_tests_properties(Realtime.FixedRateLoopAt100HzAnd1kHz Realtime.StopsCleanlyOnSigint
+                     Realtime.TrainerDatagramsOverLoopback PROPERTIES
+  PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 60
+  RUN_SERIAL TRUE)
 
 # The target suite (tests/target) also runs on the host, with the build's
 # default scalar, so a failure there is seen before the emulator.

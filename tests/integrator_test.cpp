@@ -128,7 +128,57 @@ TYPED_TEST(StepperTest, OverflowIsAnErrorAndNothingIsCommitted) {
   EXPECT_NE(flags & step_flag::state_not_finite, 0u);
   EXPECT_EQ(status_from_flags(flags), Status::state_not_finite);
   EXPECT_EQ(d(y(0)), d(before(0)));
-  EXPECT_EQ(stepper.history_size(), 1);  // only f(t0, y0) from the start
+  EXPECT_EQ(stepper.history_size(), 0);  // as before the call: nothing committed
+}
+
+// A step asked to restart the history (a wind discontinuity) that fails
+// keeps the old history: the steps after it are exactly those of a stepper
+// that never saw it.
+TEST(IntegratorTest, AFailedRestartedStepKeepsTheHistory) {
+  using V = Eigen::Vector2d;
+  struct FailingAt {
+    Oscillator<double> inner;
+    int fail_at = -1;  // evaluation number that reports an error
+    int calls = 0;
+    std::uint32_t operator()(double t, const V& y, V& dydt) {
+      inner(t, y, dydt);
+      return calls++ == fail_at ? step_flag::state_not_finite : 0u;
+    }
+  };
+  const double h = 0.05;
+  for (int fail_at : {0, 2, 4}) {  // in the start, in RK4, at f(y_next)
+    FailingAt a, b;
+    Abm4Stepper<double, 2> sa, sb;
+    V ya(1, 0.5), yb = ya, ca = V::Zero(), cb = V::Zero(), ea, eb;
+    for (int i = 0; i < 10; ++i) {
+      sa.do_step(a, i * h, h, ya, ca, ea);
+      sb.do_step(b, i * h, h, yb, cb, eb);
+    }
+    ASSERT_FALSE(sa.in_startup());
+    a.calls = 0;
+    a.fail_at = fail_at;
+    const V before = ya;
+    const std::uint32_t flags = sa.do_step(a, 10 * h, h, ya, ca, ea, true);
+    EXPECT_NE(flags & step_flag::state_not_finite, 0u);
+    EXPECT_EQ(ya, before);
+    EXPECT_EQ(sa.history_size(), 4) << "fail at " << fail_at;
+    a.fail_at = -1;
+    for (int i = 10; i < 20; ++i) {
+      EXPECT_EQ(sa.do_step(a, i * h, h, ya, ca, ea) & step_flag::startup, 0u);
+      sb.do_step(b, i * h, h, yb, cb, eb);
+    }
+    EXPECT_EQ(ya, yb) << "fail at " << fail_at;
+  }
+  // And one that succeeds is a start-up step with a new history.
+  FailingAt c;
+  Abm4Stepper<double, 2> sc;
+  V y(1, 0.5), comp = V::Zero(), err;
+  for (int i = 0; i < 10; ++i)
+    sc.do_step(c, i * h, h, y, comp, err);
+  const std::uint32_t flags = sc.do_step(c, 10 * h, h, y, comp, err, true);
+  EXPECT_NE(flags & step_flag::startup, 0u);
+  EXPECT_NE(flags & step_flag::history_restarted, 0u);
+  EXPECT_EQ(sc.history_size(), 2);
 }
 
 TEST(IntegratorTest, MilneEstimateTracksTheLocalError) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "chutedyn/chutedyn.h"
 #include "chutedyn/port/nmea_mwv.h"
 #include "chutedyn/port/sensor_wind.hpp"
 #include "chutedyn/port/wind_log_replay.hpp"
@@ -255,6 +256,84 @@ TYPED_TEST(NoAllocationTest, WindModelsSensorAdapterAndNmeaStream) {
                     : 1;
     for (int i = 0; i < 2000; ++i)
       failures += replayed.step().ok() ? 0 : 1;
+    allocations = window.count();
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(allocations, 0);
+}
+
+// Snapshots, restores and telemetry of a turbulent run with the sensor
+// adapter; the buffer is the caller's.
+TYPED_TEST(NoAllocationTest, SnapshotRestoreAndTelemetry) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("flat-circular-still-air.json");
+  static unsigned char buffer[8192];
+  long allocations = -1;
+  int failures = 0;
+  {
+    CountingWindow window;
+    WindMix<S> mix;
+    DrydenConfig<S> dc;
+    dc.w20_m_s = dryden_w20_m_s<S>(TurbulenceLevel::severe);
+    dc.origin_altitude_m = S(300);
+    failures += mix.set_dryden(DrydenTurbulence<S>(dc)) == Status::ok ? 0 : 1;
+    Simulator<S, WindMix<S>> sim;
+    failures += sim.init(ref.params, ref.table, ref.initial, S(0.01), mix) == Status::ok ? 0 : 1;
+    std::size_t written = 0;
+    for (int i = 0; i < 2000; ++i) {
+      failures += sim.step().ok() ? 0 : 1;
+      const Telemetry<S> frame = sim.telemetry();
+      failures += frame.step_count == sim.step_count() ? 0 : 1;
+      if (i % 100 == 0)
+        failures += sim.snapshot(buffer, sizeof buffer, &written) == Status::ok ? 0 : 1;
+      if (i % 100 == 50) failures += sim.restore(buffer, written) == Status::ok ? 0 : 1;
+    }
+    allocations = window.count();
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(allocations, 0);
+}
+
+// The C API: init, 10^4 steps with a wind input, telemetry, snapshot, restore.
+TEST(NoAllocationTest, CApi) {
+  static chutedyn_sim sim;
+  static unsigned char buffer[CHUTEDYN_SNAPSHOT_MAX_BYTES];
+  const auto ref = load_reference<chutedyn_real>("flat-circular-still-air.json");
+  // The C structs from the reference case, outside the window.
+  chutedyn_params p;
+  chutedyn_params_defaults(&p);
+  p.nominal_diameter_m = ref.params.canopy.nominal_diameter_m;
+  p.inflated_diameter_m = ref.params.canopy.inflated_diameter_m;
+  p.apex_to_centroid_m = ref.params.canopy.apex_to_centroid_m;
+  p.canopy_mass_kg = ref.params.canopy.mass_kg;
+  p.canopy_inertia_equatorial_kg_m2 = ref.params.canopy.inertia_equatorial_kg_m2;
+  p.canopy_inertia_axial_kg_m2 = ref.params.canopy.inertia_axial_kg_m2;
+  p.payload_mass_kg = ref.params.payload.mass_kg;
+  p.payload_distance_m = ref.params.payload.distance_m;
+  p.payload_drag_coefficient = ref.params.payload.drag_coefficient;
+  p.payload_reference_area_m2 = ref.params.payload.reference_area_m2;
+  p.payload_inertia_equatorial_kg_m2 = ref.params.payload.inertia_equatorial_kg_m2;
+  p.payload_inertia_axial_kg_m2 = ref.params.payload.inertia_axial_kg_m2;
+  const chutedyn_table t{ref.table.count, ref.table.alpha_rad, ref.table.cl, ref.table.cd,
+                         ref.table.cm_apex};
+  const StateVector<chutedyn_real> x0 = ref.initial.to_vector();
+  chutedyn_config c{};
+  c.step_s = chutedyn_real(0.01);
+  c.wind_mode = CHUTEDYN_WIND_RAMP;
+  long allocations = -1;
+  int failures = 0;
+  {
+    CountingWindow window;
+    failures += chutedyn_init(&sim, &p, &t, x0.data(), &c) == CHUTEDYN_STATUS_OK ? 0 : 1;
+    chutedyn_telemetry frame;
+    std::size_t written = 0;
+    for (int i = 0; i < 10000; ++i) {
+      const chutedyn_real wind[3] = {chutedyn_real(i % 50) * chutedyn_real(0.1), 1, 0};
+      failures += chutedyn_step(&sim, wind, nullptr) == CHUTEDYN_STATUS_OK ? 0 : 1;
+      failures += chutedyn_get_telemetry(&sim, &frame) == CHUTEDYN_STATUS_OK ? 0 : 1;
+      if (i == 5000) failures += chutedyn_snapshot(&sim, buffer, sizeof buffer, &written);
+    }
+    failures += chutedyn_restore(&sim, buffer, written) == CHUTEDYN_STATUS_OK ? 0 : 1;
     allocations = window.count();
   }
   EXPECT_EQ(failures, 0);

@@ -1,18 +1,25 @@
 # The README's minimal example must be examples/minimal/minimal_drop.cpp,
 # character for character (the file is built and run, so the README is true).
-# Usage: cmake -DREADME=... -DSOURCE=... -P check_readme_example.cmake
+# Usage: cmake -DREADME=... -DSOURCE=... [-DMARKER=minimal-example -DFENCE=cpp]
+#        -P check_readme_example.cmake
+if(NOT MARKER)
+  set(MARKER minimal-example)
+endif()
+if(NOT FENCE)
+  set(FENCE cpp)
+endif()
 file(READ ${README} readme)
 file(READ ${SOURCE} source)
-string(FIND "${readme}" "<!-- minimal-example:begin -->" begin)
-string(FIND "${readme}" "<!-- minimal-example:end -->" end)
+string(FIND "${readme}" "<!-- ${MARKER}:begin -->" begin)
+string(FIND "${readme}" "<!-- ${MARKER}:end -->" end)
 if(begin EQUAL -1 OR end EQUAL -1)
-  message(FATAL_ERROR "README.md: minimal-example markers not found")
+  message(FATAL_ERROR "${README}: ${MARKER} markers not found")
 endif()
 math(EXPR length "${end} - ${begin}")
 string(SUBSTRING "${readme}" ${begin} ${length} block)
-string(REGEX REPLACE "^<!-- minimal-example:begin -->\n```cpp\n" "" block "${block}")
+string(REGEX REPLACE "^<!-- ${MARKER}:begin -->\n```${FENCE}\n" "" block "${block}")
 string(REGEX REPLACE "```\n$" "" block "${block}")
 if(NOT block STREQUAL source)
-  message(FATAL_ERROR "README.md's minimal example differs from ${SOURCE}")
+  message(FATAL_ERROR "${README}: the ${MARKER} block differs from ${SOURCE}")
 endif()
 message(STATUS "README minimal example matches ${SOURCE}")

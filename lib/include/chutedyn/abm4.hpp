@@ -30,6 +30,13 @@ class Abm4Stepper {
  public:
   using Vector = Eigen::Matrix<Scalar, N, 1>;
 
+  // Unused slots hold zeros, not indeterminate values: snapshots and
+  // copies of a fresh stepper are then fully defined.
+  Abm4Stepper() {
+    for (Vector& v : f_)
+      v.setZero();
+  }
+
   // Forgets the history: the next step starts again with RK4.
   void restart() { count_ = 0; }
   int history_size() const { return count_; }
@@ -49,18 +56,29 @@ class Abm4Stepper {
   // One step of size h from (t, y). On success y and its compensation
   // (see compensated_sum.hpp) move to t + h, error_estimate receives the
   // per-component local error estimate and the history advances. If any
-  // evaluation reports an error bit nothing changes and its flags return.
+  // evaluation reports an error bit nothing changes (the history included)
+  // and its flags return. restart_history starts the step with a new
+  // history (RK4), as restart() would, but only once the step succeeds.
   template <class System>
   std::uint32_t do_step(System& sys, Scalar t, Scalar h, Vector& y, Vector& compensation,
-                        Vector& error_estimate) {
+                        Vector& error_estimate, bool restart_history = false) {
     std::uint32_t flags = 0;
+    // Until the step commits, the ring is written only in its spare slot
+    // (start() puts f(t, y) there); a failure puts head and count back.
+    const int saved_head = head_, saved_count = count_;
+    const auto fail = [&](std::uint32_t f) {
+      head_ = saved_head;
+      count_ = saved_count;
+      return f;
+    };
+    if (restart_history) count_ = 0;
     if (count_ == 0) {
       flags |= step_flag::history_restarted | start(sys, t, y);
-      if ((flags & step_flag::error_mask) != 0u) return flags;
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
     }
     Vector y_next = y;
     Vector comp_next = compensation;
-    Vector& f_next = slot(1);  // beyond the history: free until committed
+    Vector f_next;  // committed to the ring's spare slot with the step
     Vector err;
     if (count_ < 4) {
       // Start-up: classic RK4. Its estimate compares it with the embedded
@@ -70,10 +88,10 @@ class Abm4Stepper {
       flags |= step_flag::startup;
       Vector increment, k4;
       flags |= rk4_increment(sys, t, y, f(0), h, increment, k4);
-      if ((flags & step_flag::error_mask) != 0u) return flags;
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
       compensated_add(y_next, comp_next, increment);
       flags |= sys(t + h, y_next, f_next);
-      if ((flags & step_flag::error_mask) != 0u) return flags;
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
       err = ((h / Scalar(6)) * (k4 - f_next)).cwiseAbs();
     } else {
       const Vector& f0 = f(0);
@@ -86,12 +104,12 @@ class Abm4Stepper {
           y + h24 * (Scalar(55) * f0 - Scalar(59) * f1 + Scalar(37) * f2 - Scalar(9) * f3);
       Vector f_pred;
       flags |= sys(t + h, y_pred, f_pred);
-      if ((flags & step_flag::error_mask) != 0u) return flags;
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
       // Correct (compensated), evaluate.
       compensated_add(y_next, comp_next,
                       h24 * (Scalar(9) * f_pred + Scalar(19) * f0 - Scalar(5) * f1 + f2));
       flags |= sys(t + h, y_next, f_next);
-      if ((flags & step_flag::error_mask) != 0u) return flags;
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
       // Milne: E = 19/270 |y_corr - y_pred|. The difference of the two
       // increments is (3h/8) times the fourth difference of f, so
       // E = (19/720) h |f* - 4 f_n + 6 f_n-1 - 4 f_n-2 + f_n-3|, computed
@@ -102,10 +120,11 @@ class Abm4Stepper {
     }
     // The derivatives were finite, but a state can still overflow (or hold
     // a non-finite component the derivatives do not depend on).
-    if (!std::isfinite(y_next.sum())) return flags | step_flag::state_not_finite;
+    if (!std::isfinite(y_next.sum())) return fail(flags | step_flag::state_not_finite);
     y = y_next;
     compensation = comp_next;
     error_estimate = err;
+    slot(1) = f_next;
     advance();
     return flags;
   }
@@ -131,6 +150,20 @@ class Abm4Stepper {
     f(3) = f(6);
     count_ = 4;
     return true;
+  }
+
+  // The history for snapshots (snapshot.hpp), newest first, in a canonical
+  // form: the count, then MaxHistory derivatives with zeros beyond the
+  // count (the ring's position and its spare slot are not state).
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    a.bounded(count_, MaxHistory + 1);
+    if constexpr (Archive::loading) head_ = 0;
+    for (int back = 0; back < MaxHistory; ++back) {
+      Vector v = back < count_ ? f(back) : Vector::Zero();
+      a(v);
+      if constexpr (Archive::loading) f(back) = v;
+    }
   }
 
   // Newest derivative, f(t_n, y_n); valid when history_size() > 0.

@@ -175,6 +175,20 @@ class DrydenTurbulence {
     return from_ + f * (to_ - from_);
   }
 
+  // The random process's state, for snapshots (snapshot.hpp); the
+  // configuration (and the axes it gives) comes from the constructor.
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    rng_.serialize_state(a);
+    a(zu_);
+    a(zv_);
+    a(zw_);
+    a(from_);
+    a(to_);
+    a(t_start_s_);
+    a(inv_step_);
+  }
+
   // The turbulence velocity reached at the end of the current step.
   const Vector3<Scalar>& latest_m_s() const { return to_; }
 

@@ -61,6 +61,13 @@ class Xoshiro128StarStar {
  private:
   static std::uint32_t rotl(std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
   std::uint32_t s_[4] = {1u, 0u, 0u, 0u};
+
+ public:
+  // The generator's position, for snapshots (snapshot.hpp).
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    a(s_);
+  }
 };
 
 // Uniform in [0, 1) with the scalar's full mantissa (24 or 53 bits).

@@ -12,7 +12,9 @@
 #include "chutedyn/dynamics.hpp"
 #include "chutedyn/numerics.hpp"
 #include "chutedyn/parameters.hpp"
+#include "chutedyn/snapshot.hpp"
 #include "chutedyn/status.hpp"
+#include "chutedyn/telemetry.hpp"
 #include "chutedyn/types.hpp"
 #include "chutedyn/wind.hpp"
 
@@ -72,6 +74,37 @@ template <typename Derived>
 bool all_finite(const Eigen::MatrixBase<Derived>& v) {
   return std::isfinite(v.sum());
 }
+
+// What a snapshot must match: every input of init() but the initial state
+// (a checkpoint restores into a simulator started anywhere), and the types.
+template <typename Scalar, class Wind>
+std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableData<Scalar>& table,
+                                 Scalar step_s, Scalar t0_s, std::size_t snapshot_payload_bytes) {
+  Fingerprint f;
+  f.add(static_cast<std::uint32_t>(sizeof(Scalar)));
+  f.add(static_cast<std::uint64_t>(sizeof(Wind)));
+  f.add(static_cast<std::uint64_t>(snapshot_payload_bytes));
+  const CanopyParameters<Scalar>& c = p.canopy;
+  for (Scalar x :
+       {c.nominal_diameter_m, c.inflated_diameter_m, c.apex_to_centroid_m, c.ellipsoid_axis_ratio,
+        c.mass_kg, c.inertia_equatorial_kg_m2, c.inertia_axial_kg_m2, c.apparent_mass.k1,
+        c.apparent_mass.k3, c.apparent_mass.k1p, c.apparent_mass.k3p})
+    f.add(x);
+  f.add(static_cast<std::uint8_t>(c.override_apparent_mass ? 1 : 0));
+  const PayloadParameters<Scalar>& l = p.payload;
+  for (Scalar x : {l.mass_kg, l.distance_m, l.drag_coefficient, l.reference_area_m2,
+                   l.inertia_equatorial_kg_m2, l.inertia_axial_kg_m2,
+                   p.environment.air_density_kg_m3, p.environment.gravity_m_s2, step_s, t0_s})
+    f.add(x);
+  f.add(static_cast<std::uint64_t>(table.count));
+  for (std::size_t i = 0; i < table.count; ++i) {
+    f.add(table.alpha_rad[i]);
+    f.add(table.cl[i]);
+    f.add(table.cd[i]);
+    f.add(table.cm_apex[i]);
+  }
+  return f.value();
+}
 }  // namespace detail
 
 template <typename Scalar, class Wind = StillAir<Scalar>>
@@ -96,6 +129,10 @@ class Simulator {
     h_ = step_s;
     t0_ = t0_s;
     initial_ = initial.to_vector();
+    StateSizer sizer;
+    serialize_state(sizer);
+    config_hash_ =
+        detail::config_fingerprint<Scalar, Wind>(params, table, step_s, t0_s, sizer.size());
     initialised_ = true;
     s = reset();
     if (s != Status::ok) initialised_ = false;
@@ -109,6 +146,8 @@ class Simulator {
     wind_reset(wind_);
     const Status s = restart_at(t0_, initial_);
     if (s == Status::ok) steps_ = 0;
+    last_ = StepResult<Scalar>{};
+    last_.status = s;
     return s;
   }
 
@@ -117,7 +156,9 @@ class Simulator {
   // or at the Euler singularity, or the wind there is not finite.
   Status set_state(const State& y) {
     if (!initialised_) return Status::not_initialised;
-    return restart_at(time_s(), y);
+    const Status s = restart_at(time_s(), y);
+    if (s == Status::ok) last_ = StepResult<Scalar>{Status::ok, 0u, Scalar(0)};
+    return s;
   }
 
   // One fixed step. On failure the state, time and history stay as they
@@ -130,18 +171,101 @@ class Simulator {
     if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
       const WindStepContext<Scalar> context{&y_, diag_.airspeed_c_m_s()};
       flags = wind_begin_step(wind_, t, h_, context);
+      if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
     }
-    if ((flags & step_flag::wind_discontinuity) != 0u) stepper_.restart();
     Diagnostics<Scalar> diag;  // filled by every evaluation; kept if the step succeeds
     detail::ModelSystem<Scalar, Wind> sys{&model_, &wind_, &diag, cos_sign_};
-    flags |= stepper_.do_step(sys, t, h_, y_, compensation_, error_);
-    result.flags = flags;
-    result.status = status_from_flags(flags);
-    if (result.status != Status::ok) return result;
+    // A wind discontinuity restarts the history as part of the step: a
+    // failed step keeps the old one.
+    const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
+    flags |= stepper_.do_step(sys, t, h_, y_, compensation_, error_, restart);
+    if (status_from_flags(flags) != Status::ok) return fail(result, flags);
     diag_ = diag;  // diagnostics of the final evaluation, at the state reached
     ++steps_;
+    result.flags = flags;
+    result.status = Status::ok;
     result.max_error_estimate = error_.maxCoeff();
+    last_ = result;
     return result;
+  }
+
+  // The telemetry frame at the current state, with the last step's result.
+  Telemetry<Scalar> telemetry() const {
+    Telemetry<Scalar> f{};
+    f.step_count = steps_;
+    f.time_s = static_cast<double>(t0_) + static_cast<double>(steps_) * static_cast<double>(h_);
+    for (int i = 0; i < kStateSize; ++i)
+      f.state[i] = y_(i);
+    f.attitude_rad = attitude_rad(y_(state::theta), y_(state::phi));
+    f.alpha_c_rad = diag_.alpha_c_rad;
+    f.alpha_p_rad = diag_.alpha_p_rad();
+    f.airspeed_c_m_s = diag_.airspeed_c_m_s();
+    f.airspeed_p_m_s = diag_.airspeed_p_m_s();
+    for (int i = 0; i < 3; ++i) {
+      f.force_body_n[i] = diag_.force_body_n(i);
+      f.moment_body_n_m[i] = diag_.moment_body_n_m(i);
+    }
+    f.max_error_estimate = last_.max_error_estimate;
+    f.flags = last_.flags;
+    f.status = static_cast<std::uint32_t>(last_.status);
+    return f;
+  }
+  // Result of the last step (or the status of init, reset, set_state, restore).
+  const StepResult<Scalar>& last_result() const { return last_; }
+
+  // Snapshots (snapshot.hpp): the complete dynamic state, history and the
+  // wind source's state included. Restoring it into a simulator initialised
+  // the same way and stepping repeats the original run bit for bit.
+  std::size_t snapshot_size() const {
+    StateSizer sizer;
+    const_cast<Simulator&>(*this).serialize_state(sizer);  // the sizer writes nothing
+    return snapshot_format::kHeaderBytes + sizer.size();
+  }
+  Status snapshot(void* buffer, std::size_t capacity, std::size_t* written = nullptr) const {
+    if (written != nullptr) *written = 0;
+    if (!initialised_) return Status::not_initialised;
+    const std::size_t size = snapshot_size();
+    if (buffer == nullptr || capacity < size) return Status::snapshot_buffer_too_small;
+    auto* out = static_cast<unsigned char*>(buffer);
+    unsigned char* payload = out + snapshot_format::kHeaderBytes;
+    StateWriter writer(payload, size - snapshot_format::kHeaderBytes);
+    const_cast<Simulator&>(*this).serialize_state(writer);  // the writer only reads
+    SnapshotHeader header;
+    header.scalar_bytes = static_cast<std::uint8_t>(sizeof(Scalar));
+    header.byte_order = snapshot_format::byte_order();
+    header.payload_bytes = static_cast<std::uint32_t>(writer.size());
+    header.crc32 = snapshot_format::crc32(payload, writer.size());
+    header.config_fingerprint = config_hash_;
+    header.write(out);
+    if (written != nullptr) *written = size;
+    return Status::ok;
+  }
+  // Checks everything before changing anything: on any failure the
+  // simulator is exactly as it was.
+  Status restore(const void* buffer, std::size_t size) {
+    if (!initialised_) return Status::not_initialised;
+    if (buffer == nullptr || size < snapshot_format::kHeaderBytes)
+      return Status::snapshot_not_a_snapshot;
+    const auto* in = static_cast<const unsigned char*>(buffer);
+    SnapshotHeader header;
+    header.read(in);
+    if (header.magic != snapshot_format::kMagic) return Status::snapshot_not_a_snapshot;
+    if (header.version != snapshot_format::kVersion) return Status::snapshot_version_unsupported;
+    if (header.scalar_bytes != sizeof(Scalar) || header.byte_order != snapshot_format::byte_order())
+      return Status::snapshot_platform_mismatch;
+    if (header.config_fingerprint != config_hash_) return Status::snapshot_config_mismatch;
+    const std::size_t payload_size = size - snapshot_format::kHeaderBytes;
+    if (header.payload_bytes != payload_size || size != snapshot_size())
+      return Status::snapshot_corrupt;
+    const unsigned char* payload = in + snapshot_format::kHeaderBytes;
+    if (snapshot_format::crc32(payload, payload_size) != header.crc32)
+      return Status::snapshot_corrupt;
+    StateChecker checker(payload, payload_size);
+    serialize_state(checker);
+    if (!checker.ok()) return Status::snapshot_value_invalid;
+    StateReader reader(payload);
+    serialize_state(reader);
+    return Status::ok;
   }
 
   bool initialised() const { return initialised_; }
@@ -165,6 +289,36 @@ class Simulator {
   const Wind& wind() const { return wind_; }
 
  private:
+  StepResult<Scalar> fail(StepResult<Scalar>& result, std::uint32_t flags) {
+    result.flags = flags;
+    result.status = status_from_flags(flags);
+    last_ = result;
+    return result;
+  }
+
+  // The dynamic state, walked by the snapshot archives (snapshot.hpp).
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    a(steps_);
+    a(cos_sign_);
+    a(y_);
+    a(compensation_);
+    a(error_);
+    a(diag_.alpha_c_rad);
+    a(diag_.cos_theta);
+    a(diag_.air_velocity_c_body_m_s);
+    a(diag_.air_velocity_p_body_m_s);
+    a(diag_.force_body_n);
+    a(diag_.moment_body_n_m);
+    auto status = static_cast<std::uint32_t>(last_.status);
+    a.bounded(status, static_cast<std::uint32_t>(kStatusCount));
+    if constexpr (Archive::loading) last_.status = static_cast<Status>(status);
+    a(last_.flags);
+    a(last_.max_error_estimate);
+    stepper_.serialize_state(a);
+    wind_serialize_state(wind_, a);
+  }
+
   Status restart_at(Scalar t, const State& y) {
     if (!detail::all_finite(y)) return Status::initial_state_not_finite;
     Diagnostics<Scalar> diag;
@@ -195,6 +349,8 @@ class Simulator {
   Scalar t0_ = 0;
   Scalar cos_sign_ = 1;
   std::uint64_t steps_ = 0;
+  std::uint64_t config_hash_ = 0;
+  StepResult<Scalar> last_{};
   bool initialised_ = false;
 };
 

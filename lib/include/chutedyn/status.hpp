@@ -66,7 +66,22 @@ enum class Status : std::uint8_t {
   tolerance_invalid,
   step_size_underflow,
   time_not_on_grid,
+
+  // Snapshots (snapshot.hpp)
+  snapshot_buffer_too_small,
+  snapshot_not_a_snapshot,
+  snapshot_version_unsupported,
+  snapshot_platform_mismatch,
+  snapshot_config_mismatch,
+  snapshot_corrupt,
+  snapshot_value_invalid,
+
+  // Inputs at run time
+  wind_mode_invalid,
 };
+
+// One past the last Status value (for tables and the C API's checks).
+inline constexpr unsigned kStatusCount = static_cast<unsigned>(Status::wind_mode_invalid) + 1u;
 
 // Human-readable name of a status; never null.
 constexpr const char* status_name(Status s) {
@@ -167,6 +182,23 @@ constexpr const char* status_name(Status s) {
       return "variable step: error above tolerance at the smallest allowed step; state kept";
     case Status::time_not_on_grid:
       return "variable step: target time is not a multiple of the maximum step";
+    case Status::snapshot_buffer_too_small:
+      return "snapshot: the buffer is smaller than snapshot_size()";
+    case Status::snapshot_not_a_snapshot:
+      return "snapshot: the buffer does not start with a snapshot header (magic)";
+    case Status::snapshot_version_unsupported:
+      return "snapshot: written by another snapshot format version";
+    case Status::snapshot_platform_mismatch:
+      return "snapshot: written with another scalar type or byte order";
+    case Status::snapshot_config_mismatch:
+      return "snapshot: written by a simulator with other parameters, table, step, start time "
+             "or wind type; nothing restored";
+    case Status::snapshot_corrupt:
+      return "snapshot: size or CRC-32 does not match (damaged or truncated); nothing restored";
+    case Status::snapshot_value_invalid:
+      return "snapshot: holds a non-finite or out-of-range value; nothing restored";
+    case Status::wind_mode_invalid:
+      return "wind input mode must be hold or ramp";
   }
   return "unknown status";
 }

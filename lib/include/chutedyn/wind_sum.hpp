@@ -15,6 +15,7 @@
 
 #include "chutedyn/dryden.hpp"
 #include "chutedyn/gusts.hpp"
+#include "chutedyn/snapshot.hpp"
 #include "chutedyn/status.hpp"
 #include "chutedyn/types.hpp"
 #include "chutedyn/wind.hpp"
@@ -51,6 +52,11 @@ class WindSum {
     std::apply([&](auto&... p) { ((flags |= wind_begin_step(p, t_s, step_s, context)), ...); },
                parts_);
     return flags;
+  }
+
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    std::apply([&](auto&... p) { (wind_serialize_state(p, a), ...); }, parts_);
   }
 
   template <std::size_t I>
@@ -129,6 +135,13 @@ class WindMix {
   }
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& context) {
     return has_dryden_ ? dryden_.begin_step(t_s, step_s, context) : 0u;
+  }
+
+  // Only the turbulence has state; walked whether present or not, so the
+  // snapshot's size does not depend on the configuration.
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    dryden_.serialize_state(a);
   }
 
   bool has_dryden() const { return has_dryden_; }

@@ -43,6 +43,7 @@
 #include <cstdint>
 
 #include "chutedyn/port/wind_sensor.h"
+#include "chutedyn/snapshot.hpp"
 #include "chutedyn/status.hpp"
 #include "chutedyn/types.hpp"
 #include "chutedyn/wind.hpp"
@@ -167,6 +168,42 @@ class SensorWind {
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& position) const {
     std::uint32_t flags = 0;
     return current(t_s, position, flags);
+  }
+
+  // The adapter's state (hold, interpolation, health counters) and its
+  // fallback's, for snapshots (snapshot.hpp). The sensor behind the hook is
+  // hardware: its own state is not part of the snapshot.
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    SensorWindHealth& h = health_;
+    a(h.last_flags);
+    a(h.samples_accepted);
+    a(h.no_sample);
+    a(h.invalid);
+    a(h.not_finite);
+    a(h.too_large);
+    a(h.rate_exceeded);
+    a(h.time_regressed);
+    a(h.stale_steps);
+    a(h.holding_steps);
+    a(h.fallback_steps);
+    a(h.history_restarts);
+    a(have_timestamp_);
+    a(have_good_);
+    a(have_previous_good_);
+    a(last_new_rejected_);
+    a(last_timestamp_us_);
+    a(good_timestamp_us_);
+    a(previous_good_timestamp_us_);
+    a(since_new_s_);
+    a(since_good_s_);
+    a(good_);
+    a(from_);
+    a(to_);
+    a(to_is_fallback_);
+    a(ramp_start_s_);
+    a(ramp_inv_s_);
+    wind_serialize_state(fallback_, a);
   }
 
   const SensorWindHealth& health() const { return health_; }
