@@ -46,14 +46,17 @@ else
 fi
 
 rows=""
+costs_rows=""
 failed=0
 for combo in $combos; do
   IFS=: read -r target scalar dir <<<"$combo"
   if [ ! -f "$dir/CMakeCache.txt" ]; then
     cmake -S . -B "$dir" --toolchain "toolchains/$target.cmake" -DCHUTEDYN_SCALAR="$scalar" \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHUTEDYN_WERROR=ON >/dev/null
+  else
+    cmake "$dir" >/dev/null  # picks up targets added since it was configured
   fi
-  cmake --build "$dir" -j2 --target drop_firmware chutedyn_core_object >/dev/null
+  cmake --build "$dir" -j2 --target drop_firmware chutedyn_core_object step_costs >/dev/null
   elf="$dir/examples/firmware/drop_firmware.elf"
   obj=$(find "$dir/examples/firmware/CMakeFiles/chutedyn_core_object.dir" -name 'core_object.cpp.obj')
   ci=$(find "$dir/examples/firmware/CMakeFiles/chutedyn_core_object.dir" -name 'core_object.cpp.ci')
@@ -80,6 +83,14 @@ for combo in $combos; do
     "$target" "$scalar" "$core_text" "$core_data" "$core_bss" "$fw_text" "$fw_data" "$fw_bss" "$sizeof" \
     "$static_stack" "${externals:-none}" "$painted" "$budget" "$verdict" "$instr_mean" "$instr_min" "$instr_max" "$per_tick"
   rows+="| $target | $scalar | $core_text | $((core_data + core_bss)) | $fw_text | $((fw_data + fw_bss)) | $sizeof | $static_stack | $painted ($budget) | $instr_mean | $instr_min / $instr_max |"$'\n'
+  # Every step of the still-air drop to 2.5 instructions (bench/target/step_costs.cpp).
+  # shellcheck disable=SC2046
+  costs=$(QEMU_ICOUNT=1 toolchains/qemu-run $(machine_of "$target") "$dir/bench/target/step_costs.elf" | grep '^# ')
+  val() { sed -n "s/^# $1: \([0-9.]*\).*/\1/p" <<<"$costs"; }
+  printf '  still-air step (step_costs.elf): mean %s, steady min %s, max %s, max/min %s; first (RK4) step %s; right-hand side %s; sin %s, cos %s, atan2 %s, trig::incidence %s\n' \
+    "$(val 'step mean')" "$(val 'steady step min')" "$(val 'steady step max')" "$(val 'steady max\/min')" \
+    "$(val 'step max')" "$(val 'op right-hand side')" "$(val 'op sin')" "$(val 'op cos')" "$(val 'op atan2')" "$(val 'op trig::incidence')"
+  costs_rows+="| $target | $scalar | $(val 'step mean') | $(val 'steady step min') / $(val 'steady step max') | $(val 'steady max\/min') | $(val 'step max') | $(val 'op right-hand side') | $(val 'op sin') / $(val 'op cos') / $(val 'op atan2') / $(val 'op trig::incidence') |"$'\n'
 done
 
 if [ $check = 0 ]; then
@@ -93,6 +104,12 @@ if [ $check = 0 ]; then
     echo "| target | scalar | core flash | core RAM | firmware flash | firmware RAM | sizeof(Simulator) | stack static | stack painted (budget) | instructions/step | min / max |"
     echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     printf '%s' "$rows"
+    echo
+    echo "Per step, to 2.5 instructions: \`bench/target/step_costs.elf\` flies the same case in still air with \`Simulator<S>\` (no sensor adapter) and, before each of the 4000 steps, lets 16 copies of the simulator take that step inside one SysTick window. Steady = every step but the three RK4 start-up steps (the first is the most expensive step of the run). Operations: 1000 calls each on varying arguments, net of the loop."
+    echo
+    echo "| target | scalar | still-air step, mean | steady min / max | steady max/min | first step (RK4) | right-hand side | sin / cos / atan2 / trig::incidence |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+    printf '%s' "$costs_rows"
   } > bench/TARGETS.md
   echo "wrote bench/TARGETS.md"
 fi

@@ -17,6 +17,8 @@ if(CHUTEDYN_SINGLE_HEADER)
            "// Single-header build: every core header is the amalgamation.\n#include \"chutedyn/chutedyn.hpp\"\n")
     endif()
   endforeach()
+  # The C API's header is C, not part of the amalgamation: used as it is.
+  configure_file(include/chutedyn/chutedyn.h ${forwarders}/chutedyn/chutedyn.h COPYONLY)
   target_include_directories(chutedyn INTERFACE
     $<BUILD_INTERFACE:${forwarders}>
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/single_include>

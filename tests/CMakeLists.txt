@@ -35,6 +35,7 @@ add_executable(chutedyn_tests
   sensor_wind_test.cpp
   snapshot_test.cpp
   trainer_frame_test.cpp
+  trig_test.cpp
   version_test.cpp
   wind_cases_test.cpp
   wind_models_test.cpp)

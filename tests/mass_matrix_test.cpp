@@ -103,6 +103,27 @@ TYPED_TEST(MassMatrixTest, PrecomputedInverseAgreesWithADirectSolve) {
   EXPECT_EQ(d(m.mass_matrix(0, 4)), d(m.A3));
   EXPECT_EQ(d(m.mass_matrix(1, 3)), -d(m.A3));
   EXPECT_TRUE(m.mass_matrix.isApprox(m.mass_matrix.transpose()));
+  // The inverse is exactly the blocks the right-hand side multiplies by:
+  // every other entry is zero, and the blocks are the inverse's entries.
+  const Matrix6<S>& inv = m.inverse_mass_matrix;
+  int nonzero_outside = 0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const bool in_block = (i == j) || (i == 0 && j == 4) || (i == 4 && j == 0) ||
+                            (i == 1 && j == 3) || (i == 3 && j == 1);
+      if (!in_block && inv(i, j) != S(0)) ++nonzero_outside;
+    }
+  EXPECT_EQ(nonzero_outside, 0);
+  EXPECT_EQ(m.inverse.uu, inv(0, 0));
+  EXPECT_EQ(m.inverse.uq, inv(0, 4));
+  EXPECT_EQ(m.inverse.qu, inv(4, 0));
+  EXPECT_EQ(m.inverse.qq, inv(4, 4));
+  EXPECT_EQ(m.inverse.vv, inv(1, 1));
+  EXPECT_EQ(m.inverse.vp, inv(1, 3));
+  EXPECT_EQ(m.inverse.pv, inv(3, 1));
+  EXPECT_EQ(m.inverse.pp, inv(3, 3));
+  EXPECT_EQ(m.inverse.ww, inv(2, 2));
+  EXPECT_EQ(m.inverse.rr, inv(5, 5));
 }
 
 }  // namespace

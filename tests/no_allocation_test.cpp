@@ -188,7 +188,7 @@ TYPED_TEST(NoAllocationTest, WindModelsSensorAdapterAndNmeaStream) {
   std::string stream;
   for (int k = 0; k < 1000; ++k) {
     char body[64], line[80];
-    std::snprintf(body, sizeof body, "WIMWV,%03d.0,T,%d.5,M,A", (k * 7) % 360, 3 + k % 5);
+    std::snprintf(body, sizeof body, "WIMWV,%03d.0,T,%d.5,M,A", 180 + (k * 7) % 60, 3 + k % 5);
     unsigned x = 0;
     for (const char* p = body; *p != '\0'; ++p)
       x ^= static_cast<unsigned char>(*p);

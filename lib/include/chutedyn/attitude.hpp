@@ -9,7 +9,9 @@
 namespace chutedyn {
 
 // Sines and cosines of the three Euler angles, computed once per evaluation
-// and shared by every use.
+// and shared by every use. The C library's: GCC merges each sin/cos pair
+// into one sincos call, which measured cheaper than a branch-free series
+// on both the host and the Cortex-M4F (bench/RESULTS.md).
 template <typename Scalar>
 struct EulerTrig {
   Scalar st, ct, sf, cf, sp, cp;  // theta, phi, psi

@@ -26,6 +26,7 @@
 #include "chutedyn/snapshot.hpp"
 #include "chutedyn/status.hpp"
 #include "chutedyn/telemetry.hpp"
+#include "chutedyn/trig.hpp"
 #include "chutedyn/types.hpp"
 #include "chutedyn/units.hpp"
 #include "chutedyn/variable_step.hpp"

@@ -14,6 +14,7 @@
 #include "chutedyn/numerics.hpp"
 #include "chutedyn/parameters.hpp"
 #include "chutedyn/status.hpp"
+#include "chutedyn/trig.hpp"
 #include "chutedyn/types.hpp"
 #include "chutedyn/units.hpp"
 
@@ -36,7 +37,7 @@ struct Diagnostics {
   // Incidence at the payload, [0, pi], defined as at the canopy.
   Scalar alpha_p_rad() const {
     const Vector3<Scalar>& v = air_velocity_p_body_m_s;
-    return std::atan2(std::sqrt(v.x() * v.x() + v.y() * v.y()), v.z());
+    return trig::incidence(std::sqrt(v.x() * v.x() + v.y() * v.y()), v.z());
   }
 };
 
@@ -140,7 +141,7 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   const Scalar lateral2_c = rel_c.x() * rel_c.x() + rel_c.y() * rel_c.y();
   const Scalar lateral_c = std::sqrt(lateral2_c);
   const Scalar speed2_c = lateral2_c + rel_c.z() * rel_c.z();
-  const Scalar alpha_c = std::atan2(lateral_c, rel_c.z());
+  const Scalar alpha_c = trig::incidence(lateral_c, rel_c.z());
   // e_lat = (u_c, v_c) / s_c; with s_c = 0 it is taken as zero, so the force
   // is axial and the moment zero (MODEL.md section 4).
   const Scalar inv_lateral_c = lateral_c > zero ? one / lateral_c : zero;
@@ -171,14 +172,20 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   const Scalar cross_u = -R * V + Q * W;  // (dU - R V + Q W) without dU
   const Scalar cross_v = -P * W + R * U;
   const Scalar cross_w = -Q * U + P * V;
-  Vector6<Scalar> rhs;
-  rhs << force.x() - (M1 * cross_u + R * P * a3),         //
-      force.y() - (M2 * cross_v + R * Q * a3),            //
-      force.z() - (M3 * cross_w - (P * P + Q * Q) * a3),  //
-      moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R),   //
-      moment.y() - (cross_u * a3 + (I1 - I3) * R * P),    //
-      moment.z() - ((I2 - I1) * P * Q);
-  dydt.template head<6>().noalias() = mass_.inverse_mass_matrix * rhs;
+  const Scalar rx = force.x() - (M1 * cross_u + R * P * a3);
+  const Scalar ry = force.y() - (M2 * cross_v + R * Q * a3);
+  const Scalar rz = force.z() - (M3 * cross_w - (P * P + Q * Q) * a3);
+  const Scalar rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
+  const Scalar rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
+  const Scalar rn = moment.z() - ((I2 - I1) * P * Q);
+  // The inverse mass matrix's product, by its blocks (mass_properties.hpp).
+  const auto& inv = mass_.inverse;
+  dydt(state::u) = inv.uu * rx + inv.uq * rm;
+  dydt(state::v) = inv.vv * ry + inv.vp * rl;
+  dydt(state::w) = inv.ww * rz;
+  dydt(state::p) = inv.pv * ry + inv.pp * rl;
+  dydt(state::q) = inv.qu * rx + inv.qq * rm;
+  dydt(state::r) = inv.rr * rn;
 
   // Eq. (3a-3c) and (3d-3f).
   const Scalar q_sf_r_cf = Q * e.sf + R * e.cf;

@@ -26,6 +26,16 @@ struct MassProperties {
   // Rows (X, Y, Z, L, M, N), columns (dU, dV, dW, dP, dQ, dR) of eq. (1).
   Matrix6<Scalar> mass_matrix = Matrix6<Scalar>::Zero();
   Matrix6<Scalar> inverse_mass_matrix = Matrix6<Scalar>::Zero();
+  // The inverse's only non-zero entries: the mass matrix couples U with Q
+  // and V with P (through A3) and nothing else, so its inverse is two 2x2
+  // blocks and two diagonal entries. Each evaluation multiplies by these
+  // ten numbers instead of the 36 of the full matrix (tests check the rest
+  // of the inverse is exactly zero).
+  struct InverseBlocks {
+    Scalar uu = 0, uq = 0, qu = 0, qq = 0;  // (dU, dQ) from (X, M)
+    Scalar vv = 0, vp = 0, pv = 0, pp = 0;  // (dV, dP) from (Y, L)
+    Scalar ww = 0, rr = 0;                  // dW from Z, dR from N
+  } inverse{};
 
   // Computes everything from valid parameters; checks the two conditions
   // that make the mass matrix invertible. Call once at initialisation.
@@ -109,6 +119,17 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
   // Inverted once; each evaluation is then a product.
   inverse_mass_matrix = mass_matrix;
   if (!invert_in_place(inverse_mass_matrix)) return Status::pitch_coupling_singular;
+  const Matrix6<Scalar>& inv = inverse_mass_matrix;
+  inverse.uu = inv(0, 0);
+  inverse.uq = inv(0, 4);
+  inverse.qu = inv(4, 0);
+  inverse.qq = inv(4, 4);
+  inverse.vv = inv(1, 1);
+  inverse.vp = inv(1, 3);
+  inverse.pv = inv(3, 1);
+  inverse.pp = inv(3, 3);
+  inverse.ww = inv(2, 2);
+  inverse.rr = inv(5, 5);
   return Status::ok;
 }
 

@@ -1,0 +1,15 @@
+# Instruction counts on the emulated targets (cross builds only):
+# step_costs.elf, read by bench/target_resources.sh.
+set(case_json ${PROJECT_SOURCE_DIR}/examples/cases/flat-circular-still-air.json)
+set(case_header ${CMAKE_CURRENT_BINARY_DIR}/generated/drop_case.hpp)
+add_custom_command(
+  OUTPUT ${case_header}
+  COMMAND ${CMAKE_COMMAND} -DCASE=${case_json} -DOUTPUT=${case_header}
+          -P ${PROJECT_SOURCE_DIR}/examples/firmware/generate_case_header.cmake
+  DEPENDS ${case_json} ${PROJECT_SOURCE_DIR}/examples/cases/flat-circular.csv
+          ${PROJECT_SOURCE_DIR}/examples/firmware/generate_case_header.cmake
+  COMMENT "Generating drop_case.hpp for step_costs")
+add_executable(step_costs step_costs.cpp ${case_header})
+set_target_properties(step_costs PROPERTIES SUFFIX .elf)
+target_include_directories(step_costs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(step_costs PRIVATE chutedyn::chutedyn chutedyn_port_cortex_m chutedyn_warnings)
