@@ -43,4 +43,4 @@ target_link_libraries(trainer_receiver PRIVATE chutedyn_realtime chutedyn_warnin
 add_executable(c_drop c_api/c_drop.c)
 target_link_libraries(c_drop PRIVATE chutedyn::c)
 target_compile_options(c_drop PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${CHUTEDYN_WERROR}>:-Werror>)
-set_target_properties(c_drop PROPERTIES LINKER_LANGUAGE C)
+set_target_properties(c_drop PROPERTIES LINKER_LANGUAGE ${CHUTEDYN_C_LINKER_LANGUAGE})

@@ -65,6 +65,14 @@ if(NOT CMAKE_CROSSCOMPILING)
   target_link_libraries(chutedyn_c PUBLIC m)
 endif()
 set_target_properties(chutedyn_c PROPERTIES EXPORT_NAME c OUTPUT_NAME chutedyn_c)
+# C programs link the library with the C driver: it needs no C++ runtime.
+# Under the sanitizers its object needs the C++ part of their runtimes,
+# which only the C++ driver links.
+if(CHUTEDYN_SANITIZE)
+  set(CHUTEDYN_C_LINKER_LANGUAGE CXX PARENT_SCOPE)
+else()
+  set(CHUTEDYN_C_LINKER_LANGUAGE C PARENT_SCOPE)
+endif()
 
 # Installation and the CMake package.
 include(CMakePackageConfigHelpers)

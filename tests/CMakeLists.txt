@@ -144,13 +144,13 @@ set_tests_properties(PortC.HookAndNmeaParserFromC PROPERTIES
 # (every call and error path), and with the other scalar (refused).
 add_executable(chutedyn_c_api_test c/c_api_test.c)
 target_link_libraries(chutedyn_c_api_test PRIVATE chutedyn::c chutedyn_warnings)
-set_target_properties(chutedyn_c_api_test PROPERTIES LINKER_LANGUAGE C)
+set_target_properties(chutedyn_c_api_test PROPERTIES LINKER_LANGUAGE ${CHUTEDYN_C_LINKER_LANGUAGE})
 add_test(NAME CApi.EveryCallAndErrorPathFromC COMMAND chutedyn_c_api_test)
 set_tests_properties(CApi.EveryCallAndErrorPathFromC PROPERTIES
   PASS_REGULAR_EXPRESSION "^[0-9]+ checks, 0 failed")
 add_executable(chutedyn_c_api_mismatch_test c/c_api_mismatch_test.c)
 target_link_libraries(chutedyn_c_api_mismatch_test PRIVATE chutedyn::c chutedyn_warnings)
-set_target_properties(chutedyn_c_api_mismatch_test PROPERTIES LINKER_LANGUAGE C)
+set_target_properties(chutedyn_c_api_mismatch_test PROPERTIES LINKER_LANGUAGE ${CHUTEDYN_C_LINKER_LANGUAGE})
 add_test(NAME CApi.HeaderOfTheOtherScalarIsRefused COMMAND chutedyn_c_api_mismatch_test)
 set_tests_properties(CApi.HeaderOfTheOtherScalarIsRefused PROPERTIES
   PASS_REGULAR_EXPRESSION "^[0-9]+ checks, 0 failed")

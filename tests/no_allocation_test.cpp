@@ -319,7 +319,7 @@ TEST(NoAllocationTest, CApi) {
   const StateVector<chutedyn_real> x0 = ref.initial.to_vector();
   chutedyn_config c{};
   c.step_s = chutedyn_real(0.01);
-  c.wind_mode = CHUTEDYN_WIND_RAMP;
+  c.wind_mode = static_cast<std::int32_t>(CHUTEDYN_WIND_RAMP);
   long allocations = -1;
   int failures = 0;
   {

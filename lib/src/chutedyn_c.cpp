@@ -177,12 +177,13 @@ uint32_t chutedyn_library_scalar_bytes(void) {
   return static_cast<uint32_t>(sizeof(Scalar));
 }
 
-void chutedyn_params_defaults(chutedyn_params* params) {
-  if (params == nullptr) return;
+chutedyn_status chutedyn_params_defaults(chutedyn_params* params) {
+  if (params == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
   std::memset(params, 0, sizeof(*params));
   params->ellipsoid_axis_ratio = Scalar(0.5);
   params->air_density_kg_m3 = Scalar(1.225);
   params->gravity_m_s2 = Scalar(9.80665);
+  return CHUTEDYN_STATUS_OK;
 }
 
 chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_bytes,

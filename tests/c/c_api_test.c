@@ -70,7 +70,7 @@ static chutedyn_config config_of(chutedyn_real step_s, chutedyn_wind_mode mode) 
   memset(&c, 0, sizeof c);
   c.step_s = step_s;
   c.start_time_s = 0;
-  c.wind_mode = mode;
+  c.wind_mode = (int32_t)mode;
   return c;
 }
 
@@ -115,6 +115,7 @@ static void test_status_names(void) {
   CHECK(strstr(chutedyn_status_name(CHUTEDYN_STATUS_TABLE_NOT_MONOTONIC), "strictly increasing") !=
         NULL);
   CHECK(chutedyn_library_scalar_bytes() == sizeof(chutedyn_real));
+  CHECK_STATUS(chutedyn_params_defaults(NULL), CHUTEDYN_STATUS_NULL_ARGUMENT);
 }
 
 static void test_init_errors(void) {
@@ -231,7 +232,8 @@ static void test_init_errors(void) {
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_STEP_SIZE_INVALID);
   c.step_s = (chutedyn_real)NAN;
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_STEP_SIZE_INVALID);
-  c = config_of((chutedyn_real)0.01, (chutedyn_wind_mode)7);
+  c = config_of((chutedyn_real)0.01, CHUTEDYN_WIND_RAMP);
+  c.wind_mode = 7;
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_WIND_MODE_INVALID);
   c = config_of((chutedyn_real)0.01, CHUTEDYN_WIND_RAMP);
   c.initial_wind_earth_m_s[1] = (chutedyn_real)INFINITY;

@@ -76,8 +76,7 @@ class Abm4Stepper {
       flags |= step_flag::history_restarted | start(sys, t, y);
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
     }
-    Vector y_next = y;
-    Vector comp_next = compensation;
+    Vector y_next, comp_next;
     Vector f_next;  // committed to the ring's spare slot with the step
     Vector err;
     if (count_ < 4) {
@@ -89,6 +88,8 @@ class Abm4Stepper {
       Vector increment, k4;
       flags |= rk4_increment(sys, t, y, f(0), h, increment, k4);
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+      y_next = y;
+      comp_next = compensation;
       compensated_add(y_next, comp_next, increment);
       flags |= sys(t + h, y_next, f_next);
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
@@ -98,25 +99,41 @@ class Abm4Stepper {
       const Vector& f1 = f(1);
       const Vector& f2 = f(2);
       const Vector& f3 = f(3);
+      // The coefficients scaled by h once per step; one pass over the
+      // history gives the predictor and the parts of the corrector and of
+      // the Milne estimate that do not depend on the predicted derivative,
+      // so the history is read once.
       const Scalar h24 = h / Scalar(24);
-      // Predict, evaluate.
-      Vector y_pred =
-          y + h24 * (Scalar(55) * f0 - Scalar(59) * f1 + Scalar(37) * f2 - Scalar(9) * f3);
+      const Scalar p0 = Scalar(55) * h24, p1 = Scalar(-59) * h24, p2 = Scalar(37) * h24,
+                   p3 = Scalar(-9) * h24;
+      const Scalar c_pred = Scalar(9) * h24, c0 = Scalar(19) * h24, c1 = Scalar(-5) * h24;
+      Vector y_pred, corrector_rest, milne_rest;
+      for (int i = 0; i < N; ++i) {
+        const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
+        y_pred(i) = y(i) + (((p0 * a + p1 * b) + p2 * c) + p3 * d);
+        corrector_rest(i) = (c0 * a + c1 * b) + h24 * c;
+        milne_rest(i) = ((Scalar(-4) * a + Scalar(6) * b) + Scalar(-4) * c) + d;
+      }
+      // Evaluate at the prediction.
       Vector f_pred;
       flags |= sys(t + h, y_pred, f_pred);
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-      // Correct (compensated), evaluate.
-      compensated_add(y_next, comp_next,
-                      h24 * (Scalar(9) * f_pred + Scalar(19) * f0 - Scalar(5) * f1 + f2));
-      flags |= sys(t + h, y_next, f_next);
-      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+      // Correct (compensated sum, see compensated_sum.hpp) and estimate.
       // Milne: E = 19/270 |y_corr - y_pred|. The difference of the two
       // increments is (3h/8) times the fourth difference of f, so
       // E = (19/720) h |f* - 4 f_n + 6 f_n-1 - 4 f_n-2 + f_n-3|, computed
       // from the derivatives, free of the rounding of a large state.
-      err = ((Scalar(19) / Scalar(720) * h) *
-             (f_pred - Scalar(4) * f0 + Scalar(6) * f1 - Scalar(4) * f2 + f3))
-                .cwiseAbs();
+      const Scalar milne = Scalar(19) / Scalar(720) * h;
+      for (int i = 0; i < N; ++i) {
+        const Scalar corrected = (c_pred * f_pred(i) + corrector_rest(i)) - compensation(i);
+        const Scalar next = y(i) + corrected;
+        comp_next(i) = (next - y(i)) - corrected;
+        y_next(i) = next;
+        err(i) = std::abs(milne * (f_pred(i) + milne_rest(i)));
+      }
+      // Evaluate at the corrected state: the newest derivative.
+      flags |= sys(t + h, y_next, f_next);
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
     }
     // The derivatives were finite, but a state can still overflow (or hold
     // a non-finite component the derivatives do not depend on).

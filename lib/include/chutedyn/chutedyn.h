@@ -194,7 +194,7 @@ typedef enum chutedyn_wind_mode {
 typedef struct chutedyn_config {
   chutedyn_real step_s;       /* fixed step, > 0 */
   chutedyn_real start_time_s; /* t0 */
-  chutedyn_wind_mode wind_mode;
+  int32_t wind_mode; /* a chutedyn_wind_mode; anything else: CHUTEDYN_STATUS_WIND_MODE_INVALID */
   chutedyn_real initial_wind_earth_m_s[3]; /* the wind at t0 (its first derivative evaluation) */
 } chutedyn_config;
 
@@ -240,7 +240,7 @@ static inline chutedyn_status chutedyn_init(chutedyn_sim* sim, const chutedyn_pa
 
 /* Parameters as the paper's reference values would be filled in: everything
  * zero but the axis ratio (0.5), density (1.225) and gravity (9.80665). */
-void chutedyn_params_defaults(chutedyn_params* params);
+chutedyn_status chutedyn_params_defaults(chutedyn_params* params);
 
 /* One step with the wind sample (Earth axes, m/s) as input. On failure the
  * state, time, history and wind samples stay as before the call. result may
