@@ -16,9 +16,10 @@ if(NOT Boost_FOUND)
 endif()
 
 add_executable(chutedyn_bench step_benchmark.cpp wind_benchmark.cpp integrator_comparison.cpp
-               jitter.cpp)
+               jitter.cpp two_cores.cpp)
+find_package(Threads REQUIRED)
 target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2::Catch2
-                      Boost::headers chutedyn_warnings)
+                      Boost::headers Threads::Threads chutedyn_warnings)
 target_compile_definitions(chutedyn_bench PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # odeint copies steppers whose scratch std::arrays are not initialised until
 # first use; GCC then warns inside boost's headers. Not our code, only here.
@@ -39,6 +40,10 @@ if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
     PASS_REGULAR_EXPRESSION "double, median of 41 interleaved rounds")
   add_test(NAME Bench.StepCountRuns COMMAND chutedyn_step_count float 100 worst)
   set_tests_properties(Bench.StepCountRuns PROPERTIES PASS_REGULAR_EXPRESSION "^100 steps")
+  add_test(NAME Bench.TwoCoresRuns COMMAND chutedyn_bench "[cores]")
+  set_tests_properties(Bench.TwoCoresRuns PROPERTIES
+    ENVIRONMENT CHUTEDYN_BENCH_QUICK=1 RUN_SERIAL TRUE TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "double, .*results identical: yes")
   add_test(NAME Bench.JitterRuns COMMAND chutedyn_bench "[jitter]")
   set_tests_properties(Bench.JitterRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "worst: symmetric, decaying, gusts.*\n.*\ndouble" TIMEOUT 300)
