@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "case_file.hpp"
+#include "bench_support.hpp"
 
 namespace {
 
@@ -61,20 +61,7 @@ struct PlainSystem {
 
 template <typename S>
 struct Setup {
-  Simulator<S> settled;
-  Setup() {
-    host::Case spec;
-    std::string error;
-    REQUIRE(host::load_case(
-        std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/flat-circular-still-air.json", spec,
-        error));
-    AeroTableData<S> table;
-    REQUIRE(host::make_table<S>(spec, table) == Status::ok);
-    REQUIRE(settled.init(host::make_parameters<S>(spec), table, host::make_initial_state<S>(spec),
-                         S(0.01)) == Status::ok);
-    for (int i = 0; i < 2000; ++i)
-      REQUIRE(settled.step().ok());
-  }
+  Simulator<S> settled = bench::settled_reference<S>();
 };
 
 // The four methods, each advancing its own state by one step per call.

@@ -24,45 +24,22 @@
 #include <string>
 #include <vector>
 
-#include "case_file.hpp"
+#include "bench_support.hpp"
 
 namespace {
 
 using namespace chutedyn;
 using Clock = std::chrono::steady_clock;
 
-bool pin_to_cpu(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
-}
-
-struct Stats {
-  double min, median, p99, p999, max;
-};
-
-Stats summarise(std::vector<double>& ns) {
-  std::sort(ns.begin(), ns.end());
-  const auto at = [&](double q) {
-    return ns[static_cast<std::size_t>(q * static_cast<double>(ns.size() - 1))];
-  };
-  return {ns.front(), at(0.5), at(0.99), at(0.999), ns.back()};
-}
+using bench::pin_to_cpu;
+using bench::Stats;
+using bench::summarise;
 
 void print(const char* label, const Stats& s) {
   std::printf(
       "  %-34s min %6.0f  median %6.0f  p99 %6.0f  p99.9 %6.0f  max %8.0f ns"
       "  (p99.9/median %.2f, max/median %.1f)\n",
       label, s.min, s.median, s.p99, s.p999, s.max, s.p999 / s.median, s.max / s.median);
-}
-
-template <typename S>
-host::Case load(const char* file) {
-  host::Case c;
-  std::string error;
-  REQUIRE(host::load_case(std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/" + file, c, error));
-  return c;
 }
 
 template <typename S, class Wind>
@@ -104,7 +81,7 @@ void jitter(const char* name) {
     print("clock alone", summarise(clock_ns));
   }
   {
-    const host::Case c = load<S>("flat-circular-still-air.json");
+    const host::Case c = bench::load_case_file("flat-circular-still-air.json");
     AeroTableData<S> table;
     REQUIRE(host::make_table<S>(c, table) == Status::ok);
     Simulator<S> sim;
@@ -114,7 +91,7 @@ void jitter(const char* name) {
     print("typical: reference drop", summarise(ns));
   }
   {
-    const host::Case c = load<S>("aeroconical-still-air.json");
+    const host::Case c = bench::load_case_file("aeroconical-still-air.json");
     AeroTableData<S> table;
     REQUIRE(host::make_table<S>(c, table) == Status::ok);
     InitialState<S> x0;

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "case_file.hpp"
+#include "bench_support.hpp"
 
 namespace {
 
@@ -17,21 +17,7 @@ using namespace chutedyn;
 
 template <typename S>
 struct Bench {
-  host::Case spec;
-  Simulator<S> settled;
-
-  Bench() {
-    std::string error;
-    const std::string path =
-        std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/flat-circular-still-air.json";
-    REQUIRE(host::load_case(path, spec, error));
-    AeroTableData<S> table;
-    REQUIRE(host::make_table<S>(spec, table) == Status::ok);
-    REQUIRE(settled.init(host::make_parameters<S>(spec), table, host::make_initial_state<S>(spec),
-                         S(0.01)) == Status::ok);
-    for (int i = 0; i < 2000; ++i)
-      REQUIRE(settled.step().ok());
-  }
+  Simulator<S> settled = bench::settled_reference<S>();
 };
 
 template <typename S>

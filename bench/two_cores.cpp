@@ -24,19 +24,16 @@
 #include <thread>
 #include <vector>
 
-#include "case_file.hpp"
+#include "bench_support.hpp"
 
 namespace {
 
 using namespace chutedyn;
 using Clock = std::chrono::steady_clock;
 
-bool pin(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
-}
+using bench::pin_to_cpu;
+using bench::Stats;
+using bench::summarise;
 
 bool quick() {
   return std::getenv("CHUTEDYN_BENCH_QUICK") != nullptr;
@@ -51,11 +48,7 @@ struct Setup {
 
 template <typename S>
 Setup<S> reference() {
-  host::Case c;
-  std::string error;
-  const bool ok = host::load_case(
-      std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/flat-circular-still-air.json", c, error);
-  REQUIRE(ok);
+  const host::Case c = bench::load_case_file("flat-circular-still-air.json");
   Setup<S> s;
   s.params = host::make_parameters<S>(c);
   REQUIRE(host::make_table<S>(c, s.table) == Status::ok);
@@ -63,22 +56,11 @@ Setup<S> reference() {
   return s;
 }
 
-struct Stats {
-  double median, p99, p999, max;
-};
-Stats summarise(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double q) {
-    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-  };
-  return {at(0.5), at(0.99), at(0.999), v.back()};
-}
-
 // Times every step of `steps` steps of the reference drop, restarted every
 // 40 s, on `cpu`. Writes the per-step times (ns) into out.
 template <typename S>
 void timed_run(const Setup<S>& s, int cpu, long steps, std::vector<double>& out, bool& pinned) {
-  pinned = pin(cpu);
+  pinned = pin_to_cpu(cpu);
   Simulator<S> sim;
   if (sim.init(s.params, s.table, s.initial, S(0.01)) != Status::ok) return;
   out.assign(static_cast<std::size_t>(steps), 0.0);
@@ -108,7 +90,7 @@ S fly_drop(const Setup<S>& s, int k) {
 
 template <typename S>
 void batch(const Setup<S>& s, int first, int last, int cpu, std::vector<S>& z, bool& pinned) {
-  pinned = pin(cpu);
+  pinned = pin_to_cpu(cpu);
   for (int k = first; k < last; ++k)
     z[static_cast<std::size_t>(k)] = fly_drop(s, k);
 }

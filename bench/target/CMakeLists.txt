@@ -11,5 +11,6 @@ add_custom_command(
   COMMENT "Generating drop_case.hpp for step_costs")
 add_executable(step_costs step_costs.cpp ${case_header})
 set_target_properties(step_costs PROPERTIES SUFFIX .elf)
-target_include_directories(step_costs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(step_costs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
+                           ${PROJECT_SOURCE_DIR}/examples/firmware)
 target_link_libraries(step_costs PRIVATE chutedyn::chutedyn chutedyn_port_cortex_m chutedyn_warnings)

@@ -17,12 +17,12 @@
 #include <cstdio>
 #include <cstring>
 
+#include "case_structs.hpp"
 #include "chutedyn/chutedyn.hpp"
 #include "chutedyn/port/cortex_m/systick.h"
 #include "chutedyn/port/nmea_mwv.h"
 #include "chutedyn/port/sensor_wind.hpp"
 #include "chutedyn/port/sim_uart.h"
-#include "drop_case.hpp"
 
 namespace {
 
@@ -37,46 +37,6 @@ chutedyn_sim_uart g_uart;
 
 constexpr S c(double x) {
   return static_cast<S>(x);
-}
-
-chutedyn::Parameters<S> parameters() {
-  namespace k = drop_case;
-  chutedyn::Parameters<S> p;
-  p.environment.air_density_kg_m3 = c(k::rho);
-  p.environment.gravity_m_s2 = c(k::g);
-  p.canopy.nominal_diameter_m = c(k::nominal_diameter);
-  p.canopy.inflated_diameter_m = c(k::inflated_diameter);
-  p.canopy.apex_to_centroid_m = c(k::apex_to_centroid);
-  p.canopy.ellipsoid_axis_ratio = c(k::ellipsoid_axis_ratio);
-  p.canopy.mass_kg = c(k::canopy_mass);
-  p.canopy.inertia_equatorial_kg_m2 = c(k::canopy_inertia_equatorial);
-  p.canopy.inertia_axial_kg_m2 = c(k::canopy_inertia_axial);
-  p.payload.mass_kg = c(k::payload_mass);
-  p.payload.distance_m = c(k::payload_distance);
-  p.payload.drag_coefficient = c(k::payload_drag_coefficient);
-  p.payload.reference_area_m2 = c(k::payload_reference_area);
-  p.payload.inertia_equatorial_kg_m2 = c(k::payload_inertia_equatorial);
-  p.payload.inertia_axial_kg_m2 = c(k::payload_inertia_axial);
-  return p;
-}
-
-chutedyn::InitialState<S> initial_state() {
-  namespace k = drop_case;
-  using chutedyn::deg_to_rad;
-  chutedyn::InitialState<S> x;
-  x.u_m_s = c(k::initial_u);
-  x.v_m_s = c(k::initial_v);
-  x.w_m_s = c(k::initial_w);
-  x.p_rad_s = deg_to_rad(c(k::initial_p_deg_s));
-  x.q_rad_s = deg_to_rad(c(k::initial_q_deg_s));
-  x.r_rad_s = deg_to_rad(c(k::initial_r_deg_s));
-  x.theta_rad = deg_to_rad(c(k::initial_theta_deg));
-  x.phi_rad = deg_to_rad(c(k::initial_phi_deg));
-  x.psi_rad = deg_to_rad(c(k::initial_psi_deg));
-  x.x1_m = c(k::initial_x1);
-  x.y1_m = c(k::initial_y1);
-  x.z1_m = c(k::initial_z1);
-  return x;
 }
 
 // The row format of the host CLI (examples/cli/run_case.cpp).
@@ -158,15 +118,12 @@ int main() {
   chutedyn_systick_start(&clock);
 
   AeroTableData<S> table;
-  for (int i = 0; i < drop_case::table_rows; ++i) {
-    const double* r = drop_case::table[i];
-    if (table.add_point(deg_to_rad(c(r[0])), c(r[1]), c(r[2]), c(r[3])) != Status::ok) return 2;
-  }
+  if (drop_case::aero_table(table) != Status::ok) return 2;
   chutedyn_nmea_wind_sensor_init(&g_anemometer, 0.0f);
   chutedyn_sim_uart_init(&g_uart, 4800);
   const S h = c(drop_case::step_s);
   const Status s =
-      g_sim.init(parameters(), table, initial_state(), h,
+      g_sim.init(drop_case::parameters<S>(), table, drop_case::initial_state<S>(), h,
                  Wind(chutedyn_nmea_wind_sensor_hook(&g_anemometer), SensorWindConfig<S>()));
   if (s != Status::ok) {
     std::printf("# init failed: %s\n", status_name(s));

@@ -142,10 +142,6 @@ const Handle* live(const chutedyn_sim* sim) {
   return live(const_cast<chutedyn_sim*>(sim));
 }
 
-bool finite3(const chutedyn_real* v) {
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-}
-
 }  // namespace
 
 extern "C" {
@@ -252,7 +248,6 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
   Wind wind(config->wind_mode == CHUTEDYN_WIND_HOLD ? chutedyn::WindInputMode::hold
                                                     : chutedyn::WindInputMode::ramp);
   const chutedyn_real* w0 = config->initial_wind_earth_m_s;
-  if (!finite3(w0)) return CHUTEDYN_STATUS_WIND_NOT_FINITE;
   wind.set_sample(chutedyn::Vector3<Scalar>(w0[0], w0[1], w0[2]));
 
   auto* h = ::new (static_cast<void*>(sim->storage.bytes)) Handle;  // constructed in place

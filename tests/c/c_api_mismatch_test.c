@@ -13,17 +13,8 @@
 #undef CHUTEDYN_C_REAL_DOUBLE
 #define CHUTEDYN_C_REAL_DOUBLE 1
 #endif
+#include "check.h"
 #include "chutedyn/chutedyn.h"
-
-static int checks = 0, failures = 0;
-#define CHECK(cond)                                                            \
-  do {                                                                         \
-    ++checks;                                                                  \
-    if (!(cond)) {                                                             \
-      ++failures;                                                              \
-      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-    }                                                                          \
-  } while (0)
 
 static chutedyn_sim sim; /* zero: never initialised */
 

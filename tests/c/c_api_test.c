@@ -7,18 +7,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "chutedyn/chutedyn.h"
 
-static int checks = 0, failures = 0;
-
-#define CHECK(cond)                                                            \
-  do {                                                                         \
-    ++checks;                                                                  \
-    if (!(cond)) {                                                             \
-      ++failures;                                                              \
-      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-    }                                                                          \
-  } while (0)
 #define CHECK_STATUS(expr, expected)                                                      \
   do {                                                                                    \
     const chutedyn_status got_ = (expr);                                                  \

@@ -6,19 +6,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "chutedyn/port/nmea_mwv.h"
 #include "chutedyn/port/wind_sensor.h"
-
-static int checks = 0, failures = 0;
-
-#define CHECK(cond)                                                            \
-  do {                                                                         \
-    ++checks;                                                                  \
-    if (!(cond)) {                                                             \
-      ++failures;                                                              \
-      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-    }                                                                          \
-  } while (0)
 
 /* A backend in C: a constant wind, counting its calls. */
 typedef struct constant_sensor {

@@ -102,47 +102,21 @@ void wind_serialize_state(Wind& wind, Archive& a) {
   }
 }
 
-// Counts the bytes a walk would write.
-class StateSizer {
+// What every archive shares: a walk hands it plain fields, fixed-size Eigen
+// matrices and arrays, and each of those comes down to field() on one
+// plain value, which each archive defines. bounded() marks an integer that
+// must lie in [0, limit); only the checker looks at the limit.
+template <class Derived>
+class StateArchive {
  public:
-  static constexpr bool loading = false;
-  template <typename T>
-  std::enable_if_t<detail::is_plain_field<T>> operator()(T&) {
-    size_ += sizeof(T);
-  }
-  template <typename S, int R, int C, int O, int MR, int MC>
-  void operator()(Eigen::Matrix<S, R, C, O, MR, MC>& m) {
-    size_ += sizeof(S) * static_cast<std::size_t>(m.size());
-  }
-  template <typename T, std::size_t N>
-  void operator()(T (&array)[N]) {
-    for (T& x : array)
-      (*this)(x);
-  }
-  // An integer that must lie in [0, limit).
-  template <typename T>
-  void bounded(T& value, T /*limit*/) {
-    (*this)(value);
-  }
-  std::size_t size() const { return size_; }
-
- private:
-  std::size_t size_ = 0;
-};
-
-// Copies fields out into a buffer; overflow() if it did not fit.
-class StateWriter {
- public:
-  static constexpr bool loading = false;
-  StateWriter(unsigned char* out, std::size_t capacity) : out_(out), capacity_(capacity) {}
   template <typename T>
   std::enable_if_t<detail::is_plain_field<T>> operator()(T& value) {
-    put(&value, sizeof(T));
+    derived().field(value);
   }
   template <typename S, int R, int C, int O, int MR, int MC>
   void operator()(Eigen::Matrix<S, R, C, O, MR, MC>& m) {
     for (Eigen::Index i = 0; i < m.size(); ++i)
-      put(m.data() + i, sizeof(S));
+      derived().field(m.data()[i]);
   }
   template <typename T, std::size_t N>
   void operator()(T (&array)[N]) {
@@ -151,34 +125,55 @@ class StateWriter {
   }
   template <typename T>
   void bounded(T& value, T /*limit*/) {
-    (*this)(value);
+    derived().field(value);
   }
-  bool overflow() const { return overflow_; }
+
+ private:
+  Derived& derived() { return static_cast<Derived&>(*this); }
+};
+
+// Counts the bytes a walk would write.
+class StateSizer : public StateArchive<StateSizer> {
+ public:
+  static constexpr bool loading = false;
+  template <typename T>
+  void field(T& /*value*/) {
+    size_ += sizeof(T);
+  }
   std::size_t size() const { return size_; }
 
  private:
-  void put(const void* p, std::size_t n) {
-    if (overflow_ || capacity_ - size_ < n) {
-      overflow_ = true;
-      return;
-    }
-    std::memcpy(out_ + size_, p, n);
-    size_ += n;
+  std::size_t size_ = 0;
+};
+
+// Copies fields out into a buffer of the size StateSizer gave (it never
+// writes past the capacity it was given).
+class StateWriter : public StateArchive<StateWriter> {
+ public:
+  static constexpr bool loading = false;
+  StateWriter(unsigned char* out, std::size_t capacity) : out_(out), capacity_(capacity) {}
+  template <typename T>
+  void field(T& value) {
+    if (capacity_ - size_ < sizeof(T)) return;
+    std::memcpy(out_ + size_, &value, sizeof(T));
+    size_ += sizeof(T);
   }
+  std::size_t size() const { return size_; }
+
+ private:
   unsigned char* out_;
   std::size_t capacity_;
   std::size_t size_ = 0;
-  bool overflow_ = false;
 };
 
 // Reads a buffer as a walk would and checks every value (floating-point
 // values finite, bools 0 or 1, bounded integers in range), writing nothing.
-class StateChecker {
+class StateChecker : public StateArchive<StateChecker> {
  public:
   static constexpr bool loading = false;
   StateChecker(const unsigned char* in, std::size_t size) : in_(in), size_(size) {}
   template <typename T>
-  std::enable_if_t<detail::is_plain_field<T>> operator()(T& /*field*/) {
+  void field(T& /*field*/) {
     T value{};
     if (!get(&value, sizeof(T))) return;
     if constexpr (std::is_floating_point<T>::value) {
@@ -188,18 +183,6 @@ class StateChecker {
       std::memcpy(&raw, &value, 1);
       if (raw > 1u) bad_ = true;
     }
-  }
-  template <typename S, int R, int C, int O, int MR, int MC>
-  void operator()(Eigen::Matrix<S, R, C, O, MR, MC>& m) {
-    for (Eigen::Index i = 0; i < m.size(); ++i) {
-      S value{};
-      (*this)(value);
-    }
-  }
-  template <typename T, std::size_t N>
-  void operator()(T (&array)[N]) {
-    for (T& x : array)
-      (*this)(x);
   }
   template <typename T>
   void bounded(T& /*field*/, T limit) {
@@ -227,34 +210,17 @@ class StateChecker {
 };
 
 // Copies values in. Run only on a buffer StateChecker accepted.
-class StateReader {
+class StateReader : public StateArchive<StateReader> {
  public:
   static constexpr bool loading = true;
   explicit StateReader(const unsigned char* in) : in_(in) {}
   template <typename T>
-  std::enable_if_t<detail::is_plain_field<T>> operator()(T& value) {
-    get(&value, sizeof(T));
-  }
-  template <typename S, int R, int C, int O, int MR, int MC>
-  void operator()(Eigen::Matrix<S, R, C, O, MR, MC>& m) {
-    for (Eigen::Index i = 0; i < m.size(); ++i)
-      get(m.data() + i, sizeof(S));
-  }
-  template <typename T, std::size_t N>
-  void operator()(T (&array)[N]) {
-    for (T& x : array)
-      (*this)(x);
-  }
-  template <typename T>
-  void bounded(T& value, T /*limit*/) {
-    (*this)(value);
+  void field(T& value) {
+    std::memcpy(&value, in_ + used_, sizeof(T));
+    used_ += sizeof(T);
   }
 
  private:
-  void get(void* p, std::size_t n) {
-    std::memcpy(p, in_ + used_, n);
-    used_ += n;
-  }
   const unsigned char* in_;
   std::size_t used_ = 0;
 };
