@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # Case-file reader, shared by the CLI and the tests.
 add_library(chutedyn_case STATIC cli/case_file.cpp cli/run_case.cpp cli/plot.cpp cli/csv_diff.cpp
-            cli/animate.cpp)
+            cli/animate.cpp cli/modes.cpp)
 target_include_directories(chutedyn_case PUBLIC cli)
 target_link_libraries(chutedyn_case
   PUBLIC chutedyn::chutedyn

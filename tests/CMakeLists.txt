@@ -22,6 +22,7 @@ add_executable(chutedyn_tests
   conservation_test.cpp
   csv_diff_test.cpp
   dryden_test.cpp
+  eigen_small_test.cpp
   faults_test.cpp
   forces_test.cpp
   free_fall_test.cpp
@@ -36,6 +37,7 @@ add_executable(chutedyn_tests
   reference_cases_test.cpp
   sensor_wind_test.cpp
   snapshot_test.cpp
+  stability_test.cpp
   trainer_frame_test.cpp
   trig_test.cpp
   version_test.cpp

@@ -15,6 +15,7 @@
 #include "chutedyn/port/nmea_mwv.h"
 #include "chutedyn/port/sensor_wind.hpp"
 #include "chutedyn/port/wind_log_replay.hpp"
+#include "chutedyn/stability.hpp"
 #include "test_support.hpp"
 
 extern "C" {
@@ -175,6 +176,30 @@ TYPED_TEST(NoAllocationTest, StandardAtmosphere) {
     allocations = window.count();
   }
   EXPECT_EQ(failures, 0);
+  EXPECT_EQ(allocations, 0);
+}
+
+TYPED_TEST(NoAllocationTest, StabilityAnalysis) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("flat-circular-still-air.json");
+  long allocations = -1;
+  int failures = 0;
+  int modes = 0;
+  {
+    CountingWindow window;
+    Model<S> model;
+    failures += model.init(ref.params, ref.table) == Status::ok ? 0 : 1;
+    Trim<S> trim;
+    failures += find_trim(model, deg_to_rad(S(30)), trim) == Status::ok ? 0 : 1;
+    StateMatrix<S> jac;
+    failures += linearise(model, trim.state, jac) == Status::ok ? 0 : 1;
+    ModeSet<S> set;
+    failures += modes_of(jac, S(7), S(4.5), set) == Status::ok ? 0 : 1;
+    modes = set.count;
+    allocations = window.count();
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(modes, 4);
   EXPECT_EQ(allocations, 0);
 }
 

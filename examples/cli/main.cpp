@@ -6,6 +6,7 @@
 //   chutedyn diff A.csv B.csv [--position-m P] [--velocity-m-s V] [--rate-deg-s R]
 //                 [--angle-deg A]
 //   chutedyn animate RUN.csv -o OUT.svg [--payload-distance L] [--frames N]
+//   chutedyn modes CASE.json
 //
 // Nothing is written unless the whole run succeeded: the CSV is built in
 // memory and written to a temporary file that is renamed into place.
@@ -21,6 +22,7 @@
 #include "animate.hpp"
 #include "case_file.hpp"
 #include "csv_diff.hpp"
+#include "modes.hpp"
 #include "plot.hpp"
 #include "run_case.hpp"
 
@@ -51,6 +53,9 @@ const char* const kUsage =
     "usage: chutedyn animate RUN.csv -o OUT.svg [--payload-distance L] [--frames N]\n"
     "  an animated SVG of the drop (the swing from the side, the trajectory), for any web\n"
     "  browser; L: canopy centroid to payload, m (default 4.5); N: at most N frames (400)\n"
+    "usage: chutedyn modes CASE.json\n"
+    "  the steady descents of the case's canopy in still air (vertical, gliding) and the\n"
+    "  period, damping and growth or decay time of each mode about them\n"
     "  chutedyn --help | --version\n";
 
 int usage_error(const std::string& message) {
@@ -167,6 +172,20 @@ int animate(int argc, char** argv) {
   return 0;
 }
 
+int modes(int argc, char** argv) {
+  using namespace chutedyn::host;
+  if (argc != 3) return usage_error("modes: expected one case file and no options");
+  Case c;
+  std::string error;
+  std::vector<TrimModes> trims;
+  if (!load_case(argv[2], c, error) || !find_trims(c, trims, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  std::fputs(format_modes(c, trims).c_str(), stdout);
+  return 0;
+}
+
 int compare(int argc, char** argv, bool use_float) {
   using namespace chutedyn::host;
   std::vector<std::string> paths;
@@ -233,6 +252,7 @@ int main(int argc, char** argv) {
   }
   if (argc >= 2 && std::strcmp(argv[1], "diff") == 0) return diff(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "animate") == 0) return animate(argc, argv);
+  if (argc >= 2 && std::strcmp(argv[1], "modes") == 0) return modes(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "compare") == 0)
     return compare(argc, argv, std::strcmp(CHUTEDYN_SCALAR_NAME, "float") == 0);
   if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage_error("expected: run CASE.json");

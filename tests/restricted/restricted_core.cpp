@@ -6,6 +6,7 @@
 #include <chutedyn/chutedyn.hpp>
 #include <chutedyn/port/sensor_wind.hpp>
 #include <chutedyn/port/wind_log_replay.hpp>
+#include <chutedyn/stability.hpp>
 #include <cmath>
 #include <cstring>
 
@@ -95,7 +96,39 @@ int run_sensor_drop(double* y1_final) {
   return failures;
 }
 
+// The stability analysis (trim, Jacobian, eigen-solver) under the same
+// flags: the vertical trim's descent rate and its least stable mode.
+template <typename S>
+int run_stability(double* descent_m_s, double* least_stable_per_s) {
+  using namespace chutedyn;
+  Parameters<S> p;
+  p.canopy = {S(7.32), S(4.9776), S(1.2444), S(0.5), S(8), S(12), S(20)};
+  p.payload = {S(100), S(4.5), S(0.9), S(0.25), S(8), S(2)};
+  AeroTableData<S> table;
+  table.add_point(S(0), S(0), S(0.80), S(0));
+  table.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10));
+  table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
+  Model<S> model;
+  if (model.init(p, table) != Status::ok) return 1;
+  Trim<S> trim;
+  if (find_trim(model, S(0), trim) != Status::ok) return 2;
+  StateMatrix<S> jac;
+  if (linearise(model, trim.state, jac) != Status::ok) return 3;
+  ModeSet<S> modes;
+  if (modes_of(jac, trim.descent_rate_m_s, p.payload.distance_m, modes) != Status::ok) return 4;
+  if (modes.count < 1) return 5;
+  *descent_m_s = static_cast<double>(trim.descent_rate_m_s);
+  *least_stable_per_s = static_cast<double>(modes.modes[0].real_per_s);
+  return 0;
+}
+
 }  // namespace
+
+extern "C" int chutedyn_restricted_stability(int use_float, double* descent_m_s,
+                                             double* least_stable_per_s) {
+  return use_float != 0 ? run_stability<float>(descent_m_s, least_stable_per_s)
+                        : run_stability<double>(descent_m_s, least_stable_per_s);
+}
 
 extern "C" int chutedyn_restricted_sensor_drop(int use_float, double* y1_final) {
   return use_float != 0 ? run_sensor_drop<float>(y1_final) : run_sensor_drop<double>(y1_final);

@@ -6,6 +6,8 @@
 
 extern "C" int chutedyn_restricted_descent(int use_float, double* w_final, double* attitude_final);
 extern "C" int chutedyn_restricted_sensor_drop(int use_float, double* y1_final);
+extern "C" int chutedyn_restricted_stability(int use_float, double* descent_m_s,
+                                             double* least_stable_per_s);
 
 int main() {
   // Terminal speed of the restricted build's canopy in axial descent:
@@ -34,6 +36,18 @@ int main() {
     const bool ok = failed == 0 && y1 > 40 && y1 < 75;
     std::printf("%s: sensor drop: %d failed steps, y1 %.2f m: %s\n", use_float ? "float" : "double",
                 failed, y1, ok ? "ok" : "FAILED");
+    failures += ok ? 0 : 1;
+  }
+  for (int use_float = 0; use_float < 2; ++use_float) {
+    // The vertical trim is the terminal speed above (to rounding); the
+    // restoring table makes every mode decay.
+    double descent = 0, least_stable = 0;
+    const int status = chutedyn_restricted_stability(use_float, &descent, &least_stable);
+    const bool ok =
+        status == 0 && std::abs(descent - w_terminal) < 1e-5 * w_terminal && least_stable < 0;
+    std::printf("%s: stability: status %d, trim %.6f m/s, least stable mode %.5f /s: %s\n",
+                use_float ? "float" : "double", status, descent, least_stable,
+                ok ? "ok" : "FAILED");
     failures += ok ? 0 : 1;
   }
   return failures == 0 ? 0 : 1;

@@ -82,11 +82,15 @@ enum class Status : std::uint8_t {
   // Atmosphere (atmosphere.hpp)
   atmosphere_invalid,
   altitude_outside_atmosphere,
+
+  // Stability analysis (stability.hpp)
+  trim_not_converged,
+  eigenvalues_not_converged,
 };
 
 // One past the last Status value (for tables and the C API's checks).
 inline constexpr unsigned kStatusCount =
-    static_cast<unsigned>(Status::altitude_outside_atmosphere) + 1u;
+    static_cast<unsigned>(Status::eigenvalues_not_converged) + 1u;
 
 // Human-readable name of a status; never null.
 constexpr const char* status_name(Status s) {
@@ -210,6 +214,11 @@ constexpr const char* status_name(Status s) {
     case Status::altitude_outside_atmosphere:
       return "altitude outside the standard atmosphere's range (-5 km to 20 km above mean sea "
              "level); state before the step kept";
+    case Status::trim_not_converged:
+      return "stability: no steady descent found from this guess (Newton's iteration did not "
+             "converge, or left the Euler range)";
+    case Status::eigenvalues_not_converged:
+      return "stability: the Jacobian is not finite or its eigenvalues did not converge";
   }
   return "unknown status";
 }
