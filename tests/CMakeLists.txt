@@ -21,6 +21,7 @@ add_executable(chutedyn_tests
   case_file_test.cpp
   conservation_test.cpp
   csv_diff_test.cpp
+  dispersion_test.cpp
   dryden_test.cpp
   eigen_small_test.cpp
   faults_test.cpp

@@ -7,12 +7,16 @@
 //                 [--angle-deg A]
 //   chutedyn animate RUN.csv -o OUT.svg [--payload-distance L] [--frames N]
 //   chutedyn modes CASE.json
+//   chutedyn sensitivity CASE.json [--fraction F] [-o OUT.csv]
+//   chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F] [--sigma-theta-deg D]
+//                       [--threads T] [--duration T] [-o OUT.csv] [--plot PREFIX]
 //
 // Nothing is written unless the whole run succeeded: the CSV is built in
 // memory and written to a temporary file that is renamed into place.
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -22,6 +26,7 @@
 #include "animate.hpp"
 #include "case_file.hpp"
 #include "csv_diff.hpp"
+#include "dispersion.hpp"
 #include "modes.hpp"
 #include "plot.hpp"
 #include "run_case.hpp"
@@ -56,6 +61,16 @@ const char* const kUsage =
     "usage: chutedyn modes CASE.json\n"
     "  the steady descents of the case's canopy in still air (vertical, gliding) and the\n"
     "  period, damping and growth or decay time of each mode about them\n"
+    "usage: chutedyn sensitivity CASE.json [--fraction F] [-o OUT.csv]\n"
+    "  varies each input (apparent mass, masses, inertia, line length, payload drag, table\n"
+    "  scaling, initial w and theta) by +-F (default 0.05) and reports the change in descent\n"
+    "  rate, oscillation amplitude and period, and drift\n"
+    "usage: chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F]\n"
+    "                           [--sigma-theta-deg D] [--threads T] [--duration T]\n"
+    "                           [-o OUT.csv] [--plot PREFIX]\n"
+    "  N seeded runs (1000) with every input scaled by 1 + F z (F 0.05) and theta0 + D z\n"
+    "  (D 5 deg), z standard normal; on T threads (all); the summary, CSV of every run,\n"
+    "  PREFIX-footprint.png and PREFIX-importance.png; --duration to reach the ground\n"
     "  chutedyn --help | --version\n";
 
 int usage_error(const std::string& message) {
@@ -186,6 +201,92 @@ int modes(int argc, char** argv) {
   return 0;
 }
 
+int sensitivity(int argc, char** argv) {
+  using namespace chutedyn::host;
+  if (argc < 3) return usage_error("sensitivity: expected a case file");
+  double fraction = 0.05;
+  std::string out;
+  for (int i = 3; i < argc; i += 2) {
+    const std::string arg = argv[i];
+    if (i + 1 >= argc) return usage_error("sensitivity: " + arg + " needs a value");
+    if (arg == "-o") {
+      out = argv[i + 1];
+    } else if (arg == "--fraction" && parse_number(argv[i + 1], fraction)) {
+    } else {
+      return usage_error("sensitivity: unknown option or bad value '" + arg + "'");
+    }
+  }
+  Case c;
+  std::string error;
+  SensitivityResult r;
+  if (!load_case(argv[2], c, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  if (!(fraction > 0 && fraction < 0.5)) return usage_error("--fraction: must be in (0, 0.5)");
+  if (!sensitivity(c, fraction, r, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitRun;
+  }
+  if (!out.empty() && !write_file_atomically(out, format_sensitivity_csv(r), error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  std::fputs(format_sensitivity_report(c, r).c_str(), stdout);
+  return 0;
+}
+
+int montecarlo(int argc, char** argv) {
+  using namespace chutedyn::host;
+  if (argc < 3) return usage_error("montecarlo: expected a case file");
+  MonteCarloOptions o;
+  std::string out, prefix;
+  for (int i = 3; i < argc; i += 2) {
+    const std::string arg = argv[i];
+    if (i + 1 >= argc) return usage_error("montecarlo: " + arg + " needs a value");
+    double v = 0;
+    const bool number = parse_number(argv[i + 1], v);
+    const bool whole = number && v == std::floor(v) && v >= 0 && v < 1e15;
+    if (arg == "-o") {
+      out = argv[i + 1];
+    } else if (arg == "--plot") {
+      prefix = argv[i + 1];
+    } else if (arg == "--runs" && whole && v >= 1 && v <= 1e6) {
+      o.runs = static_cast<int>(v);
+    } else if (arg == "--seed" && whole) {
+      o.seed = static_cast<std::uint64_t>(v);
+    } else if (arg == "--sigma" && number) {
+      o.sigma = v;
+    } else if (arg == "--sigma-theta-deg" && number) {
+      o.sigma_theta_deg = v;
+    } else if (arg == "--threads" && whole && v >= 1 && v <= 256) {
+      o.threads = static_cast<int>(v);
+    } else if (arg == "--duration" && number && v > 0) {
+      o.duration_s = v;
+    } else {
+      return usage_error("montecarlo: unknown option or bad value '" + arg + "'");
+    }
+  }
+  Case c;
+  std::string error;
+  MonteCarloResult r;
+  if (!load_case(argv[2], c, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  if (!monte_carlo(c, o, r, error)) return usage_error(error);
+  if (!out.empty() && !write_file_atomically(out, format_monte_carlo_csv(r), error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  if (!prefix.empty() && !plot_monte_carlo(prefix, c, r, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  std::fputs(format_monte_carlo_report(c, r).c_str(), stdout);
+  return 0;
+}
+
 int compare(int argc, char** argv, bool use_float) {
   using namespace chutedyn::host;
   std::vector<std::string> paths;
@@ -253,6 +354,8 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "diff") == 0) return diff(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "animate") == 0) return animate(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "modes") == 0) return modes(argc, argv);
+  if (argc >= 2 && std::strcmp(argv[1], "sensitivity") == 0) return sensitivity(argc, argv);
+  if (argc >= 2 && std::strcmp(argv[1], "montecarlo") == 0) return montecarlo(argc, argv);
   if (argc >= 2 && std::strcmp(argv[1], "compare") == 0)
     return compare(argc, argv, std::strcmp(CHUTEDYN_SCALAR_NAME, "float") == 0);
   if (argc < 3 || std::strcmp(argv[1], "run") != 0) return usage_error("expected: run CASE.json");

@@ -223,6 +223,15 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
   p.payload.inertia_axial_kg_m2 = params->payload_inertia_axial_kg_m2;
   p.environment.air_density_kg_m3 = params->air_density_kg_m3;
   p.environment.gravity_m_s2 = params->gravity_m_s2;
+  // An int from C: only the two named values are models (no cast of an
+  // arbitrary number to the enum).
+  if (params->atmosphere != CHUTEDYN_ATMOSPHERE_CONSTANT_DENSITY &&
+      params->atmosphere != CHUTEDYN_ATMOSPHERE_US1976)
+    return CHUTEDYN_STATUS_ATMOSPHERE_INVALID;
+  p.environment.atmosphere = params->atmosphere == CHUTEDYN_ATMOSPHERE_US1976
+                                 ? chutedyn::AtmosphereModel::us1976
+                                 : chutedyn::AtmosphereModel::constant_density;
+  p.environment.origin_altitude_msl_m = params->origin_altitude_msl_m;
 
   chutedyn::AeroTableData<Scalar> t;
   if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||

@@ -121,9 +121,9 @@ static void test_init_errors(void) {
 
   /* Header and storage. */
   CHECK_STATUS(
-      chutedyn_init_checked((2u << 8) | sizeof(chutedyn_real), &sim, sizeof sim, &p, &t, y, &c),
+      chutedyn_init_checked((3u << 8) | sizeof(chutedyn_real), &sim, sizeof sim, &p, &t, y, &c),
       CHUTEDYN_STATUS_API_VERSION_MISMATCH);
-  CHECK_STATUS(chutedyn_init_checked((1u << 8) | (12u - sizeof(chutedyn_real)), &sim, sizeof sim,
+  CHECK_STATUS(chutedyn_init_checked((2u << 8) | (12u - sizeof(chutedyn_real)), &sim, sizeof sim,
                                      &p, &t, y, &c),
                CHUTEDYN_STATUS_SCALAR_MISMATCH);
   CHECK_STATUS(chutedyn_init(NULL, &p, &t, y, &c), CHUTEDYN_STATUS_NULL_ARGUMENT);
@@ -444,6 +444,45 @@ static void test_snapshots(void) {
   CHECK(memcmp(now, again, sizeof now) == 0);
 }
 
+/* The standard atmosphere through the C API: at 10 km the density is
+ * 0.41351 kg/m^3 (the 1976 table), so the terminal descent rate is
+ * sqrt(1.225 / 0.41351) = 1.7212 times the sea-level one; 60 s from 10 km
+ * descends about 700 m, where the density is 8 % higher: the rate at the end
+ * is within 5 % of the 10 km value and clearly above sea level's. */
+static void test_standard_atmosphere(void) {
+  chutedyn_params p = flat_circular();
+  chutedyn_table t = table_of(6);
+  chutedyn_config c = config_of((chutedyn_real)0.01, CHUTEDYN_WIND_HOLD);
+  chutedyn_real y[CHUTEDYN_STATE_SIZE], a[CHUTEDYN_STATE_SIZE], b[CHUTEDYN_STATE_SIZE];
+  chutedyn_real w[3] = {0, 0, 0};
+  double ratio;
+  int i, failed = 0;
+  initial_of(y);
+  y[CHUTEDYN_THETA] = 0;
+  y[CHUTEDYN_W] = 7.0f;
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK); /* sea level */
+  p.atmosphere = CHUTEDYN_ATMOSPHERE_US1976;
+  p.origin_altitude_msl_m = 10000.0f;
+  y[CHUTEDYN_W] = 12.0f;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  for (i = 0; i < 6000; ++i) {
+    if (chutedyn_step(&sim, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
+    if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
+  }
+  CHECK(failed == 0);
+  chutedyn_get_state(&sim, a);
+  chutedyn_get_state(&other, b);
+  ratio = (double)a[CHUTEDYN_W] / (double)b[CHUTEDYN_W];
+  CHECK(ratio > 1.7212 / 1.05 && ratio < 1.7212);
+  CHECK((double)a[CHUTEDYN_Z1] > 600 && (double)a[CHUTEDYN_Z1] < 800);
+  /* A model number that is not one, and a release above 20 km. */
+  p.atmosphere = 7;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_ATMOSPHERE_INVALID);
+  p.atmosphere = CHUTEDYN_ATMOSPHERE_US1976;
+  p.origin_altitude_msl_m = 25000.0f;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_ALTITUDE_OUTSIDE_ATMOSPHERE);
+}
+
 int main(void) {
   alpha[0] = 0;
   alpha[1] = (chutedyn_real)(20.0 * kPi / 180.0);
@@ -456,6 +495,7 @@ int main(void) {
   test_steady_wind_drift();
   test_failed_steps_keep_everything();
   test_snapshots();
+  test_standard_atmosphere();
   printf("%d checks, %d failed (chutedyn_real is %s)\n", checks, failures,
          sizeof(chutedyn_real) == 8 ? "double" : "float");
   if (checks < 115) {

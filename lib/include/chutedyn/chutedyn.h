@@ -24,7 +24,8 @@
 extern "C" {
 #endif
 
-#define CHUTEDYN_C_API_VERSION 1
+/* 2: chutedyn_params gained atmosphere and origin_altitude_msl_m. */
+#define CHUTEDYN_C_API_VERSION 2
 
 #ifndef CHUTEDYN_C_REAL_DOUBLE
 #define CHUTEDYN_C_REAL_DOUBLE 1
@@ -158,9 +159,17 @@ typedef struct chutedyn_params {
   chutedyn_real payload_inertia_equatorial_kg_m2;
   chutedyn_real payload_inertia_axial_kg_m2;
   /* environment */
-  chutedyn_real air_density_kg_m3; /* 1.225 at sea level */
-  chutedyn_real gravity_m_s2;      /* 9.80665 */
+  chutedyn_real air_density_kg_m3;     /* 1.225 at sea level (the constant-density model's) */
+  chutedyn_real gravity_m_s2;          /* 9.80665 */
+  int32_t atmosphere;                  /* a chutedyn_atmosphere: CONSTANT_DENSITY (0) or US1976 */
+  chutedyn_real origin_altitude_msl_m; /* US1976: altitude above mean sea level of z1 = 0 */
 } chutedyn_params;
+
+/* Air density model (lib/docs/atmosphere.md). */
+typedef enum chutedyn_atmosphere {
+  CHUTEDYN_ATMOSPHERE_CONSTANT_DENSITY = 0, /* air_density_kg_m3 everywhere: the paper's */
+  CHUTEDYN_ATMOSPHERE_US1976 = 1            /* 1976 US Standard Atmosphere, -5 to 20 km */
+} chutedyn_atmosphere;
 
 /* The canopy's table: count points, caller's arrays (copied at init). */
 typedef struct chutedyn_table {
@@ -243,7 +252,8 @@ static inline chutedyn_status chutedyn_init(chutedyn_sim* sim, const chutedyn_pa
 }
 
 /* Parameters as the paper's reference values would be filled in: everything
- * zero but the axis ratio (0.5), density (1.225) and gravity (9.80665). */
+ * zero but the axis ratio (0.5), density (1.225) and gravity (9.80665); the
+ * constant-density atmosphere. */
 chutedyn_status chutedyn_params_defaults(chutedyn_params* params);
 
 /* One step with the wind sample (Earth axes, m/s) as input. On failure the

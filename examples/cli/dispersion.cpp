@@ -1,0 +1,485 @@
+#include "dispersion.hpp"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "run_case.hpp"
+
+namespace chutedyn::host {
+
+namespace {
+
+// CSV row columns (run_case.hpp): angles in degrees.
+constexpr size_t kT = 0, kX1 = 1, kY1 = 2, kZ1 = 3, kTheta = 10, kAttitude = 13;
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<DropInput> drop_inputs(const Case& c) {
+  std::vector<DropInput> in;
+  // Lamb's coefficients as the core would compute them, made explicit so
+  // that each can be varied alone.
+  ApparentMassCoefficients<double> k{c.k1, c.k3, c.k1p, c.k3p};
+  if (!c.has_apparent_mass) k = lamb_coefficients(c.ellipsoid_axis_ratio);
+  const auto apparent = [k](int which) {
+    return [k, which](Case& x, double v) {
+      if (!x.has_apparent_mass) {  // the first one set: all four become explicit
+        x.has_apparent_mass = true;
+        x.k1 = k.k1;
+        x.k3 = k.k3;
+        x.k1p = k.k1p;
+        x.k3p = k.k3p;
+      }
+      (which == 0 ? x.k1 : which == 1 ? x.k3 : which == 2 ? x.k1p : x.k3p) = v;
+    };
+  };
+  in.push_back({"canopy.apparent_mass.k1", k.k1, false, apparent(0)});
+  in.push_back({"canopy.apparent_mass.k3", k.k3, false, apparent(1)});
+  in.push_back({"canopy.apparent_mass.k1p", k.k1p, false, apparent(2)});
+  in.push_back({"canopy.apparent_mass.k3p", k.k3p, false, apparent(3)});
+  in.push_back({"canopy.mass", c.canopy_mass, false, [](Case& x, double v) { x.canopy_mass = v; }});
+  in.push_back({"canopy.inertia_equatorial", c.canopy_inertia_equatorial, false,
+                [](Case& x, double v) { x.canopy_inertia_equatorial = v; }});
+  in.push_back(
+      {"payload.mass", c.payload_mass, false, [](Case& x, double v) { x.payload_mass = v; }});
+  in.push_back({"payload.distance", c.payload_distance, false,
+                [](Case& x, double v) { x.payload_distance = v; }});
+  in.push_back({"payload.drag_coefficient", c.payload_cd, false,
+                [](Case& x, double v) { x.payload_cd = v; }});
+  // The table's columns scaled by a factor (1 in the case as written).
+  const std::vector<TableRow> table = c.table;
+  const auto scale = [table](int column) {
+    return [table, column](Case& x, double factor) {
+      for (size_t i = 0; i < x.table.size() && i < table.size(); ++i) {
+        if (column == 0) x.table[i].cl = table[i].cl * factor;
+        if (column == 1) x.table[i].cd = table[i].cd * factor;
+        if (column == 2) x.table[i].cm_apex = table[i].cm_apex * factor;
+      }
+    };
+  };
+  in.push_back({"table.cl_scale", 1.0, false, scale(0)});
+  in.push_back({"table.cd_scale", 1.0, false, scale(1)});
+  in.push_back({"table.cm_scale", 1.0, false, scale(2)});
+  in.push_back({"initial.w", c.initial[state::w], false,
+                [](Case& x, double v) { x.initial[state::w] = v; }});
+  in.push_back({"initial.theta_deg", rad_to_deg(c.initial[state::theta]), true,
+                [](Case& x, double v) { x.initial[state::theta] = deg_to_rad(v); }});
+  return in;
+}
+
+DropMetrics measure(const Case& c, const std::vector<std::array<double, 16>>& rows) {
+  DropMetrics m;
+  if (rows.empty()) return m;
+  // The ground, if the case has one: z1 = origin_altitude (z1 down).
+  size_t end = rows.size() - 1;
+  double end_t = rows[end][kT], end_x = rows[end][kX1], end_y = rows[end][kY1];
+  if (c.origin_altitude > 0) {
+    for (size_t i = 1; i < rows.size(); ++i) {
+      if (rows[i][kZ1] >= c.origin_altitude) {
+        const auto& a = rows[i - 1];
+        const auto& b = rows[i];
+        const double f = (c.origin_altitude - a[kZ1]) / (b[kZ1] - a[kZ1]);
+        end = i;
+        end_t = a[kT] + f * (b[kT] - a[kT]);
+        end_x = a[kX1] + f * (b[kX1] - a[kX1]);
+        end_y = a[kY1] + f * (b[kY1] - a[kY1]);
+        m.landed = true;
+        break;
+      }
+    }
+  }
+  m.landing_x_m = end_x;
+  m.landing_y_m = end_y;
+  m.drift_m = std::hypot(end_x - rows[0][kX1], end_y - rows[0][kY1]);
+  const double t_half = rows[0][kT] + (end_t - rows[0][kT]) / 2;
+  size_t mid = 0;
+  while (mid < end && rows[mid][kT] < t_half)
+    ++mid;
+  if (end > mid && rows[end][kT] > rows[mid][kT])
+    m.descent_rate_m_s = (rows[end][kZ1] - rows[mid][kZ1]) / (rows[end][kT] - rows[mid][kT]);
+  std::vector<double> up;
+  for (size_t i = mid; i <= end; ++i) {
+    m.amplitude_deg = std::max(m.amplitude_deg, rows[i][kAttitude]);
+    if (i > mid && rows[i - 1][kTheta] < 0 && rows[i][kTheta] >= 0) {
+      const auto& a = rows[i - 1];
+      const auto& b = rows[i];
+      up.push_back(a[kT] + (b[kT] - a[kT]) * -a[kTheta] / (b[kTheta] - a[kTheta]));
+    }
+  }
+  if (up.size() >= 2) m.period_s = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+  return m;
+}
+
+bool fly(const Case& c, DropMetrics& m, std::string& error) {
+  RunOptions options;
+  options.use_float = false;
+  RunOutput out;
+  if (run_case(c, options, out, error) != RunStatus::ok) return false;
+  m = measure(c, out.rows);
+  return true;
+}
+
+bool sensitivity(const Case& c, double fraction, SensitivityResult& out, std::string& error) {
+  out = SensitivityResult{};
+  out.fraction = fraction;
+  if (!(fraction > 0 && fraction < 0.5)) {
+    error = "--fraction: must be in (0, 0.5)";
+    return false;
+  }
+  if (!fly(c, out.base, error)) return false;
+  for (const DropInput& input : drop_inputs(c)) {
+    SensitivityRow row;
+    row.input = input.name;
+    row.base = input.base;
+    row.varied = input.base != 0;
+    if (row.varied) {
+      row.minus = input.base * (1 - fraction);
+      row.plus = input.base * (1 + fraction);
+      Case lo = c, hi = c;
+      input.set(lo, row.minus);
+      input.set(hi, row.plus);
+      std::string e;
+      if (!fly(lo, row.low, e) || !fly(hi, row.high, e)) {
+        error = input.name + " varied by " + fmt("%g", fraction) + ": " + e;
+        return false;
+      }
+    }
+    out.rows.push_back(row);
+  }
+  return true;
+}
+
+namespace {
+
+struct MetricView {
+  const char* name;
+  double DropMetrics::*field;
+};
+const MetricView kMetrics[] = {{"descent_rate_m_s", &DropMetrics::descent_rate_m_s},
+                               {"amplitude_deg", &DropMetrics::amplitude_deg},
+                               {"period_s", &DropMetrics::period_s},
+                               {"drift_m", &DropMetrics::drift_m}};
+
+}  // namespace
+
+std::string format_sensitivity_csv(const SensitivityResult& r) {
+  std::string s = "input,base,minus,plus";
+  for (const MetricView& mv : kMetrics)
+    s += std::string(",") + mv.name + "_minus," + mv.name + "_plus," + mv.name + "_per_unit";
+  s += "\n";
+  for (const SensitivityRow& row : r.rows) {
+    s += row.input + "," + fmt("%.10g", row.base);
+    if (!row.varied) {
+      s += ",,";
+      for (size_t k = 0; k < 4; ++k)
+        s += ",,,";
+      s += "\n";
+      continue;
+    }
+    s += "," + fmt("%.10g", row.minus) + "," + fmt("%.10g", row.plus);
+    for (const MetricView& mv : kMetrics) {
+      const double lo = row.low.*mv.field, hi = row.high.*mv.field;
+      s += "," + fmt("%.10g", lo) + "," + fmt("%.10g", hi) + "," +
+           fmt("%.10g", (hi - lo) / (2 * r.fraction));
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string format_sensitivity_report(const Case& c, const SensitivityResult& r) {
+  std::string s = "# chutedyn sensitivity: " + c.name + ", each input by +-" +
+                  fmt("%g", 100 * r.fraction) + " % (central differences, double)\n";
+  s += "# base: descent rate " + fmt("%.4f", r.base.descent_rate_m_s) + " m/s, amplitude " +
+       fmt("%.3f", r.base.amplitude_deg) + " deg, period " + fmt("%.3f", r.base.period_s) +
+       " s, drift " + fmt("%.3f", r.base.drift_m) + " m" +
+       (r.base.landed ? " (at the ground)\n" : " (at the end of the run)\n");
+  s += "# per input: the change of each result for +-1 (100 %) of the input, i.e.\n";
+  s += "# (result(+f) - result(-f)) / 2f, in the result's unit, and (elasticity) that\n";
+  s += "# divided by the base result: % per %\n";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-28s %12s  %19s  %19s  %19s  %19s\n", "input", "base",
+                "descent (m/s) [el]", "amplitude (deg) [el]", "period (s) [el]", "drift (m) [el]");
+  s += buf;
+  for (const SensitivityRow& row : r.rows) {
+    if (!row.varied) {
+      std::snprintf(buf, sizeof buf, "%-28s %12.6g  (0: not varied)\n", row.input.c_str(),
+                    row.base);
+      s += buf;
+      continue;
+    }
+    std::string cells;
+    for (const MetricView& mv : kMetrics) {
+      const double d = (row.high.*mv.field - row.low.*mv.field) / (2 * r.fraction);
+      const double b = r.base.*mv.field;
+      char cell[64];
+      if (std::abs(b) > 1e-9)
+        std::snprintf(cell, sizeof cell, "  %+10.4f [%+6.3f]", d, d / b);
+      else
+        std::snprintf(cell, sizeof cell, "  %+10.4f [   -  ]", d);
+      cells += cell;
+    }
+    std::snprintf(buf, sizeof buf, "%-28s %12.6g%s\n", row.input.c_str(), row.base, cells.c_str());
+    s += buf;
+  }
+  return s;
+}
+
+bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& out,
+                 std::string& error) {
+  out = MonteCarloResult{};
+  if (!(o.runs >= 1 && o.runs <= 1000000)) {
+    error = "--runs: must be 1 to 1000000";
+    return false;
+  }
+  if (!(o.sigma >= 0 && o.sigma < 0.3) || !(o.sigma_theta_deg >= 0 && o.sigma_theta_deg < 45)) {
+    error = "--sigma must be in [0, 0.3) and --sigma-theta-deg in [0, 45)";
+    return false;
+  }
+  if (!(o.duration_s >= 0 && std::isfinite(o.duration_s))) {
+    error = "--duration: must be > 0";
+    return false;
+  }
+  Case base = c;
+  if (o.duration_s > 0) {
+    std::int64_t k = 0;
+    if (!whole_multiple(o.duration_s, c.output_interval, k)) {
+      error = "--duration: must be a whole number of output intervals (" +
+              fmt("%g", c.output_interval) + " s)";
+      return false;
+    }
+    base.duration = o.duration_s;
+  }
+  const std::vector<DropInput> inputs = drop_inputs(base);
+  for (const DropInput& in : inputs)
+    out.input_names.push_back(in.name);
+  out.runs.resize(static_cast<size_t>(o.runs));
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = std::min(o.runs, o.threads > 0 ? o.threads : static_cast<int>(hw));
+  out.threads_used = threads;
+  std::atomic<int> next{0};
+  const auto worker = [&]() {
+    for (int i = next++; i < o.runs; i = next++) {
+      // The run's own generator: (seed, i) through splitmix64.
+      SplitMix64 mix{o.seed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(i)};
+      Xoshiro128StarStar g(mix.next());
+      Case x = base;
+      MonteCarloRun& run = out.runs[static_cast<size_t>(i)];
+      for (const DropInput& in : inputs) {
+        double z0 = 0, z1 = 0;
+        normal_pair<double>(g, z0, z1);  // one variate per input (z1 unused): a fixed stream
+        const double v =
+            in.additive ? in.base + o.sigma_theta_deg * z0 : in.base * (1 + o.sigma * z0);
+        in.set(x, v);
+        run.inputs.push_back(v);
+      }
+      for (WindSourceSpec& w : x.wind.sources)
+        if (w.type == WindType::dryden) w.seed = mix.next();
+      run.ok = fly(x, run.metrics, run.error);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool)
+    t.join();
+  return true;
+}
+
+std::string format_monte_carlo_csv(const MonteCarloResult& r) {
+  std::string s = "run,ok";
+  for (const std::string& n : r.input_names)
+    s += "," + n;
+  s += ",descent_rate_m_s,amplitude_deg,period_s,drift_m,landing_x_m,landing_y_m,landed\n";
+  for (size_t i = 0; i < r.runs.size(); ++i) {
+    const MonteCarloRun& run = r.runs[i];
+    s += std::to_string(i) + (run.ok ? ",1" : ",0");
+    for (double v : run.inputs)
+      s += "," + fmt("%.10g", v);
+    const DropMetrics& m = run.metrics;
+    for (double v :
+         {m.descent_rate_m_s, m.amplitude_deg, m.period_s, m.drift_m, m.landing_x_m, m.landing_y_m})
+      s += "," + (run.ok ? fmt("%.10g", v) : std::string());
+    s += run.ok ? (m.landed ? ",1\n" : ",0\n") : ",\n";
+  }
+  return s;
+}
+
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const size_t n = std::min(a.size(), b.size());
+  if (n < 2) return 0;
+  double ma = 0, mb = 0;
+  for (size_t i = 0; i < n; ++i) {
+    ma += a[i];
+    mb += b[i];
+  }
+  ma /= static_cast<double>(n);
+  mb /= static_cast<double>(n);
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < n; ++i) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
+}
+
+namespace {
+
+struct Importance {
+  std::string name;
+  double with_drift, with_descent;
+};
+
+// The inputs' correlations with drift and descent rate, by |with drift|
+// (then |with descent|) largest first, over the successful runs.
+std::vector<Importance> importance(const MonteCarloResult& r) {
+  std::vector<double> drift, descent;
+  for (const MonteCarloRun& run : r.runs)
+    if (run.ok) {
+      drift.push_back(run.metrics.drift_m);
+      descent.push_back(run.metrics.descent_rate_m_s);
+    }
+  std::vector<Importance> out;
+  for (size_t k = 0; k < r.input_names.size(); ++k) {
+    std::vector<double> v;
+    for (const MonteCarloRun& run : r.runs)
+      if (run.ok) v.push_back(run.inputs[k]);
+    out.push_back({r.input_names[k], correlation(v, drift), correlation(v, descent)});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Importance& a, const Importance& b) {
+    const double da = std::abs(a.with_drift), db = std::abs(b.with_drift);
+    return da != db ? da > db : std::abs(a.with_descent) > std::abs(b.with_descent);
+  });
+  return out;
+}
+
+struct Spread {
+  double mean = 0, sd = 0;
+};
+Spread spread(const std::vector<double>& v) {
+  Spread s;
+  if (v.empty()) return s;
+  for (double x : v)
+    s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  for (double x : v)
+    s.sd += (x - s.mean) * (x - s.mean);
+  s.sd = v.size() > 1 ? std::sqrt(s.sd / static_cast<double>(v.size() - 1)) : 0;
+  return s;
+}
+
+}  // namespace
+
+std::string format_monte_carlo_report(const Case& c, const MonteCarloResult& r) {
+  std::vector<double> descent, amplitude, period, drift, lx, ly;
+  int failed = 0, landed = 0;
+  for (const MonteCarloRun& run : r.runs) {
+    if (!run.ok) {
+      ++failed;
+      continue;
+    }
+    descent.push_back(run.metrics.descent_rate_m_s);
+    amplitude.push_back(run.metrics.amplitude_deg);
+    period.push_back(run.metrics.period_s);
+    drift.push_back(run.metrics.drift_m);
+    lx.push_back(run.metrics.landing_x_m);
+    ly.push_back(run.metrics.landing_y_m);
+    landed += run.metrics.landed ? 1 : 0;
+  }
+  std::string s = "# chutedyn montecarlo: " + c.name + ", " + std::to_string(r.runs.size()) +
+                  " runs on " + std::to_string(r.threads_used) + " threads, " +
+                  std::to_string(failed) + " failed, " + std::to_string(landed) +
+                  " reached the ground\n";
+  char buf[256];
+  const auto line = [&](const char* name, const std::vector<double>& v, const char* unit) {
+    const Spread sp = spread(v);
+    std::snprintf(buf, sizeof buf, "%-22s mean %10.4f  sd %9.4f %s\n", name, sp.mean, sp.sd, unit);
+    s += buf;
+  };
+  line("descent rate", descent, "m/s");
+  line("amplitude", amplitude, "deg");
+  line("period", period, "s");
+  line("drift", drift, "m");
+  line("landing x1", lx, "m");
+  line("landing y1", ly, "m");
+  // The footprint: the radius around the mean point that holds half the
+  // landings (CEP50), and 95 %.
+  const Spread sx = spread(lx), sy = spread(ly);
+  std::vector<double> miss;
+  for (size_t i = 0; i < lx.size(); ++i)
+    miss.push_back(std::hypot(lx[i] - sx.mean, ly[i] - sy.mean));
+  std::sort(miss.begin(), miss.end());
+  if (!miss.empty()) {
+    const auto quantile = [&](double q) {
+      return miss[std::min(miss.size() - 1,
+                           static_cast<size_t>(q * static_cast<double>(miss.size())))];
+    };
+    std::snprintf(buf, sizeof buf,
+                  "footprint: CEP50 %.3f m, 95 %% within %.3f m of the mean point\n", quantile(0.5),
+                  quantile(0.95));
+    s += buf;
+  }
+  s += "correlation with drift and with descent rate (most important first):\n";
+  for (const Importance& im : importance(r)) {
+    std::snprintf(buf, sizeof buf, "  %-28s drift %+7.3f  descent %+7.3f\n", im.name.c_str(),
+                  im.with_drift, im.with_descent);
+    s += buf;
+  }
+  return s;
+}
+
+bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarloResult& r,
+                      std::string& error) {
+  std::string script = "set terminal pngcairo size 900,700 noenhanced\n";
+  script += "$land << EOD\n";
+  for (const MonteCarloRun& run : r.runs)
+    if (run.ok)
+      script +=
+          fmt("%.6g", run.metrics.landing_y_m) + " " + fmt("%.6g", run.metrics.landing_x_m) + "\n";
+  script += "EOD\n";
+  script += "set output '" + prefix + "-footprint.png'\n";
+  script += "set title '" + c.name + ": landing footprint, " + std::to_string(r.runs.size()) +
+            " runs'\nset xlabel 'y1 east (m)'\nset ylabel 'x1 north (m)'\nset size ratio -1\n";
+  script += "set grid\nplot $land using 1:2 with points pt 7 ps 0.5 title 'landing points'\n";
+  script += "set output\nset size noratio\nset size 1,1\n";
+  const std::vector<Importance> im = importance(r);
+  script += "$imp << EOD\n";
+  for (size_t i = 0; i < im.size(); ++i)
+    script += std::to_string(i) + " \"" + im[i].name + "\" " + fmt("%.6g", im[i].with_drift) + " " +
+              fmt("%.6g", im[i].with_descent) + "\n";
+  script += "EOD\n";
+  script += "set output '" + prefix + "-importance.png'\n";
+  script += "set title '" + c.name + ": correlation of each input with the results'\n";
+  script += "set xlabel ''\nset ylabel 'correlation'\nset yrange [-1:1]\nset grid y\n";
+  script += "set style data histograms\nset style histogram clustered gap 1\n";
+  script += "set style fill solid 0.8\nset xtics rotate by -40 left\nset key top right\n";
+  script += "set bmargin 12\n";
+  script += "plot $imp using 3:xtic(2) title 'with drift', '' using 4 title 'with descent rate'\n";
+  script += "set output\n";
+  FILE* gp = popen("gnuplot", "w");
+  if (gp == nullptr) {
+    error = "cannot start gnuplot";
+    return false;
+  }
+  std::fwrite(script.data(), 1, script.size(), gp);
+  const int status = pclose(gp);
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+    error = "gnuplot failed (is it installed? apt-get install gnuplot-nox)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace chutedyn::host

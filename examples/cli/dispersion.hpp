@@ -1,0 +1,106 @@
+// Sensitivity analysis and Monte Carlo dispersion of a drop case (the
+// paper's "Further investigations"): which inputs change the descent rate,
+// the oscillation and the drift, and by how much (lib/docs/dispersion.md).
+// Host tool: strings, the heap and threads.
+#ifndef CHUTEDYN_EXAMPLES_DISPERSION_HPP
+#define CHUTEDYN_EXAMPLES_DISPERSION_HPP
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "case_file.hpp"
+
+namespace chutedyn::host {
+
+// What a drop is judged by. The window is the second half of the flight:
+// from half the landing time (or half the duration) to the landing (or the
+// end), where the first swing has passed.
+struct DropMetrics {
+  double descent_rate_m_s = 0;  // mean dz1/dt over the window
+  double amplitude_deg = 0;     // largest attitude in the window
+  double period_s = 0;          // mean spacing of theta's upward zero crossings; 0 if < 2
+  double landing_x_m = 0, landing_y_m = 0;  // where z1 reaches the ground, else the end
+  double drift_m = 0;                       // horizontal distance of that point from release
+  bool landed = false;  // the ground (origin_altitude > 0) was reached within the run
+};
+
+// One input that can be varied: its value in the case, and how to set it.
+struct DropInput {
+  std::string name;  // the case key, or table.cl_scale and the like
+  double base = 0;
+  bool additive = false;  // Monte Carlo: base + sigma z (angles) rather than base (1 + sigma z)
+  std::function<void(Case&, double)> set;
+};
+
+// The inputs of a case: apparent-mass coefficients (Lamb's values made
+// explicit when the case does not override them), masses, inertia, line
+// length, payload drag, scale factors of the table's columns, initial w
+// and theta.
+std::vector<DropInput> drop_inputs(const Case& c);
+
+// Flies the case in double and measures it. False with error on a failed
+// run (the step's status and time) or refused parameters.
+bool fly(const Case& c, DropMetrics& m, std::string& error);
+
+// The metrics of a finished run (exposed for tests).
+DropMetrics measure(const Case& c, const std::vector<std::array<double, 16>>& rows);
+
+struct SensitivityRow {
+  std::string input;
+  double base = 0, minus = 0, plus = 0;  // the input's values
+  bool varied = false;                   // false if the base is 0 (a fraction of it is 0)
+  DropMetrics low, high;
+};
+
+struct SensitivityResult {
+  DropMetrics base;
+  double fraction = 0;
+  std::vector<SensitivityRow> rows;
+};
+
+bool sensitivity(const Case& c, double fraction, SensitivityResult& out, std::string& error);
+std::string format_sensitivity_csv(const SensitivityResult& r);
+std::string format_sensitivity_report(const Case& c, const SensitivityResult& r);
+
+struct MonteCarloOptions {
+  int runs = 1000;
+  std::uint64_t seed = 1;
+  double sigma = 0.05;           // relative standard deviation of the multiplicative inputs
+  double sigma_theta_deg = 5.0;  // standard deviation of the initial theta, deg
+  int threads = 0;               // 0: every hardware thread
+  double duration_s = 0;         // > 0: overrides the case's duration (to reach the ground)
+};
+
+struct MonteCarloRun {
+  std::vector<double> inputs;  // in drop_inputs() order
+  DropMetrics metrics;
+  bool ok = false;
+  std::string error;
+};
+
+struct MonteCarloResult {
+  std::vector<std::string> input_names;
+  std::vector<MonteCarloRun> runs;  // by run index, whatever the threads
+  int threads_used = 0;
+};
+
+// Run i draws its inputs from a generator seeded by (seed, i) alone, so the
+// result is the same on any number of threads. A Dryden source's seed is
+// drawn too (each run its own turbulence).
+bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& out,
+                 std::string& error);
+std::string format_monte_carlo_csv(const MonteCarloResult& r);
+// Means, spreads, the footprint and the correlations, most important first.
+std::string format_monte_carlo_report(const Case& c, const MonteCarloResult& r);
+// PREFIX-footprint.png and PREFIX-importance.png with gnuplot.
+bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarloResult& r,
+                      std::string& error);
+
+// Pearson's correlation of two equal-length series; 0 if either is constant.
+double correlation(const std::vector<double>& a, const std::vector<double>& b);
+
+}  // namespace chutedyn::host
+
+#endif  // CHUTEDYN_EXAMPLES_DISPERSION_HPP
