@@ -213,6 +213,16 @@ TEST(CaseFileTest, EachProblemIsNamed) {
          j["canopy"]["apparent_mass_coefficients"] = {{"k1", 0.3}};
        },
        "canopy.apparent_mass_coefficients.k3: missing required key"},
+      {"plane symmetry incomplete",
+       [](json& j) {
+         j["canopy"]["plane_symmetry"] = {{"inertia_y", 20.0}, {"k2", 0.4}};
+       },
+       "canopy.plane_symmetry.k2p: missing required key"},
+      {"plane symmetry negative",
+       [](json& j) {
+         j["canopy"]["plane_symmetry"] = {{"inertia_y", -1.0}, {"k2", 0.4}, {"k2p", 0.3}};
+       },
+       "canopy.plane_symmetry: inertia_y, k2 and k2p must be finite and >= 0"},
       {"output interval not a multiple of the step",
        [](json& j) { j["integration"]["output_interval"] = 0.015; },
        "integration.output_interval: must be a positive multiple of integration.step"},
@@ -234,6 +244,22 @@ TEST(CaseFileTest, EachProblemIsNamed) {
     EXPECT_NE(error.find(bad.expected), std::string::npos) << bad.name << ": got '" << error << "'";
     EXPECT_EQ(error.rfind(path, 0), 0u) << bad.name << ": the message starts with the file";
   }
+}
+
+TEST(CaseFileTest, PlaneSymmetryReachesTheParameters) {
+  json j = reference_json();
+  j["canopy"]["plane_symmetry"] = {{"inertia_y", 20.0}, {"k2", 0.4}, {"k2p", 0.3}};
+  const std::string path = write_case(scratch_dir("plane"), j);
+  host::Case c;
+  std::string error;
+  ASSERT_TRUE(host::load_case(path, c, error)) << error;
+  const Parameters<double> p = host::make_parameters<double>(c);
+  EXPECT_TRUE(p.canopy.plane_symmetry.enabled);
+  EXPECT_EQ(p.canopy.plane_symmetry.inertia_y_kg_m2, 20.0);
+  EXPECT_EQ(p.canopy.plane_symmetry.k2, 0.4);
+  EXPECT_EQ(p.canopy.plane_symmetry.k2p, 0.3);
+  ASSERT_TRUE(host::load_case(case_path("flat-circular-still-air.json"), c, error)) << error;
+  EXPECT_FALSE(host::make_parameters<double>(c).canopy.plane_symmetry.enabled);
 }
 
 TEST(CaseFileTest, BadTablesNameTheFileAndLine) {

@@ -143,7 +143,7 @@ bool read_canopy(const json& j, Case& c, std::string& err) {
   Reader r(j, "canopy", err);
   if (!r.only({"nominal_diameter", "inflated_diameter", "apex_to_centroid", "ellipsoid_axis_ratio",
                "mass", "inertia_equatorial", "inertia_axial", "aero_table",
-               "apparent_mass_coefficients"}))
+               "apparent_mass_coefficients", "plane_symmetry"}))
     return false;
   std::string table;
   if (!(r.number("nominal_diameter", c.nominal_diameter, true) &&
@@ -164,6 +164,15 @@ bool read_canopy(const json& j, Case& c, std::string& err) {
           rk.number("k3p", c.k3p, true)))
       return false;
     c.has_apparent_mass = true;
+  }
+  if (r.has("plane_symmetry")) {
+    const json* k = r.object("plane_symmetry", false);
+    if (k == nullptr) return false;
+    Reader rk(*k, "canopy.plane_symmetry", err);
+    if (!(rk.only({"inertia_y", "k2", "k2p"}) && rk.number("inertia_y", c.inertia_y, true) &&
+          rk.number("k2", c.k2, true) && rk.number("k2p", c.k2p, true)))
+      return false;
+    c.plane_symmetric = true;
   }
   c.aero_table_path = (!table.empty() && table[0] == '/') ? table : folder_of(c.path) + table;
   return true;

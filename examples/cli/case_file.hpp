@@ -51,6 +51,8 @@ struct Case {
   std::vector<TableRow> table;
   bool has_apparent_mass = false;
   double k1 = 0, k3 = 0, k1p = 0, k3p = 0;
+  bool plane_symmetric = false;  // canopy.plane_symmetry (lib/docs/plane_symmetry.md)
+  double inertia_y = 0, k2 = 0, k2p = 0;
   double payload_mass = 0, payload_distance = 0, payload_cd = 0, payload_area = 0;
   double payload_inertia_equatorial = 0, payload_inertia_axial = 0;
   // Initial state, SI and radians (the file's _deg keys converted).
@@ -88,6 +90,7 @@ Parameters<Scalar> make_parameters(const Case& c) {
   p.canopy.inertia_axial_kg_m2 = s(c.canopy_inertia_axial);
   p.canopy.override_apparent_mass = c.has_apparent_mass;
   p.canopy.apparent_mass = {s(c.k1), s(c.k3), s(c.k1p), s(c.k3p)};
+  p.canopy.plane_symmetry = {c.plane_symmetric, s(c.inertia_y), s(c.k2), s(c.k2p)};
   p.payload.mass_kg = s(c.payload_mass);
   p.payload.distance_m = s(c.payload_distance);
   p.payload.drag_coefficient = s(c.payload_cd);

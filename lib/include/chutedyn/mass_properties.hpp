@@ -91,17 +91,26 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
   const Scalar ih3 = (Scalar(1) + k.k3p) * ie_ax;
 
   body_mass_kg = c.mass_kg + p.mass_kg;
+  const Scalar payload_transverse =
+      p.inertia_equatorial_kg_m2 + p.mass_kg * p.distance_m * p.distance_m;
   M1 = M2 = body_mass_kg + mh1;
   M3 = body_mass_kg + mh3;
-  I1 = I2 = c.inertia_equatorial_kg_m2 + p.inertia_equatorial_kg_m2 +
-            p.mass_kg * p.distance_m * p.distance_m + ih1;
+  I1 = I2 = c.inertia_equatorial_kg_m2 + payload_transverse + ih1;
   I3 = c.inertia_axial_kg_m2 + p.inertia_axial_kg_m2 + ih3;
+  if (c.plane_symmetry.enabled) {
+    // The y axis's own values; the included air's spheroid is the same, its
+    // apparent part along and about y is k2, k2'.
+    const PlaneSymmetry<Scalar>& ps = c.plane_symmetry;
+    M2 = body_mass_kg + (Scalar(1) + ps.k2) * included_mass_kg;
+    I2 = ps.inertia_y_kg_m2 + payload_transverse + (Scalar(1) + ps.k2p) * ie_eq;
+  }
   A3 = p.mass_kg * p.distance_m;
 
   if (!(body_mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   // Determinant of the (U, Q) and (V, P) blocks; checked relative to the
   // product so that rounding cannot make a singular matrix look invertible.
-  if (!(M1 * I2 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2))
+  if (!(M1 * I2 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2) ||
+      !(M2 * I1 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
     return Status::pitch_coupling_singular;
   if (!(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
 

@@ -10,6 +10,18 @@
 
 namespace chutedyn {
 
+// A canopy symmetric about its x-z plane only (drive slots, a gliding
+// canopy; lib/docs/plane_symmetry.md): its y axis has its own inertia and
+// apparent-mass coefficients, so I1 != I2 and M1 != M2. Off (the default):
+// the paper's axisymmetric canopy.
+template <typename Scalar>
+struct PlaneSymmetry {
+  bool enabled = false;
+  Scalar inertia_y_kg_m2 = 0;  // own inertia about y through C (inertia_equatorial: about x)
+  Scalar k2 = 0;               // apparent mass along y, as k1 is along x
+  Scalar k2p = 0;              // apparent inertia about y, as k1' is about x
+};
+
 template <typename Scalar>
 struct CanopyParameters {
   Scalar nominal_diameter_m = 0;              // D0: reference length, S0 = pi D0^2 / 4
@@ -22,6 +34,7 @@ struct CanopyParameters {
   // When true, apparent_mass replaces Lamb's coefficients for beta.
   bool override_apparent_mass = false;
   ApparentMassCoefficients<Scalar> apparent_mass{};
+  PlaneSymmetry<Scalar> plane_symmetry{};
 };
 
 template <typename Scalar>
@@ -89,6 +102,11 @@ Status Parameters<Scalar>::validate_fields() const {
     const auto& k = c.apparent_mass;
     if (!(non_negative(k.k1) && non_negative(k.k3) && non_negative(k.k1p) && non_negative(k.k3p)))
       return Status::apparent_mass_override_invalid;
+  }
+  if (c.plane_symmetry.enabled) {
+    const auto& ps = c.plane_symmetry;
+    if (!(non_negative(ps.inertia_y_kg_m2) && non_negative(ps.k2) && non_negative(ps.k2p)))
+      return Status::plane_symmetry_invalid;
   }
   const auto& p = payload;
   if (!non_negative(p.mass_kg)) return Status::payload_mass_invalid;

@@ -91,6 +91,11 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableDat
         c.apparent_mass.k3, c.apparent_mass.k1p, c.apparent_mass.k3p})
     f.add(x);
   f.add(static_cast<std::uint8_t>(c.override_apparent_mass ? 1 : 0));
+  // Only when on, so that every axisymmetric configuration keeps its
+  // fingerprint (and its snapshots stay readable).
+  if (c.plane_symmetry.enabled)
+    for (Scalar x : {c.plane_symmetry.inertia_y_kg_m2, c.plane_symmetry.k2, c.plane_symmetry.k2p})
+      f.add(x);
   const PayloadParameters<Scalar>& l = p.payload;
   for (Scalar x :
        {l.mass_kg, l.distance_m, l.drag_coefficient, l.reference_area_m2,

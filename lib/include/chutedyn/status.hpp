@@ -86,11 +86,13 @@ enum class Status : std::uint8_t {
   // Stability analysis (stability.hpp)
   trim_not_converged,
   eigenvalues_not_converged,
+
+  // Plane symmetry (parameters.hpp)
+  plane_symmetry_invalid,
 };
 
 // One past the last Status value (for tables and the C API's checks).
-inline constexpr unsigned kStatusCount =
-    static_cast<unsigned>(Status::eigenvalues_not_converged) + 1u;
+inline constexpr unsigned kStatusCount = static_cast<unsigned>(Status::plane_symmetry_invalid) + 1u;
 
 // Human-readable name of a status; never null.
 constexpr const char* status_name(Status s) {
@@ -132,8 +134,8 @@ constexpr const char* status_name(Status s) {
     case Status::total_mass_not_positive:
       return "canopy.mass + payload.mass must be > 0";
     case Status::pitch_coupling_singular:
-      return "mass matrix singular: M1*I2 <= A3^2 (payload.mass * payload.distance too large "
-             "for the inertias)";
+      return "mass matrix singular: M1*I2 <= A3^2 (or M2*I1 with plane symmetry; "
+             "payload.mass * payload.distance too large for the inertias)";
     case Status::axial_inertia_not_positive:
       return "mass matrix singular: I3 <= 0 (canopy.inertia_axial + payload.inertia_axial + "
              "included air)";
@@ -219,6 +221,8 @@ constexpr const char* status_name(Status s) {
              "converge, or left the Euler range)";
     case Status::eigenvalues_not_converged:
       return "stability: the Jacobian is not finite or its eigenvalues did not converge";
+    case Status::plane_symmetry_invalid:
+      return "canopy.plane_symmetry: inertia_y, k2 and k2p must be finite and >= 0";
   }
   return "unknown status";
 }

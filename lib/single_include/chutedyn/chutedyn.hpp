@@ -133,11 +133,13 @@ enum class Status : std::uint8_t {
   // Stability analysis (stability.hpp)
   trim_not_converged,
   eigenvalues_not_converged,
+
+  // Plane symmetry (parameters.hpp)
+  plane_symmetry_invalid,
 };
 
 // One past the last Status value (for tables and the C API's checks).
-inline constexpr unsigned kStatusCount =
-    static_cast<unsigned>(Status::eigenvalues_not_converged) + 1u;
+inline constexpr unsigned kStatusCount = static_cast<unsigned>(Status::plane_symmetry_invalid) + 1u;
 
 // Human-readable name of a status; never null.
 constexpr const char* status_name(Status s) {
@@ -179,8 +181,8 @@ constexpr const char* status_name(Status s) {
     case Status::total_mass_not_positive:
       return "canopy.mass + payload.mass must be > 0";
     case Status::pitch_coupling_singular:
-      return "mass matrix singular: M1*I2 <= A3^2 (payload.mass * payload.distance too large "
-             "for the inertias)";
+      return "mass matrix singular: M1*I2 <= A3^2 (or M2*I1 with plane symmetry; "
+             "payload.mass * payload.distance too large for the inertias)";
     case Status::axial_inertia_not_positive:
       return "mass matrix singular: I3 <= 0 (canopy.inertia_axial + payload.inertia_axial + "
              "included air)";
@@ -266,6 +268,8 @@ constexpr const char* status_name(Status s) {
              "converge, or left the Euler range)";
     case Status::eigenvalues_not_converged:
       return "stability: the Jacobian is not finite or its eigenvalues did not converge";
+    case Status::plane_symmetry_invalid:
+      return "canopy.plane_symmetry: inertia_y, k2 and k2p must be finite and >= 0";
   }
   return "unknown status";
 }
@@ -2081,6 +2085,18 @@ class DrydenTurbulence {
 
 namespace chutedyn {
 
+// A canopy symmetric about its x-z plane only (drive slots, a gliding
+// canopy; lib/docs/plane_symmetry.md): its y axis has its own inertia and
+// apparent-mass coefficients, so I1 != I2 and M1 != M2. Off (the default):
+// the paper's axisymmetric canopy.
+template <typename Scalar>
+struct PlaneSymmetry {
+  bool enabled = false;
+  Scalar inertia_y_kg_m2 = 0;  // own inertia about y through C (inertia_equatorial: about x)
+  Scalar k2 = 0;               // apparent mass along y, as k1 is along x
+  Scalar k2p = 0;              // apparent inertia about y, as k1' is about x
+};
+
 template <typename Scalar>
 struct CanopyParameters {
   Scalar nominal_diameter_m = 0;              // D0: reference length, S0 = pi D0^2 / 4
@@ -2093,6 +2109,7 @@ struct CanopyParameters {
   // When true, apparent_mass replaces Lamb's coefficients for beta.
   bool override_apparent_mass = false;
   ApparentMassCoefficients<Scalar> apparent_mass{};
+  PlaneSymmetry<Scalar> plane_symmetry{};
 };
 
 template <typename Scalar>
@@ -2160,6 +2177,11 @@ Status Parameters<Scalar>::validate_fields() const {
     const auto& k = c.apparent_mass;
     if (!(non_negative(k.k1) && non_negative(k.k3) && non_negative(k.k1p) && non_negative(k.k3p)))
       return Status::apparent_mass_override_invalid;
+  }
+  if (c.plane_symmetry.enabled) {
+    const auto& ps = c.plane_symmetry;
+    if (!(non_negative(ps.inertia_y_kg_m2) && non_negative(ps.k2) && non_negative(ps.k2p)))
+      return Status::plane_symmetry_invalid;
   }
   const auto& p = payload;
   if (!non_negative(p.mass_kg)) return Status::payload_mass_invalid;
@@ -2274,17 +2296,26 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
   const Scalar ih3 = (Scalar(1) + k.k3p) * ie_ax;
 
   body_mass_kg = c.mass_kg + p.mass_kg;
+  const Scalar payload_transverse =
+      p.inertia_equatorial_kg_m2 + p.mass_kg * p.distance_m * p.distance_m;
   M1 = M2 = body_mass_kg + mh1;
   M3 = body_mass_kg + mh3;
-  I1 = I2 = c.inertia_equatorial_kg_m2 + p.inertia_equatorial_kg_m2 +
-            p.mass_kg * p.distance_m * p.distance_m + ih1;
+  I1 = I2 = c.inertia_equatorial_kg_m2 + payload_transverse + ih1;
   I3 = c.inertia_axial_kg_m2 + p.inertia_axial_kg_m2 + ih3;
+  if (c.plane_symmetry.enabled) {
+    // The y axis's own values; the included air's spheroid is the same, its
+    // apparent part along and about y is k2, k2'.
+    const PlaneSymmetry<Scalar>& ps = c.plane_symmetry;
+    M2 = body_mass_kg + (Scalar(1) + ps.k2) * included_mass_kg;
+    I2 = ps.inertia_y_kg_m2 + payload_transverse + (Scalar(1) + ps.k2p) * ie_eq;
+  }
   A3 = p.mass_kg * p.distance_m;
 
   if (!(body_mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   // Determinant of the (U, Q) and (V, P) blocks; checked relative to the
   // product so that rounding cannot make a singular matrix look invertible.
-  if (!(M1 * I2 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2))
+  if (!(M1 * I2 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2) ||
+      !(M2 * I1 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
     return Status::pitch_coupling_singular;
   if (!(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
 
@@ -3563,6 +3594,11 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableDat
         c.apparent_mass.k3, c.apparent_mass.k1p, c.apparent_mass.k3p})
     f.add(x);
   f.add(static_cast<std::uint8_t>(c.override_apparent_mass ? 1 : 0));
+  // Only when on, so that every axisymmetric configuration keeps its
+  // fingerprint (and its snapshots stay readable).
+  if (c.plane_symmetry.enabled)
+    for (Scalar x : {c.plane_symmetry.inertia_y_kg_m2, c.plane_symmetry.k2, c.plane_symmetry.k2p})
+      f.add(x);
   const PayloadParameters<Scalar>& l = p.payload;
   for (Scalar x :
        {l.mass_kg, l.distance_m, l.drag_coefficient, l.reference_area_m2,
