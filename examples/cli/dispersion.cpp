@@ -1,13 +1,12 @@
 #include "dispersion.hpp"
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <thread>
 
+#include "plot.hpp"
 #include "run_case.hpp"
 
 namespace chutedyn::host {
@@ -468,18 +467,7 @@ bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarlo
   script += "set bmargin 12\n";
   script += "plot $imp using 3:xtic(2) title 'with drift', '' using 4 title 'with descent rate'\n";
   script += "set output\n";
-  FILE* gp = popen("gnuplot", "w");
-  if (gp == nullptr) {
-    error = "cannot start gnuplot";
-    return false;
-  }
-  std::fwrite(script.data(), 1, script.size(), gp);
-  const int status = pclose(gp);
-  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
-    error = "gnuplot failed (is it installed? apt-get install gnuplot-nox)";
-    return false;
-  }
-  return true;
+  return run_gnuplot(script, error);
 }
 
 }  // namespace chutedyn::host

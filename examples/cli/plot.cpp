@@ -68,6 +68,10 @@ bool write_plots(const std::string& prefix, const std::string& title,
   }
   script += "\nset output\n";
 
+  return run_gnuplot(script, error);
+}
+
+bool run_gnuplot(const std::string& script, std::string& error) {
   FILE* gp = popen("gnuplot", "w");
   if (gp == nullptr) {
     error = "cannot start gnuplot";

@@ -21,6 +21,10 @@ struct PlotSeries {
 bool write_plots(const std::string& prefix, const std::string& title,
                  const std::vector<PlotSeries>& series, std::string& error);
 
+// Feeds a gnuplot script to gnuplot; false with a message if it cannot be
+// started or fails.
+bool run_gnuplot(const std::string& script, std::string& error);
+
 }  // namespace chutedyn::host
 
 #endif  // CHUTEDYN_EXAMPLES_PLOT_HPP

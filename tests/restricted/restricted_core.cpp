@@ -12,16 +12,31 @@
 
 namespace {
 
+// The aeroconical-like canopy and its three-point table, shared below.
 template <typename S>
-int run_descent(double* w_final, double* attitude_final) {
+chutedyn::Parameters<S> canopy_parameters() {
   using namespace chutedyn;
   Parameters<S> p;
   p.canopy = {S(7.32), S(4.9776), S(1.2444), S(0.5), S(8), S(12), S(20)};
   p.payload = {S(100), S(4.5), S(0.9), S(0.25), S(8), S(2)};
+  return p;
+}
+
+template <typename S>
+chutedyn::AeroTableData<S> three_point_table() {
+  using namespace chutedyn;
   AeroTableData<S> table;
   table.add_point(S(0), S(0), S(0.80), S(0));
   table.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10));
   table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
+  return table;
+}
+
+template <typename S>
+int run_descent(double* w_final, double* attitude_final) {
+  using namespace chutedyn;
+  const Parameters<S> p = canopy_parameters<S>();
+  const AeroTableData<S> table = three_point_table<S>();
   InitialState<S> x0;
   x0.w_m_s = S(30);
   x0.theta_rad = deg_to_rad(S(2));
@@ -47,9 +62,7 @@ int run_descent(double* w_final, double* attitude_final) {
 template <typename S>
 int run_sensor_drop(double* y1_final) {
   using namespace chutedyn;
-  Parameters<S> p;
-  p.canopy = {S(7.32), S(4.9776), S(1.2444), S(0.5), S(8), S(12), S(20)};
-  p.payload = {S(100), S(4.5), S(0.9), S(0.25), S(8), S(2)};
+  const Parameters<S> p = canopy_parameters<S>();
   AeroTableData<S> table;
   table.add_point(S(0), S(0), S(0.80), S(0));
   table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
@@ -101,13 +114,8 @@ int run_sensor_drop(double* y1_final) {
 template <typename S>
 int run_stability(double* descent_m_s, double* least_stable_per_s) {
   using namespace chutedyn;
-  Parameters<S> p;
-  p.canopy = {S(7.32), S(4.9776), S(1.2444), S(0.5), S(8), S(12), S(20)};
-  p.payload = {S(100), S(4.5), S(0.9), S(0.25), S(8), S(2)};
-  AeroTableData<S> table;
-  table.add_point(S(0), S(0), S(0.80), S(0));
-  table.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10));
-  table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
+  const Parameters<S> p = canopy_parameters<S>();
+  const AeroTableData<S> table = three_point_table<S>();
   Model<S> model;
   if (model.init(p, table) != Status::ok) return 1;
   Trim<S> trim;
