@@ -29,6 +29,7 @@ add_executable(chutedyn_tests
   free_fall_test.cpp
   golden_test.cpp
   integrator_test.cpp
+  kirchhoff_test.cpp
   lamb_test.cpp
   mass_matrix_test.cpp
   nmea_test.cpp

@@ -86,6 +86,16 @@ TEST(CaseFileTest, EachProblemIsNamed) {
       {"origin altitude without the standard atmosphere",
        [](json& j) { j["environment"]["origin_altitude_msl"] = 100.0; },
        "environment.origin_altitude_msl: only with \"atmosphere\": \"us1976\""},
+      {"unknown equations of motion", [](json& j) { j["model"]["equations_of_motion"] = "newton"; },
+       "model.equations_of_motion: \"newton\" is not paper or kirchhoff"},
+      {"Munk option without Kirchhoff",
+       [](json& j) { j["model"]["table_includes_munk_moment"] = true; },
+       "model.table_includes_munk_moment: only with \"equations_of_motion\": \"kirchhoff\""},
+      {"Munk option not a boolean",
+       [](json& j) {
+         j["model"] = {{"equations_of_motion", "kirchhoff"}, {"table_includes_munk_moment", 1}};
+       },
+       "model.table_includes_munk_moment: expected true or false, got a number"},
       {"key of another wind type",
        [](json& j) {
          j["wind"]["velocity"] = {1, 2, 3};
@@ -260,6 +270,22 @@ TEST(CaseFileTest, PlaneSymmetryReachesTheParameters) {
   EXPECT_EQ(p.canopy.plane_symmetry.k2p, 0.3);
   ASSERT_TRUE(host::load_case(case_path("flat-circular-still-air.json"), c, error)) << error;
   EXPECT_FALSE(host::make_parameters<double>(c).canopy.plane_symmetry.enabled);
+}
+
+TEST(CaseFileTest, EquationsOfMotionReachTheParameters) {
+  json j = reference_json();
+  j["model"] = {{"equations_of_motion", "kirchhoff"}, {"table_includes_munk_moment", true}};
+  const std::string path = write_case(scratch_dir("kirchhoff"), j);
+  host::Case c;
+  std::string error;
+  ASSERT_TRUE(host::load_case(path, c, error)) << error;
+  Parameters<double> p = host::make_parameters<double>(c);
+  EXPECT_EQ(p.equations_of_motion, EquationsOfMotion::kirchhoff);
+  EXPECT_TRUE(p.table_includes_munk_moment);
+  ASSERT_TRUE(host::load_case(case_path("flat-circular-still-air.json"), c, error)) << error;
+  p = host::make_parameters<double>(c);
+  EXPECT_EQ(p.equations_of_motion, EquationsOfMotion::paper);
+  EXPECT_FALSE(p.table_includes_munk_moment);
 }
 
 TEST(CaseFileTest, BadTablesNameTheFileAndLine) {

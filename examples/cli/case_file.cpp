@@ -73,6 +73,14 @@ class Reader {
     return true;
   }
 
+  bool boolean(const char* name, bool& out, bool required) {
+    if (!object_.contains(name)) return !required || missing(name);
+    const json& v = object_.at(name);
+    if (!v.is_boolean()) return wrong(name, "true or false", v);
+    out = v.get<bool>();
+    return true;
+  }
+
   bool degrees(const char* name, double& out_rad) {
     double deg = 0;
     if (!number(name, deg, false)) return false;
@@ -400,8 +408,8 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
     return false;
   }
   Reader r(root, "", err);
-  if (!(r.only({"name", "description", "environment", "canopy", "payload", "initial", "wind",
-                "integration"}) &&
+  if (!(r.only({"name", "description", "environment", "model", "canopy", "payload", "initial",
+                "wind", "integration"}) &&
         r.text("name", c.name, true) && r.text("description", c.description, false)))
     return false;
   if (r.has("environment")) {
@@ -420,6 +428,24 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
     }
     if (c.atmosphere == "constant" && e->contains("origin_altitude_msl")) {
       err = "environment.origin_altitude_msl: only with \"atmosphere\": \"us1976\"";
+      return false;
+    }
+  }
+  if (r.has("model")) {
+    const json* m = r.object("model", false);
+    if (m == nullptr) return false;
+    Reader rm(*m, "model", err);
+    if (!(rm.only({"equations_of_motion", "table_includes_munk_moment"}) &&
+          rm.text("equations_of_motion", c.equations_of_motion, false) &&
+          rm.boolean("table_includes_munk_moment", c.table_includes_munk_moment, false)))
+      return false;
+    if (c.equations_of_motion != "paper" && c.equations_of_motion != "kirchhoff") {
+      err =
+          "model.equations_of_motion: \"" + c.equations_of_motion + "\" is not paper or kirchhoff";
+      return false;
+    }
+    if (c.table_includes_munk_moment && c.equations_of_motion != "kirchhoff") {
+      err = "model.table_includes_munk_moment: only with \"equations_of_motion\": \"kirchhoff\"";
       return false;
     }
   }

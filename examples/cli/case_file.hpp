@@ -41,9 +41,11 @@ struct Case {
   std::string path;  // the case file as given
   std::string name, description;
   double rho = 1.225, g = 9.80665;
-  double origin_altitude = 0;           // altitude above ground of the Earth origin, m
-  std::string atmosphere = "constant";  // or "us1976" (lib/docs/atmosphere.md)
-  double origin_altitude_msl = 0;       // altitude above mean sea level of the origin, m
+  double origin_altitude = 0;                 // altitude above ground of the Earth origin, m
+  std::string atmosphere = "constant";        // or "us1976" (lib/docs/atmosphere.md)
+  double origin_altitude_msl = 0;             // altitude above mean sea level of the origin, m
+  std::string equations_of_motion = "paper";  // or "kirchhoff" (lib/docs/kirchhoff.md)
+  bool table_includes_munk_moment = false;    // kirchhoff only
   double nominal_diameter = 0, inflated_diameter = 0, apex_to_centroid = 0;
   double ellipsoid_axis_ratio = 0.5;
   double canopy_mass = 0, canopy_inertia_equatorial = 0, canopy_inertia_axial = 0;
@@ -81,6 +83,9 @@ Parameters<Scalar> make_parameters(const Case& c) {
   p.environment.atmosphere =
       c.atmosphere == "us1976" ? AtmosphereModel::us1976 : AtmosphereModel::constant_density;
   p.environment.origin_altitude_msl_m = s(c.origin_altitude_msl);
+  p.equations_of_motion = c.equations_of_motion == "kirchhoff" ? EquationsOfMotion::kirchhoff
+                                                               : EquationsOfMotion::paper;
+  p.table_includes_munk_moment = c.table_includes_munk_moment;
   p.canopy.nominal_diameter_m = s(c.nominal_diameter);
   p.canopy.inflated_diameter_m = s(c.inflated_diameter);
   p.canopy.apex_to_centroid_m = s(c.apex_to_centroid);

@@ -130,8 +130,9 @@ CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_ALTITUDE_OUTSIDE_ATMOSPHERE, altitude_outsi
 CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TRIM_NOT_CONVERGED, trim_not_converged);
 CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_EIGENVALUES_NOT_CONVERGED, eigenvalues_not_converged);
 CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID, plane_symmetry_invalid);
+CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID, equations_of_motion_invalid);
 #undef CHUTEDYN_SAME_STATUS
-static_assert(chutedyn::kStatusCount == 58u, "a Status was added: add it to chutedyn.h");
+static_assert(chutedyn::kStatusCount == 59u, "a Status was added: add it to chutedyn.h");
 
 chutedyn_status to_c(Status s) {
   return static_cast<chutedyn_status>(static_cast<int>(s));

@@ -91,7 +91,7 @@ static unsigned char snap[CHUTEDYN_SNAPSHOT_MAX_BYTES], forged[CHUTEDYN_SNAPSHOT
 
 static void test_status_names(void) {
   int v, unknown = 0;
-  for (v = 0; v <= 57; ++v) {
+  for (v = 0; v <= 58; ++v) {
     const char* name = chutedyn_status_name((chutedyn_status)v);
     if (name == NULL || strcmp(name, "unknown status") == 0) ++unknown;
   }
@@ -101,7 +101,7 @@ static void test_status_names(void) {
   }
   CHECK(unknown == 0);
   CHECK(strcmp(chutedyn_status_name(CHUTEDYN_STATUS_OK), "ok") == 0);
-  CHECK(strcmp(chutedyn_status_name((chutedyn_status)58), "unknown status") == 0);
+  CHECK(strcmp(chutedyn_status_name((chutedyn_status)59), "unknown status") == 0);
   CHECK(strcmp(chutedyn_status_name((chutedyn_status)99), "unknown status") == 0);
   CHECK(strstr(chutedyn_status_name(CHUTEDYN_STATUS_TABLE_NOT_MONOTONIC), "strictly increasing") !=
         NULL);

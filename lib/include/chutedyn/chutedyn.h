@@ -122,9 +122,10 @@ typedef enum chutedyn_status {
   CHUTEDYN_STATUS_WIND_MODE_INVALID = 52,
   CHUTEDYN_STATUS_ATMOSPHERE_INVALID = 53,
   CHUTEDYN_STATUS_ALTITUDE_OUTSIDE_ATMOSPHERE = 54,
-  CHUTEDYN_STATUS_TRIM_NOT_CONVERGED = 55,        /* stability.hpp (C++ only) */
-  CHUTEDYN_STATUS_EIGENVALUES_NOT_CONVERGED = 56, /* stability.hpp (C++ only) */
-  CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID = 57,    /* C++ and case files only */
+  CHUTEDYN_STATUS_TRIM_NOT_CONVERGED = 55,          /* stability.hpp (C++ only) */
+  CHUTEDYN_STATUS_EIGENVALUES_NOT_CONVERGED = 56,   /* stability.hpp (C++ only) */
+  CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID = 57,      /* C++ and case files only */
+  CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID = 58, /* C++ and case files only */
 
   /* C API only */
   CHUTEDYN_STATUS_NULL_ARGUMENT = 100,        /* a required pointer is NULL */

@@ -75,11 +75,23 @@ class Model {
     half_s0_ = s0 / Scalar(2);
     half_cdp_sp_ = params.payload.drag_coefficient * params.payload.reference_area_m2 / Scalar(2);
     standard_atmosphere_ = params.environment.atmosphere == AtmosphereModel::us1976;
+    kirchhoff_ = params.equations_of_motion == EquationsOfMotion::kirchhoff;
+    munk_in_equations_ = !params.table_includes_munk_moment;
     origin_altitude_msl_m_ = params.environment.origin_altitude_msl_m;
     l_ = params.payload.distance_m;
     g_ = params.environment.gravity_m_s2;
     initialised_ = true;
     return Status::ok;
+  }
+
+  // Kirchhoff's equations need the rate of change of the wind along the
+  // canopy's path, taken as the central difference over +-interval/2
+  // (lib/docs/kirchhoff.md): Simulator::init sets it to the step, so the
+  // evaluations' windows tile the time axis and a wind jump's impulse
+  // is kept whole. Ignored by the paper's equations; must be > 0.
+  void set_wind_rate_interval(Scalar interval_s) {
+    if (std::isfinite(interval_s) && interval_s > Scalar(0))
+      wind_rate_half_interval_s_ = interval_s / Scalar(2);
   }
 
   bool initialised() const { return initialised_; }
@@ -108,6 +120,9 @@ class Model {
   // The standard atmosphere's (the offsets of the members above stay
   // within one load's reach on the Cortex-M).
   bool standard_atmosphere_ = false;  // us1976: the densities per evaluation
+  bool kirchhoff_ = false;            // EquationsOfMotion::kirchhoff
+  bool munk_in_equations_ = true;     // kirchhoff: the Munk moment is not in the table
+  Scalar wind_rate_half_interval_s_ = Scalar(0.005);
   Scalar origin_altitude_msl_m_ = 0;
   Scalar half_s0_ = 0;      // S0 / 2
   Scalar half_cdp_sp_ = 0;  // CDp Sp / 2
@@ -150,6 +165,8 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   // wind to evaluate or rotate.
   Vector3<Scalar> rel_c(U, V, W);
   Vector3<Scalar> rel_p(U + Q * l_, V - P * l_, W);
+  // Kirchhoff only: d(wind in body axes)/dt along the canopy's path.
+  Vector3<Scalar> wind_rate_body = Vector3<Scalar>::Zero();
   if constexpr (!std::is_same_v<Wind, StillAir<Scalar>>) {
     const Vector3<Scalar> pos_c(y(state::x1), y(state::y1), y(state::z1));
     const Vector3<Scalar> pos_p = pos_c + l_ * Vector3<Scalar>(c02, c12, c22);
@@ -167,8 +184,28 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
                              (c01 * w.x() + c11 * w.y()) + c21 * w.z(),
                              (c02 * w.x() + c12 * w.y()) + c22 * w.z());
     };
-    rel_c -= to_body(wind_c);
+    const Vector3<Scalar> wind_c_body = to_body(wind_c);
+    rel_c -= wind_c_body;
     rel_p -= to_body(wind_p);
+    if (kirchhoff_) {
+      // C_be dw/dt - omega x w_b, dw/dt by a central difference along the
+      // canopy's Earth velocity (lib/docs/kirchhoff.md).
+      const Scalar dt = wind_rate_half_interval_s_;
+      const Vector3<Scalar> path =
+          dt * Vector3<Scalar>((c00 * U + c01 * V) + c02 * W, (c10 * U + c11 * V) + c12 * W,
+                               (c20 * U + c21 * V) + c22 * W);
+      const Vector3<Scalar> ahead = wind_at(wind, t_s + dt, Vector3<Scalar>(pos_c + path), flags);
+      const Vector3<Scalar> behind = wind_at(wind, t_s - dt, Vector3<Scalar>(pos_c - path), flags);
+      Vector3<Scalar> rate_earth = (ahead - behind) / (dt + dt);
+      if (!std::isfinite(rate_earth.sum())) {
+        flags |= step_flag::wind_not_finite;
+        rate_earth.setZero();
+      }
+      const Vector3<Scalar>& wb = wind_c_body;
+      wind_rate_body =
+          to_body(rate_earth) - Vector3<Scalar>(Q * wb.z() - R * wb.y(), R * wb.x() - P * wb.z(),
+                                                P * wb.y() - Q * wb.x());
+    }
   } else {
     (void)t_s;
     (void)wind;
@@ -226,12 +263,37 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   const Scalar cross_u = -R * V + Q * W;  // (dU - R V + Q W) without dU
   const Scalar cross_v = -P * W + R * U;
   const Scalar cross_w = -Q * U + P * V;
-  const Scalar rx = force.x() - (M1 * cross_u + R * P * a3);
-  const Scalar ry = force.y() - (M2 * cross_v + R * Q * a3);
-  const Scalar rz = force.z() - (M3 * cross_w - (P * P + Q * Q) * a3);
-  const Scalar rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
-  const Scalar rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
-  const Scalar rn = moment.z() - ((I2 - I1) * P * Q);
+  Scalar rx, ry, rz, rl, rm, rn;
+  // The choice is fixed at init: the branch goes the same way every time.
+  if (!kirchhoff_) {
+    rx = force.x() - (M1 * cross_u + R * P * a3);
+    ry = force.y() - (M2 * cross_v + R * Q * a3);
+    rz = force.z() - (M3 * cross_w - (P * P + Q * Q) * a3);
+    rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
+    rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
+    rn = moment.z() - ((I2 - I1) * P * Q);
+  } else {
+    // Kirchhoff (lib/docs/kirchhoff.md): the solid mass m with inertial
+    // velocities; the air's (1 + k_i) m_e with the air-relative velocity
+    // v_r: its momentum's rate ma_i (dv_r/dt)_i + (omega x ma v_r)_i, and
+    // the moment v_r x (ma v_r), the Munk moment. The inertias' products
+    // are the paper's (the air rotates with the body). Same mass matrix.
+    const Scalar ma1 = mass_.air_mass1_kg, ma2 = mass_.air_mass2_kg, ma3 = mass_.air_mass3_kg;
+    const Scalar ur = rel_c.x(), vr = rel_c.y(), wr = rel_c.z();
+    const Scalar pu = ma1 * ur, pv = ma2 * vr, pw = ma3 * wr;  // the air's momentum
+    rx = force.x() - (m * cross_u + R * P * a3 + ((Q * pw - R * pv) - ma1 * wind_rate_body.x()));
+    ry = force.y() - (m * cross_v + R * Q * a3 + ((R * pu - P * pw) - ma2 * wind_rate_body.y()));
+    rz = force.z() -
+         (m * cross_w - (P * P + Q * Q) * a3 + ((P * pv - Q * pu) - ma3 * wind_rate_body.z()));
+    rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
+    rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
+    rn = moment.z() - ((I2 - I1) * P * Q);
+    if (munk_in_equations_) {
+      rl -= vr * pw - wr * pv;
+      rm -= wr * pu - ur * pw;
+      rn -= ur * pv - vr * pu;
+    }
+  }
   // The inverse mass matrix's product, by its blocks (mass_properties.hpp).
   const auto& inv = mass_.inverse;
   dydt(state::u) = inv.uu * rx + inv.uq * rm;

@@ -22,6 +22,9 @@ struct MassProperties {
   Scalar I1 = 0, I2 = 0, I3 = 0;         // effective inertias about C, kg m^2
   Scalar A3 = 0;                         // first moment m_p l, kg m
   Scalar body_mass_kg = 0;               // m_c + m_p: the mass that has weight
+  // The air's part of M1, M2, M3: (1 + k_i) m_e, included plus apparent
+  // (Kirchhoff's equations give it the air-relative velocity).
+  Scalar air_mass1_kg = 0, air_mass2_kg = 0, air_mass3_kg = 0;
 
   // Rows (X, Y, Z, L, M, N), columns (dU, dV, dW, dP, dQ, dR) of eq. (1).
   Matrix6<Scalar> mass_matrix = Matrix6<Scalar>::Zero();
@@ -93,6 +96,8 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
   body_mass_kg = c.mass_kg + p.mass_kg;
   const Scalar payload_transverse =
       p.inertia_equatorial_kg_m2 + p.mass_kg * p.distance_m * p.distance_m;
+  air_mass1_kg = air_mass2_kg = mh1;
+  air_mass3_kg = mh3;
   M1 = M2 = body_mass_kg + mh1;
   M3 = body_mass_kg + mh3;
   I1 = I2 = c.inertia_equatorial_kg_m2 + payload_transverse + ih1;
@@ -101,7 +106,8 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
     // The y axis's own values; the included air's spheroid is the same, its
     // apparent part along and about y is k2, k2'.
     const PlaneSymmetry<Scalar>& ps = c.plane_symmetry;
-    M2 = body_mass_kg + (Scalar(1) + ps.k2) * included_mass_kg;
+    air_mass2_kg = (Scalar(1) + ps.k2) * included_mass_kg;
+    M2 = body_mass_kg + air_mass2_kg;
     I2 = ps.inertia_y_kg_m2 + payload_transverse + (Scalar(1) + ps.k2p) * ie_eq;
   }
   A3 = p.mass_kg * p.distance_m;

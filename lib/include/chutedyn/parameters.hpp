@@ -59,11 +59,26 @@ struct EnvironmentParameters {
   Scalar origin_altitude_msl_m = 0;  // altitude above mean sea level of the Earth-axes origin
 };
 
+// Which equations of motion (lib/docs/kirchhoff.md). paper: the paper's
+// eq. (1), every velocity product with the effective mass of its own axis,
+// inertial velocities throughout (the default; the reference cases use it).
+// kirchhoff: Kirchhoff's equations with the apparent-mass tensor: the
+// included and apparent air carry the momentum of the air-relative
+// velocity, which adds the Munk moment and makes a moving air mass
+// accelerate them.
+enum class EquationsOfMotion : unsigned char { paper = 0, kirchhoff = 1 };
+
 template <typename Scalar>
 struct Parameters {
   CanopyParameters<Scalar> canopy{};
   PayloadParameters<Scalar> payload{};
   EnvironmentParameters<Scalar> environment{};
+  EquationsOfMotion equations_of_motion = EquationsOfMotion::paper;
+  // Kirchhoff only: the table's moment coefficient was measured in steady
+  // flow (a wind tunnel, a drop), so it already holds the steady Munk
+  // moment v_r x (ma v_r); true leaves that term out of the equations
+  // instead of counting it twice (lib/docs/kirchhoff.md).
+  bool table_includes_munk_moment = false;
 
   // Checks every field, then the conditions that couple them (M1 I2 > A3^2,
   // I3 > 0, from the mass properties they give). Returns the first problem.
@@ -121,6 +136,9 @@ Status Parameters<Scalar>::validate_fields() const {
         environment.atmosphere == AtmosphereModel::us1976) ||
       !std::isfinite(environment.origin_altitude_msl_m))
     return Status::atmosphere_invalid;
+  if (!(equations_of_motion == EquationsOfMotion::paper ||
+        equations_of_motion == EquationsOfMotion::kirchhoff))
+    return Status::equations_of_motion_invalid;
   if (!(c.mass_kg + p.mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   return Status::ok;
 }

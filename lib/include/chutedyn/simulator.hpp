@@ -103,6 +103,10 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableDat
         p.environment.gravity_m_s2, step_s, t0_s, p.environment.origin_altitude_msl_m})
     f.add(x);
   f.add(static_cast<std::uint8_t>(p.environment.atmosphere));
+  if (p.equations_of_motion != EquationsOfMotion::paper) {  // as plane_symmetry
+    f.add(static_cast<std::uint8_t>(p.equations_of_motion));
+    f.add(static_cast<std::uint8_t>(p.table_includes_munk_moment ? 1 : 0));
+  }
   f.add(static_cast<std::uint64_t>(table.count));
   for (std::size_t i = 0; i < table.count; ++i) {
     f.add(table.alpha_rad[i]);
@@ -132,6 +136,7 @@ class Simulator {
     if (s != Status::ok) return s;
     if (!(std::isfinite(step_s) && step_s > Scalar(0))) return Status::step_size_invalid;
     if (!std::isfinite(t0_s)) return Status::initial_state_not_finite;
+    model_.set_wind_rate_interval(step_s);
     wind_ = wind;
     h_ = step_s;
     t0_ = t0_s;

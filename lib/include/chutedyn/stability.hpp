@@ -113,36 +113,6 @@ Scalar difference_step(Scalar value, Scalar scale) {
   return cbrt_eps * std::max(std::abs(value), scale);
 }
 
-// x = m^-1 b by Gaussian elimination with partial pivoting, written out:
-// Eigen's LU solvers go through dynamic-size triangular blocks whose stack
-// buffers have a heap fallback (the flight-software object check refuses
-// it). False if a pivot is not above rounding.
-template <typename Scalar>
-bool solve3(Eigen::Matrix<Scalar, 3, 3> m, Eigen::Matrix<Scalar, 3, 1> b,
-            Eigen::Matrix<Scalar, 3, 1>& x) {
-  const Scalar tiny = std::numeric_limits<Scalar>::epsilon() * m.cwiseAbs().maxCoeff();
-  for (int k = 0; k < 3; ++k) {
-    int pivot = k;
-    for (int i = k + 1; i < 3; ++i)
-      if (std::abs(m(i, k)) > std::abs(m(pivot, k))) pivot = i;
-    if (!(std::abs(m(pivot, k)) > tiny)) return false;
-    m.row(k).swap(m.row(pivot));
-    std::swap(b(k), b(pivot));
-    for (int i = k + 1; i < 3; ++i) {
-      const Scalar f = m(i, k) / m(k, k);
-      m.row(i) -= f * m.row(k);
-      b(i) -= f * b(k);
-    }
-  }
-  for (int i = 2; i >= 0; --i) {
-    Scalar s = b(i);
-    for (int j = i + 1; j < 3; ++j)
-      s -= m(i, j) * x(j);
-    x(i) = s / m(i, i);
-  }
-  return std::isfinite(x.sum());
-}
-
 }  // namespace detail
 
 // Newton's method on (u, w, theta) from a canopy hanging at theta_guess_rad
@@ -191,7 +161,12 @@ Status find_trim(const Model<Scalar>& model, Scalar theta_guess_rad, Trim<Scalar
       jac.col(j) = (fp - fm) / (Scalar(2) * h);
     }
     Vec3 dx;
-    if (!detail::solve3<Scalar>(jac, -f, dx)) return Status::trim_not_converged;
+    // The 3x3 inverse by mass_properties.hpp's Gauss-Jordan (Eigen's LU
+    // would link a heap path).
+    Mat3 inv = jac;
+    if (!invert_in_place(inv)) return Status::trim_not_converged;
+    dx = -(inv * f);
+    if (!std::isfinite(dx.sum())) return Status::trim_not_converged;
     // Halve the Newton step until the residual falls (global convergence
     // from a rough guess); the last halving accepts what it has.
     bool reduced = false;

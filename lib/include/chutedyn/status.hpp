@@ -89,10 +89,14 @@ enum class Status : std::uint8_t {
 
   // Plane symmetry (parameters.hpp)
   plane_symmetry_invalid,
+
+  // Equations of motion (parameters.hpp)
+  equations_of_motion_invalid,
 };
 
 // One past the last Status value (for tables and the C API's checks).
-inline constexpr unsigned kStatusCount = static_cast<unsigned>(Status::plane_symmetry_invalid) + 1u;
+inline constexpr unsigned kStatusCount =
+    static_cast<unsigned>(Status::equations_of_motion_invalid) + 1u;
 
 // Human-readable name of a status; never null.
 constexpr const char* status_name(Status s) {
@@ -223,6 +227,8 @@ constexpr const char* status_name(Status s) {
       return "stability: the Jacobian is not finite or its eigenvalues did not converge";
     case Status::plane_symmetry_invalid:
       return "canopy.plane_symmetry: inertia_y, k2 and k2p must be finite and >= 0";
+    case Status::equations_of_motion_invalid:
+      return "equations_of_motion: neither paper nor kirchhoff";
   }
   return "unknown status";
 }

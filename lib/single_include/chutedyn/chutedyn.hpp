@@ -136,10 +136,14 @@ enum class Status : std::uint8_t {
 
   // Plane symmetry (parameters.hpp)
   plane_symmetry_invalid,
+
+  // Equations of motion (parameters.hpp)
+  equations_of_motion_invalid,
 };
 
 // One past the last Status value (for tables and the C API's checks).
-inline constexpr unsigned kStatusCount = static_cast<unsigned>(Status::plane_symmetry_invalid) + 1u;
+inline constexpr unsigned kStatusCount =
+    static_cast<unsigned>(Status::equations_of_motion_invalid) + 1u;
 
 // Human-readable name of a status; never null.
 constexpr const char* status_name(Status s) {
@@ -270,6 +274,8 @@ constexpr const char* status_name(Status s) {
       return "stability: the Jacobian is not finite or its eigenvalues did not converge";
     case Status::plane_symmetry_invalid:
       return "canopy.plane_symmetry: inertia_y, k2 and k2p must be finite and >= 0";
+    case Status::equations_of_motion_invalid:
+      return "equations_of_motion: neither paper nor kirchhoff";
   }
   return "unknown status";
 }
@@ -2134,11 +2140,26 @@ struct EnvironmentParameters {
   Scalar origin_altitude_msl_m = 0;  // altitude above mean sea level of the Earth-axes origin
 };
 
+// Which equations of motion (lib/docs/kirchhoff.md). paper: the paper's
+// eq. (1), every velocity product with the effective mass of its own axis,
+// inertial velocities throughout (the default; the reference cases use it).
+// kirchhoff: Kirchhoff's equations with the apparent-mass tensor: the
+// included and apparent air carry the momentum of the air-relative
+// velocity, which adds the Munk moment and makes a moving air mass
+// accelerate them.
+enum class EquationsOfMotion : unsigned char { paper = 0, kirchhoff = 1 };
+
 template <typename Scalar>
 struct Parameters {
   CanopyParameters<Scalar> canopy{};
   PayloadParameters<Scalar> payload{};
   EnvironmentParameters<Scalar> environment{};
+  EquationsOfMotion equations_of_motion = EquationsOfMotion::paper;
+  // Kirchhoff only: the table's moment coefficient was measured in steady
+  // flow (a wind tunnel, a drop), so it already holds the steady Munk
+  // moment v_r x (ma v_r); true leaves that term out of the equations
+  // instead of counting it twice (lib/docs/kirchhoff.md).
+  bool table_includes_munk_moment = false;
 
   // Checks every field, then the conditions that couple them (M1 I2 > A3^2,
   // I3 > 0, from the mass properties they give). Returns the first problem.
@@ -2196,6 +2217,9 @@ Status Parameters<Scalar>::validate_fields() const {
         environment.atmosphere == AtmosphereModel::us1976) ||
       !std::isfinite(environment.origin_altitude_msl_m))
     return Status::atmosphere_invalid;
+  if (!(equations_of_motion == EquationsOfMotion::paper ||
+        equations_of_motion == EquationsOfMotion::kirchhoff))
+    return Status::equations_of_motion_invalid;
   if (!(c.mass_kg + p.mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   return Status::ok;
 }
@@ -2227,6 +2251,9 @@ struct MassProperties {
   Scalar I1 = 0, I2 = 0, I3 = 0;         // effective inertias about C, kg m^2
   Scalar A3 = 0;                         // first moment m_p l, kg m
   Scalar body_mass_kg = 0;               // m_c + m_p: the mass that has weight
+  // The air's part of M1, M2, M3: (1 + k_i) m_e, included plus apparent
+  // (Kirchhoff's equations give it the air-relative velocity).
+  Scalar air_mass1_kg = 0, air_mass2_kg = 0, air_mass3_kg = 0;
 
   // Rows (X, Y, Z, L, M, N), columns (dU, dV, dW, dP, dQ, dR) of eq. (1).
   Matrix6<Scalar> mass_matrix = Matrix6<Scalar>::Zero();
@@ -2298,6 +2325,8 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
   body_mass_kg = c.mass_kg + p.mass_kg;
   const Scalar payload_transverse =
       p.inertia_equatorial_kg_m2 + p.mass_kg * p.distance_m * p.distance_m;
+  air_mass1_kg = air_mass2_kg = mh1;
+  air_mass3_kg = mh3;
   M1 = M2 = body_mass_kg + mh1;
   M3 = body_mass_kg + mh3;
   I1 = I2 = c.inertia_equatorial_kg_m2 + payload_transverse + ih1;
@@ -2306,7 +2335,8 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
     // The y axis's own values; the included air's spheroid is the same, its
     // apparent part along and about y is k2, k2'.
     const PlaneSymmetry<Scalar>& ps = c.plane_symmetry;
-    M2 = body_mass_kg + (Scalar(1) + ps.k2) * included_mass_kg;
+    air_mass2_kg = (Scalar(1) + ps.k2) * included_mass_kg;
+    M2 = body_mass_kg + air_mass2_kg;
     I2 = ps.inertia_y_kg_m2 + payload_transverse + (Scalar(1) + ps.k2p) * ie_eq;
   }
   A3 = p.mass_kg * p.distance_m;
@@ -2512,11 +2542,23 @@ class Model {
     half_s0_ = s0 / Scalar(2);
     half_cdp_sp_ = params.payload.drag_coefficient * params.payload.reference_area_m2 / Scalar(2);
     standard_atmosphere_ = params.environment.atmosphere == AtmosphereModel::us1976;
+    kirchhoff_ = params.equations_of_motion == EquationsOfMotion::kirchhoff;
+    munk_in_equations_ = !params.table_includes_munk_moment;
     origin_altitude_msl_m_ = params.environment.origin_altitude_msl_m;
     l_ = params.payload.distance_m;
     g_ = params.environment.gravity_m_s2;
     initialised_ = true;
     return Status::ok;
+  }
+
+  // Kirchhoff's equations need the rate of change of the wind along the
+  // canopy's path, taken as the central difference over +-interval/2
+  // (lib/docs/kirchhoff.md): Simulator::init sets it to the step, so the
+  // evaluations' windows tile the time axis and a wind jump's impulse
+  // is kept whole. Ignored by the paper's equations; must be > 0.
+  void set_wind_rate_interval(Scalar interval_s) {
+    if (std::isfinite(interval_s) && interval_s > Scalar(0))
+      wind_rate_half_interval_s_ = interval_s / Scalar(2);
   }
 
   bool initialised() const { return initialised_; }
@@ -2545,6 +2587,9 @@ class Model {
   // The standard atmosphere's (the offsets of the members above stay
   // within one load's reach on the Cortex-M).
   bool standard_atmosphere_ = false;  // us1976: the densities per evaluation
+  bool kirchhoff_ = false;            // EquationsOfMotion::kirchhoff
+  bool munk_in_equations_ = true;     // kirchhoff: the Munk moment is not in the table
+  Scalar wind_rate_half_interval_s_ = Scalar(0.005);
   Scalar origin_altitude_msl_m_ = 0;
   Scalar half_s0_ = 0;      // S0 / 2
   Scalar half_cdp_sp_ = 0;  // CDp Sp / 2
@@ -2587,6 +2632,8 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   // wind to evaluate or rotate.
   Vector3<Scalar> rel_c(U, V, W);
   Vector3<Scalar> rel_p(U + Q * l_, V - P * l_, W);
+  // Kirchhoff only: d(wind in body axes)/dt along the canopy's path.
+  Vector3<Scalar> wind_rate_body = Vector3<Scalar>::Zero();
   if constexpr (!std::is_same_v<Wind, StillAir<Scalar>>) {
     const Vector3<Scalar> pos_c(y(state::x1), y(state::y1), y(state::z1));
     const Vector3<Scalar> pos_p = pos_c + l_ * Vector3<Scalar>(c02, c12, c22);
@@ -2604,8 +2651,28 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
                              (c01 * w.x() + c11 * w.y()) + c21 * w.z(),
                              (c02 * w.x() + c12 * w.y()) + c22 * w.z());
     };
-    rel_c -= to_body(wind_c);
+    const Vector3<Scalar> wind_c_body = to_body(wind_c);
+    rel_c -= wind_c_body;
     rel_p -= to_body(wind_p);
+    if (kirchhoff_) {
+      // C_be dw/dt - omega x w_b, dw/dt by a central difference along the
+      // canopy's Earth velocity (lib/docs/kirchhoff.md).
+      const Scalar dt = wind_rate_half_interval_s_;
+      const Vector3<Scalar> path =
+          dt * Vector3<Scalar>((c00 * U + c01 * V) + c02 * W, (c10 * U + c11 * V) + c12 * W,
+                               (c20 * U + c21 * V) + c22 * W);
+      const Vector3<Scalar> ahead = wind_at(wind, t_s + dt, Vector3<Scalar>(pos_c + path), flags);
+      const Vector3<Scalar> behind = wind_at(wind, t_s - dt, Vector3<Scalar>(pos_c - path), flags);
+      Vector3<Scalar> rate_earth = (ahead - behind) / (dt + dt);
+      if (!std::isfinite(rate_earth.sum())) {
+        flags |= step_flag::wind_not_finite;
+        rate_earth.setZero();
+      }
+      const Vector3<Scalar>& wb = wind_c_body;
+      wind_rate_body =
+          to_body(rate_earth) - Vector3<Scalar>(Q * wb.z() - R * wb.y(), R * wb.x() - P * wb.z(),
+                                                P * wb.y() - Q * wb.x());
+    }
   } else {
     (void)t_s;
     (void)wind;
@@ -2663,12 +2730,37 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   const Scalar cross_u = -R * V + Q * W;  // (dU - R V + Q W) without dU
   const Scalar cross_v = -P * W + R * U;
   const Scalar cross_w = -Q * U + P * V;
-  const Scalar rx = force.x() - (M1 * cross_u + R * P * a3);
-  const Scalar ry = force.y() - (M2 * cross_v + R * Q * a3);
-  const Scalar rz = force.z() - (M3 * cross_w - (P * P + Q * Q) * a3);
-  const Scalar rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
-  const Scalar rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
-  const Scalar rn = moment.z() - ((I2 - I1) * P * Q);
+  Scalar rx, ry, rz, rl, rm, rn;
+  // The choice is fixed at init: the branch goes the same way every time.
+  if (!kirchhoff_) {
+    rx = force.x() - (M1 * cross_u + R * P * a3);
+    ry = force.y() - (M2 * cross_v + R * Q * a3);
+    rz = force.z() - (M3 * cross_w - (P * P + Q * Q) * a3);
+    rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
+    rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
+    rn = moment.z() - ((I2 - I1) * P * Q);
+  } else {
+    // Kirchhoff (lib/docs/kirchhoff.md): the solid mass m with inertial
+    // velocities; the air's (1 + k_i) m_e with the air-relative velocity
+    // v_r: its momentum's rate ma_i (dv_r/dt)_i + (omega x ma v_r)_i, and
+    // the moment v_r x (ma v_r), the Munk moment. The inertias' products
+    // are the paper's (the air rotates with the body). Same mass matrix.
+    const Scalar ma1 = mass_.air_mass1_kg, ma2 = mass_.air_mass2_kg, ma3 = mass_.air_mass3_kg;
+    const Scalar ur = rel_c.x(), vr = rel_c.y(), wr = rel_c.z();
+    const Scalar pu = ma1 * ur, pv = ma2 * vr, pw = ma3 * wr;  // the air's momentum
+    rx = force.x() - (m * cross_u + R * P * a3 + ((Q * pw - R * pv) - ma1 * wind_rate_body.x()));
+    ry = force.y() - (m * cross_v + R * Q * a3 + ((R * pu - P * pw) - ma2 * wind_rate_body.y()));
+    rz = force.z() -
+         (m * cross_w - (P * P + Q * Q) * a3 + ((P * pv - Q * pu) - ma3 * wind_rate_body.z()));
+    rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
+    rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
+    rn = moment.z() - ((I2 - I1) * P * Q);
+    if (munk_in_equations_) {
+      rl -= vr * pw - wr * pv;
+      rm -= wr * pu - ur * pw;
+      rn -= ur * pv - vr * pu;
+    }
+  }
   // The inverse mass matrix's product, by its blocks (mass_properties.hpp).
   const auto& inv = mass_.inverse;
   dydt(state::u) = inv.uu * rx + inv.uq * rm;
@@ -3606,6 +3698,10 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableDat
         p.environment.gravity_m_s2, step_s, t0_s, p.environment.origin_altitude_msl_m})
     f.add(x);
   f.add(static_cast<std::uint8_t>(p.environment.atmosphere));
+  if (p.equations_of_motion != EquationsOfMotion::paper) {  // as plane_symmetry
+    f.add(static_cast<std::uint8_t>(p.equations_of_motion));
+    f.add(static_cast<std::uint8_t>(p.table_includes_munk_moment ? 1 : 0));
+  }
   f.add(static_cast<std::uint64_t>(table.count));
   for (std::size_t i = 0; i < table.count; ++i) {
     f.add(table.alpha_rad[i]);
@@ -3635,6 +3731,7 @@ class Simulator {
     if (s != Status::ok) return s;
     if (!(std::isfinite(step_s) && step_s > Scalar(0))) return Status::step_size_invalid;
     if (!std::isfinite(t0_s)) return Status::initial_state_not_finite;
+    model_.set_wind_rate_interval(step_s);
     wind_ = wind;
     h_ = step_s;
     t0_ = t0_s;
@@ -3998,36 +4095,6 @@ Scalar difference_step(Scalar value, Scalar scale) {
   return cbrt_eps * std::max(std::abs(value), scale);
 }
 
-// x = m^-1 b by Gaussian elimination with partial pivoting, written out:
-// Eigen's LU solvers go through dynamic-size triangular blocks whose stack
-// buffers have a heap fallback (the flight-software object check refuses
-// it). False if a pivot is not above rounding.
-template <typename Scalar>
-bool solve3(Eigen::Matrix<Scalar, 3, 3> m, Eigen::Matrix<Scalar, 3, 1> b,
-            Eigen::Matrix<Scalar, 3, 1>& x) {
-  const Scalar tiny = std::numeric_limits<Scalar>::epsilon() * m.cwiseAbs().maxCoeff();
-  for (int k = 0; k < 3; ++k) {
-    int pivot = k;
-    for (int i = k + 1; i < 3; ++i)
-      if (std::abs(m(i, k)) > std::abs(m(pivot, k))) pivot = i;
-    if (!(std::abs(m(pivot, k)) > tiny)) return false;
-    m.row(k).swap(m.row(pivot));
-    std::swap(b(k), b(pivot));
-    for (int i = k + 1; i < 3; ++i) {
-      const Scalar f = m(i, k) / m(k, k);
-      m.row(i) -= f * m.row(k);
-      b(i) -= f * b(k);
-    }
-  }
-  for (int i = 2; i >= 0; --i) {
-    Scalar s = b(i);
-    for (int j = i + 1; j < 3; ++j)
-      s -= m(i, j) * x(j);
-    x(i) = s / m(i, i);
-  }
-  return std::isfinite(x.sum());
-}
-
 }  // namespace detail
 
 // Newton's method on (u, w, theta) from a canopy hanging at theta_guess_rad
@@ -4076,7 +4143,12 @@ Status find_trim(const Model<Scalar>& model, Scalar theta_guess_rad, Trim<Scalar
       jac.col(j) = (fp - fm) / (Scalar(2) * h);
     }
     Vec3 dx;
-    if (!detail::solve3<Scalar>(jac, -f, dx)) return Status::trim_not_converged;
+    // The 3x3 inverse by mass_properties.hpp's Gauss-Jordan (Eigen's LU
+    // would link a heap path).
+    Mat3 inv = jac;
+    if (!invert_in_place(inv)) return Status::trim_not_converged;
+    dx = -(inv * f);
+    if (!std::isfinite(dx.sum())) return Status::trim_not_converged;
     // Halve the Newton step until the residual falls (global convergence
     // from a rough guess); the last halving accepts what it has.
     bool reduced = false;
