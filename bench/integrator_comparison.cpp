@@ -60,8 +60,16 @@ struct PlainSystem {
 };
 
 template <typename S>
+using QuaternionSimulator = Simulator<S, StillAir<S>, AttitudeForm::quaternion>;
+
+template <typename S>
 struct Setup {
   Simulator<S> settled = bench::settled_reference<S>();
+  // The options' costs on the same swing (quaternion.md, kirchhoff.md).
+  QuaternionSimulator<S> settled_quaternion =
+      bench::settled_variant<S, AttitudeForm::quaternion>(settled, EquationsOfMotion::paper);
+  Simulator<S> settled_kirchhoff =
+      bench::settled_variant<S, AttitudeForm::euler>(settled, EquationsOfMotion::kirchhoff);
 };
 
 // The four methods, each advancing its own state by one step per call.
@@ -78,7 +86,24 @@ struct Methods {
   S t_abm = 0, t_rk4 = 0, t_plain = 0;
   int n_sim = 0, n_abm = 0, n_rk4 = 0, n_plain = 0;
 
-  explicit Methods(const Setup<S>& s) : setup(s), sim(s.settled) { restart_all(); }
+  QuaternionSimulator<S> qsim;
+  Simulator<S> ksim;
+  int n_q = 0, n_k = 0;
+
+  explicit Methods(const Setup<S>& s)
+      : setup(s), sim(s.settled), qsim(s.settled_quaternion), ksim(s.settled_kirchhoff) {
+    restart_all();
+  }
+  std::uint32_t step_quaternion() {
+    if (++n_q % 1000 == 0) qsim = setup.settled_quaternion;
+    return qsim.step().flags;
+  }
+  // Every 200 steps: with Kirchhoff's equations the flat circular canopy's
+  // swing grows (kirchhoff.md) and would tumble within 10 s.
+  std::uint32_t step_kirchhoff() {
+    if (++n_k % 200 == 0) ksim = setup.settled_kirchhoff;
+    return ksim.step().flags;
+  }
 
   Array<S> settled_array() const {
     Array<S> a{};
@@ -175,7 +200,7 @@ void ratio_table(const char* name) {
   Methods<S> m(setup);
   constexpr int kRounds = 41, kCalls = 2000;
   using Clock = std::chrono::steady_clock;
-  constexpr int kMethods = 6;
+  constexpr int kMethods = 8;
   std::vector<double> t[kMethods];
   volatile double sink = 0;
   const auto time = [&](int which) {
@@ -197,8 +222,14 @@ void ratio_table(const char* name) {
         case 4:
           sink = sink + m.rhs();
           break;
-        default:
+        case 5:
           sink = sink + m.rhs_chained();
+          break;
+        case 6:
+          sink = sink + m.step_quaternion();
+          break;
+        default:
+          sink = sink + m.step_kirchhoff();
           break;
       }
     }
@@ -223,15 +254,20 @@ void ratio_table(const char* name) {
     per_step[w] = m.calls;
   }
   per_step[0] = 200;  // PECE: two evaluations per step (RK4 start-up steps aside)
-  const char* names[kMethods] = {"chutedyn step (ABM4 PECE)", "odeint adams_bashforth_moulton<4>",
-                                 "odeint runge_kutta4",       "plain RK4",
-                                 "right-hand side",           "right-hand side, chained calls"};
+  const char* names[kMethods] = {"chutedyn step (ABM4 PECE)",
+                                 "odeint adams_bashforth_moulton<4>",
+                                 "odeint runge_kutta4",
+                                 "plain RK4",
+                                 "right-hand side",
+                                 "right-hand side, chained calls",
+                                 "chutedyn step, quaternion attitude",
+                                 "chutedyn step, Kirchhoff equations"};
   std::printf("\n%s, median of %d interleaved rounds of %d calls:\n", name, kRounds, kCalls);
   std::printf("  %-36s %9s %12s %14s\n", "method", "ns/step", "RHS/step", "vs chutedyn");
   for (int w = 0; w < kMethods; ++w) {
-    if (w < 4)
+    if (w < 4 || w >= 6)
       std::printf("  %-36s %9.1f %12.2f %13.2fx\n", names[w], med[w],
-                  static_cast<double>(per_step[w]) / 100.0, med[w] / med[0]);
+                  static_cast<double>(w < 4 ? per_step[w] : per_step[0]) / 100.0, med[w] / med[0]);
     else
       std::printf("  %-36s %9.1f %12s %13.2fx\n", names[w], med[w], "1", med[w] / med[0]);
   }

@@ -35,6 +35,7 @@ add_executable(chutedyn_tests
   nmea_test.cpp
   numerics_test.cpp
   parameters_test.cpp
+  quaternion_test.cpp
   plane_symmetry_test.cpp
   random_test.cpp
   reference_cases_test.cpp

@@ -88,6 +88,8 @@ TEST(CaseFileTest, EachProblemIsNamed) {
        "environment.origin_altitude_msl: only with \"atmosphere\": \"us1976\""},
       {"unknown equations of motion", [](json& j) { j["model"]["equations_of_motion"] = "newton"; },
        "model.equations_of_motion: \"newton\" is not paper or kirchhoff"},
+      {"unknown attitude", [](json& j) { j["model"]["attitude"] = "matrix"; },
+       "model.attitude: \"matrix\" is not euler or quaternion"},
       {"Munk option without Kirchhoff",
        [](json& j) { j["model"]["table_includes_munk_moment"] = true; },
        "model.table_includes_munk_moment: only with \"equations_of_motion\": \"kirchhoff\""},
@@ -282,6 +284,7 @@ TEST(CaseFileTest, EquationsOfMotionReachTheParameters) {
   Parameters<double> p = host::make_parameters<double>(c);
   EXPECT_EQ(p.equations_of_motion, EquationsOfMotion::kirchhoff);
   EXPECT_TRUE(p.table_includes_munk_moment);
+  EXPECT_EQ(c.attitude, "euler");
   ASSERT_TRUE(host::load_case(case_path("flat-circular-still-air.json"), c, error)) << error;
   p = host::make_parameters<double>(c);
   EXPECT_EQ(p.equations_of_motion, EquationsOfMotion::paper);
@@ -428,6 +431,34 @@ TEST(CliTest, HighAltitudeDescentSlowsAsTheAirThickens) {
   const double expected = std::sqrt(Us1976Atmosphere<double>::at(lower_h).density_kg_m3 /
                                     Us1976Atmosphere<double>::at(upper_h).density_kg_m3);
   EXPECT_NEAR(upper_rate / lower_rate, expected, 0.005 * expected);
+}
+
+// The flat circular canopy's gust case with Kirchhoff's equations tumbles
+// (lib/docs/kirchhoff.md): with Euler angles the run stops at the
+// singularity, exit code non-zero and the status named; with the quaternion
+// attitude the same case flies its 40 s, through attitudes beyond 90 deg.
+TEST(CliTest, KirchhoffGustTumblesThroughNinetyDegreesWithTheQuaternion) {
+  json j = json::parse(read_text(case_path("flat-circular-gust.json")));
+  j["model"] = {{"equations_of_motion", "kirchhoff"}};
+  const std::string dir = scratch_dir("cli-tumble");
+  const std::string euler = write_case(dir, j);
+  const CliResult stopped = run_cli("run '" + euler + "'", dir);
+  EXPECT_NE(stopped.exit_code, 0);
+  EXPECT_NE(stopped.err.find("Euler-angle singularity"), std::string::npos) << stopped.err;
+  j["model"]["attitude"] = "quaternion";
+  std::ofstream(dir + "/quaternion.json") << j.dump(2);
+  const CliResult flown = run_cli("run '" + dir + "/quaternion.json'", dir);
+  ASSERT_EQ(flown.exit_code, 0) << flown.err;
+  const Csv csv = parse_csv(flown.out);
+  ASSERT_EQ(csv.rows.size(), 401u);
+  double most = 0;
+  for (const auto& row : csv.rows)
+    most = std::max(most, row[Csv::attitude]);
+  EXPECT_GT(most, 90.0);
+  // --adaptive integrates Euler angles: refused with the quaternion.
+  const CliResult adaptive = run_cli("run '" + dir + "/quaternion.json' --adaptive 1e-6", dir);
+  EXPECT_NE(adaptive.exit_code, 0);
+  EXPECT_NE(adaptive.err.find("quaternion"), std::string::npos) << adaptive.err;
 }
 
 TEST(CliTest, CsvGoesToStdoutWithoutOutputFile) {

@@ -203,6 +203,28 @@ TYPED_TEST(NoAllocationTest, StabilityAnalysis) {
   EXPECT_EQ(allocations, 0);
 }
 
+// Kirchhoff's equations in a gust (the wind's rate evaluated per
+// evaluation) with the quaternion attitude.
+TYPED_TEST(NoAllocationTest, KirchhoffAndQuaternionAttitude) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("aeroconical-still-air.json");
+  Parameters<S> p = ref.params;
+  p.equations_of_motion = EquationsOfMotion::kirchhoff;
+  const auto gust = HalfSineGust<S>::make(S(3), S(4), S(1), Vector3<S>(S(0), S(1), S(0)));
+  long allocations = -1;
+  int failures = 0;
+  {
+    CountingWindow window;
+    Simulator<S, HalfSineGust<S>, AttitudeForm::quaternion> sim;
+    failures += sim.init(p, ref.table, ref.initial, S(0.01), gust) == Status::ok ? 0 : 1;
+    for (int i = 0; i < 1000; ++i)
+      failures += sim.step().ok() ? 0 : 1;
+    allocations = window.count();
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(allocations, 0);
+}
+
 TYPED_TEST(NoAllocationTest, VariableStepMode) {
   using S = TypeParam;
   const auto ref = load_reference<S>("flat-circular-still-air.json");

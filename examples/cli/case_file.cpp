@@ -435,13 +435,18 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
     const json* m = r.object("model", false);
     if (m == nullptr) return false;
     Reader rm(*m, "model", err);
-    if (!(rm.only({"equations_of_motion", "table_includes_munk_moment"}) &&
+    if (!(rm.only({"equations_of_motion", "table_includes_munk_moment", "attitude"}) &&
+          rm.text("attitude", c.attitude, false) &&
           rm.text("equations_of_motion", c.equations_of_motion, false) &&
           rm.boolean("table_includes_munk_moment", c.table_includes_munk_moment, false)))
       return false;
     if (c.equations_of_motion != "paper" && c.equations_of_motion != "kirchhoff") {
       err =
           "model.equations_of_motion: \"" + c.equations_of_motion + "\" is not paper or kirchhoff";
+      return false;
+    }
+    if (c.attitude != "euler" && c.attitude != "quaternion") {
+      err = "model.attitude: \"" + c.attitude + "\" is not euler or quaternion";
       return false;
     }
     if (c.table_includes_munk_moment && c.equations_of_motion != "kirchhoff") {

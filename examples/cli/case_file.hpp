@@ -46,6 +46,7 @@ struct Case {
   double origin_altitude_msl = 0;             // altitude above mean sea level of the origin, m
   std::string equations_of_motion = "paper";  // or "kirchhoff" (lib/docs/kirchhoff.md)
   bool table_includes_munk_moment = false;    // kirchhoff only
+  std::string attitude = "euler";             // or "quaternion" (lib/docs/quaternion.md)
   double nominal_diameter = 0, inflated_diameter = 0, apex_to_centroid = 0;
   double ellipsoid_axis_ratio = 0.5;
   double canopy_mass = 0, canopy_inertia_equatorial = 0, canopy_inertia_axial = 0;

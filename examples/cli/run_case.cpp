@@ -38,7 +38,7 @@ std::string failure(double t, Status s) {
   return std::string(buf) + status_name(s);
 }
 
-template <typename Scalar>
+template <typename Scalar, AttitudeForm Form>
 RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::string& error) {
   const double h = o.step_s > 0 ? o.step_s : c.step;
   std::int64_t csv_every = 0, table_every = 0, total = 0;
@@ -56,7 +56,7 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
   Status s = make_table<Scalar>(c, table);
   WindMix<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind);
-  Simulator<Scalar, WindMix<Scalar>> sim;
+  Simulator<Scalar, WindMix<Scalar>, Form> sim;
   if (s == Status::ok)
     s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c),
                  static_cast<Scalar>(h), wind);
@@ -141,12 +141,23 @@ RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std
     error = "--step: must be > 0";
     return RunStatus::bad_option;
   }
+  const bool quaternion = c.attitude == "quaternion";
   if (options.adaptive_tolerance > 0) {
+    if (quaternion) {
+      error =
+          "--adaptive: the variable-step mode integrates Euler angles; run the quaternion "
+          "attitude with fixed steps";
+      return RunStatus::bad_option;
+    }
     return options.use_float ? run_variable<float>(c, options, out, error)
                              : run_variable<double>(c, options, out, error);
   }
-  return options.use_float ? run_fixed<float>(c, options, out, error)
-                           : run_fixed<double>(c, options, out, error);
+  if (quaternion) {
+    return options.use_float ? run_fixed<float, AttitudeForm::quaternion>(c, options, out, error)
+                             : run_fixed<double, AttitudeForm::quaternion>(c, options, out, error);
+  }
+  return options.use_float ? run_fixed<float, AttitudeForm::euler>(c, options, out, error)
+                           : run_fixed<double, AttitudeForm::euler>(c, options, out, error);
 }
 
 std::string format_csv(const RunOutput& out, bool use_float) {

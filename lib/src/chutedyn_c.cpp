@@ -234,6 +234,15 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
                                  ? chutedyn::AtmosphereModel::us1976
                                  : chutedyn::AtmosphereModel::constant_density;
   p.environment.origin_altitude_msl_m = params->origin_altitude_msl_m;
+  if (params->equations_of_motion != CHUTEDYN_EQUATIONS_PAPER &&
+      params->equations_of_motion != CHUTEDYN_EQUATIONS_KIRCHHOFF)
+    return CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID;
+  p.equations_of_motion = params->equations_of_motion == CHUTEDYN_EQUATIONS_KIRCHHOFF
+                              ? chutedyn::EquationsOfMotion::kirchhoff
+                              : chutedyn::EquationsOfMotion::paper;
+  p.table_includes_munk_moment = params->table_includes_munk_moment != 0;
+  p.canopy.plane_symmetry = {params->plane_symmetric != 0, params->canopy_inertia_y_kg_m2,
+                             params->k2, params->k2p};
 
   chutedyn::AeroTableData<Scalar> t;
   if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||

@@ -120,12 +120,13 @@ static void test_init_errors(void) {
   initial_of(y);
 
   /* Header and storage. */
+  CHECK_STATUS(chutedyn_init_checked(((CHUTEDYN_C_API_VERSION + 1u) << 8) | sizeof(chutedyn_real),
+                                     &sim, sizeof sim, &p, &t, y, &c),
+               CHUTEDYN_STATUS_API_VERSION_MISMATCH);
   CHECK_STATUS(
-      chutedyn_init_checked((3u << 8) | sizeof(chutedyn_real), &sim, sizeof sim, &p, &t, y, &c),
-      CHUTEDYN_STATUS_API_VERSION_MISMATCH);
-  CHECK_STATUS(chutedyn_init_checked((2u << 8) | (12u - sizeof(chutedyn_real)), &sim, sizeof sim,
-                                     &p, &t, y, &c),
-               CHUTEDYN_STATUS_SCALAR_MISMATCH);
+      chutedyn_init_checked(((unsigned)CHUTEDYN_C_API_VERSION << 8) | (12u - sizeof(chutedyn_real)),
+                            &sim, sizeof sim, &p, &t, y, &c),
+      CHUTEDYN_STATUS_SCALAR_MISMATCH);
   CHECK_STATUS(chutedyn_init(NULL, &p, &t, y, &c), CHUTEDYN_STATUS_NULL_ARGUMENT);
   CHECK_STATUS(chutedyn_init_checked(CHUTEDYN_C_ABI_TAG, &sim, 64, &p, &t, y, &c),
                CHUTEDYN_STATUS_STORAGE_TOO_SMALL);
@@ -483,6 +484,73 @@ static void test_standard_atmosphere(void) {
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_ALTITUDE_OUTSIDE_ATMOSPHERE);
 }
 
+/* Kirchhoff's equations and plane symmetry through the C API. With k1 = k3
+ * in still air Kirchhoff's equations are the paper's (to rounding); with
+ * Lamb's k3 = 1.115 against k1 = 0.31 the Munk moment changes the swing.
+ * A plane-symmetric canopy whose y values equal its x values flies the
+ * axisymmetric canopy's drop bit for bit. */
+static void fly_both(int steps, chutedyn_real a[CHUTEDYN_STATE_SIZE],
+                     chutedyn_real b[CHUTEDYN_STATE_SIZE]) {
+  const chutedyn_real w[3] = {0, 0, 0};
+  int i, failed = 0;
+  for (i = 0; i < steps; ++i) {
+    if (chutedyn_step(&sim, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
+    if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
+  }
+  CHECK(failed == 0);
+  chutedyn_get_state(&sim, a);
+  chutedyn_get_state(&other, b);
+}
+
+static void test_equations_and_plane_symmetry(void) {
+  chutedyn_params p = flat_circular();
+  chutedyn_table t = table_of(6);
+  chutedyn_config c = config_of((chutedyn_real)0.01, CHUTEDYN_WIND_HOLD);
+  chutedyn_real y[CHUTEDYN_STATE_SIZE], a[CHUTEDYN_STATE_SIZE], b[CHUTEDYN_STATE_SIZE];
+  const double tol = sizeof(chutedyn_real) == 4 ? 1e-3 : 1e-9;
+  int i;
+  initial_of(y);
+  y[CHUTEDYN_THETA] = (chutedyn_real)(10.0 * kPi / 180.0);
+  y[CHUTEDYN_W] = 7.0f;
+  p.override_apparent_mass = 1;
+  p.k1 = p.k3 = 0.7f;
+  p.k1p = 0.34f;
+  p.k3p = 0;
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  p.equations_of_motion = CHUTEDYN_EQUATIONS_KIRCHHOFF;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  fly_both(1000, a, b);
+  for (i = 0; i < CHUTEDYN_STATE_SIZE; ++i)
+    CHECK(fabs((double)a[i] - (double)b[i]) <= tol * (1.0 + fabs((double)b[i])));
+  /* Lamb's coefficients: the swings part (more than 0.01 rad apart after 10 s). */
+  p.override_apparent_mass = 0;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  p.equations_of_motion = CHUTEDYN_EQUATIONS_PAPER;
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  fly_both(1000, a, b);
+  CHECK(fabs((double)a[CHUTEDYN_THETA] - (double)b[CHUTEDYN_THETA]) > 0.01);
+  p.equations_of_motion = 2;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID);
+  p.equations_of_motion = CHUTEDYN_EQUATIONS_PAPER;
+  /* Plane symmetry with the x axis's values: the axisymmetric drop. */
+  y[CHUTEDYN_PHI] = 0.2f;
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  p.plane_symmetric = 1;
+  p.canopy_inertia_y_kg_m2 = p.canopy_inertia_equatorial_kg_m2;
+  p.override_apparent_mass = 1;
+  p.k1 = p.k2 = 0.31f;
+  p.k1p = p.k2p = 0.34f;
+  p.k3 = 1.115f;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  p.plane_symmetric = 0;
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  fly_both(500, a, b);
+  CHECK(memcmp(a, b, sizeof a) == 0);
+  p.plane_symmetric = 1;
+  p.k2 = -0.1f;
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID);
+}
+
 int main(void) {
   alpha[0] = 0;
   alpha[1] = (chutedyn_real)(20.0 * kPi / 180.0);
@@ -496,6 +564,7 @@ int main(void) {
   test_failed_steps_keep_everything();
   test_snapshots();
   test_standard_atmosphere();
+  test_equations_and_plane_symmetry();
   printf("%d checks, %d failed (chutedyn_real is %s)\n", checks, failures,
          sizeof(chutedyn_real) == 8 ? "double" : "float");
   if (checks < 115) {

@@ -45,6 +45,13 @@ int run_descent(double* w_final, double* attitude_final) {
   if (sim.init(p, table, x0, S(0.01), gust) != Status::ok) return 1;
   for (int i = 0; i < 6000; ++i)
     if (!sim.step().ok()) return 2;
+  // The options: Kirchhoff's equations in the gust, quaternion attitude.
+  Parameters<S> k = p;
+  k.equations_of_motion = EquationsOfMotion::kirchhoff;
+  Simulator<S, HalfSineGust<S>, AttitudeForm::quaternion> quat;
+  if (quat.init(k, table, x0, S(0.01), gust) != Status::ok) return 5;
+  for (int i = 0; i < 2000; ++i)
+    if (!quat.step().ok()) return 6;
   VariableStepSimulator<S> var;
   VariableStepOptions<S> o;
   o.absolute_tolerance = S(1e-5);

@@ -24,8 +24,10 @@
 extern "C" {
 #endif
 
-/* 2: chutedyn_params gained atmosphere and origin_altitude_msl_m. */
-#define CHUTEDYN_C_API_VERSION 2
+/* 2: chutedyn_params gained atmosphere and origin_altitude_msl_m.
+ * 3: chutedyn_params gained equations_of_motion, table_includes_munk_moment
+ *    and the plane-symmetry fields. */
+#define CHUTEDYN_C_API_VERSION 3
 
 #ifndef CHUTEDYN_C_REAL_DOUBLE
 #define CHUTEDYN_C_REAL_DOUBLE 1
@@ -124,8 +126,8 @@ typedef enum chutedyn_status {
   CHUTEDYN_STATUS_ALTITUDE_OUTSIDE_ATMOSPHERE = 54,
   CHUTEDYN_STATUS_TRIM_NOT_CONVERGED = 55,          /* stability.hpp (C++ only) */
   CHUTEDYN_STATUS_EIGENVALUES_NOT_CONVERGED = 56,   /* stability.hpp (C++ only) */
-  CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID = 57,      /* C++ and case files only */
-  CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID = 58, /* C++ and case files only */
+  CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID = 57,      /* inertia_y, k2, k2p: finite, >= 0 */
+  CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID = 58, /* neither PAPER nor KIRCHHOFF */
 
   /* C API only */
   CHUTEDYN_STATUS_NULL_ARGUMENT = 100,        /* a required pointer is NULL */
@@ -165,7 +167,20 @@ typedef struct chutedyn_params {
   chutedyn_real gravity_m_s2;          /* 9.80665 */
   int32_t atmosphere;                  /* a chutedyn_atmosphere: CONSTANT_DENSITY (0) or US1976 */
   chutedyn_real origin_altitude_msl_m; /* US1976: altitude above mean sea level of z1 = 0 */
+  /* equations of motion (lib/docs/kirchhoff.md) */
+  int32_t equations_of_motion;        /* a chutedyn_equations_of_motion: PAPER (0) or KIRCHHOFF */
+  int32_t table_includes_munk_moment; /* KIRCHHOFF only: nonzero if the table's CM holds it */
+  /* plane symmetry (lib/docs/plane_symmetry.md) */
+  int32_t plane_symmetric;              /* nonzero: the y axis's own values below */
+  chutedyn_real canopy_inertia_y_kg_m2; /* own inertia about y (canopy_inertia_equatorial: x) */
+  chutedyn_real k2, k2p;                /* apparent mass along and about y */
 } chutedyn_params;
+
+/* Equations of motion (lib/docs/kirchhoff.md). */
+typedef enum chutedyn_equations_of_motion {
+  CHUTEDYN_EQUATIONS_PAPER = 0,    /* the paper's eq. (1): the default */
+  CHUTEDYN_EQUATIONS_KIRCHHOFF = 1 /* Kirchhoff's, with the apparent-mass tensor */
+} chutedyn_equations_of_motion;
 
 /* Air density model (lib/docs/atmosphere.md). */
 typedef enum chutedyn_atmosphere {

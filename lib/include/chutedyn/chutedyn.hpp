@@ -22,6 +22,7 @@
 #include "chutedyn/numerics.hpp"
 #include "chutedyn/parameters.hpp"
 #include "chutedyn/profile.hpp"
+#include "chutedyn/quaternion.hpp"
 #include "chutedyn/random.hpp"
 #include "chutedyn/rk4.hpp"
 #include "chutedyn/simulator.hpp"

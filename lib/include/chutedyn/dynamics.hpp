@@ -14,6 +14,7 @@
 #include "chutedyn/mass_properties.hpp"
 #include "chutedyn/numerics.hpp"
 #include "chutedyn/parameters.hpp"
+#include "chutedyn/quaternion.hpp"
 #include "chutedyn/status.hpp"
 #include "chutedyn/trig.hpp"
 #include "chutedyn/types.hpp"
@@ -101,10 +102,20 @@ class Model {
 
   // dy/dt at (t, y) with the given wind source. Returns step_flag bits; on
   // an error bit the derivatives are not meaningful (but are finite unless
-  // the state itself was not).
-  template <class Wind>
-  std::uint32_t derivatives(Scalar t_s, const StateVector<Scalar>& y, const Wind& wind,
-                            StateVector<Scalar>& dydt, Diagnostics<Scalar>& diag) const;
+  // the state itself was not). The paper's state (StateVector, Euler
+  // angles), or the quaternion form's (QuaternionStateVector,
+  // quaternion.hpp): the same equations with the attitude as a quaternion.
+  template <class Wind, int N>
+  std::uint32_t derivatives(Scalar t_s, const Eigen::Matrix<Scalar, N, 1>& y, const Wind& wind,
+                            Eigen::Matrix<Scalar, N, 1>& dydt, Diagnostics<Scalar>& diag) const;
+  // The paper's state given as any Eigen expression (a Map over the
+  // caller's array, say): evaluated into a StateVector first.
+  template <class Wind, class Derived>
+  std::uint32_t derivatives(Scalar t_s, const Eigen::MatrixBase<Derived>& y, const Wind& wind,
+                            StateVector<Scalar>& dydt, Diagnostics<Scalar>& diag) const {
+    const StateVector<Scalar> state = y;
+    return derivatives(t_s, state, wind, dydt, diag);
+  }
 
  private:
   // What every evaluation reads first, the table (most of the object) last.
@@ -129,10 +140,14 @@ class Model {
 };
 
 template <typename Scalar>
-template <class Wind>
-std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& y, const Wind& wind,
-                                         StateVector<Scalar>& dydt,
+template <class Wind, int N>
+std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar, N, 1>& y,
+                                         const Wind& wind, Eigen::Matrix<Scalar, N, 1>& dydt,
                                          Diagnostics<Scalar>& diag) const {
+  static_assert(N == kStateSize || N == kQuaternionStateSize,
+                "the state is StateVector or QuaternionStateVector");
+  constexpr bool quaternion = N == kQuaternionStateSize;
+  constexpr int ix = quaternion ? qstate::x1 : state::x1;  // position's index
   using Num = Numerics<Scalar>;
   const Scalar zero(0), one(1);
   std::uint32_t flags = 0;
@@ -143,22 +158,38 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
                W = Num::input(y(state::w));
   const Scalar P = Num::input(y(state::p)), Q = Num::input(y(state::q)),
                R = Num::input(y(state::r));
-  const EulerTrig<Scalar> e = EulerTrig<Scalar>::from_angles(
-      Num::input(y(state::theta)), Num::input(y(state::phi)), Num::input(y(state::psi)));
+  // Euler form: the angles' sines and cosines, computed once and shared.
+  const EulerTrig<Scalar> e = [&] {
+    if constexpr (quaternion) {
+      return EulerTrig<Scalar>{};  // not used
+    } else {
+      return EulerTrig<Scalar>::from_angles(Num::input(y(state::theta)), Num::input(y(state::phi)),
+                                            Num::input(y(state::psi)));
+    }
+  }();
 
   // Singularity of eq. (3a-3c): flagged, and the divisor kept finite so the
-  // rejected step produces no NaN.
-  const bool singular = !(std::abs(e.ct) >= Num::euler_cos_limit);
+  // rejected step produces no NaN. (The quaternion form has none.)
+  const bool singular = !quaternion && !(std::abs(e.ct) >= Num::euler_cos_limit);
   flags |= singular ? step_flag::euler_singularity : 0u;
   const Scalar ct_safe = singular ? std::copysign(Num::euler_cos_limit, e.ct) : e.ct;
   const Scalar inv_ct = one / ct_safe;
 
-  // C_eb (attitude.hpp's body_to_earth) by its entries, as scalars: each is
-  // used once or twice, and a 3x3 temporary would go through memory.
+  // C_eb by its entries, as scalars: each is used once or twice, and a 3x3
+  // temporary would go through memory.
+  Scalar qc[9] = {};  // the quaternion form's (unused, and removed, in the Euler form's)
+  if constexpr (quaternion)
+    quaternion_to_dcm(y(qstate::q0), y(qstate::q0 + 1), y(qstate::q0 + 2), y(qstate::q0 + 3), qc);
   const Scalar sfst = e.sf * e.st, cfst = e.cf * e.st;
-  const Scalar c00 = e.ct * e.cp, c01 = sfst * e.cp - e.cf * e.sp, c02 = cfst * e.cp + e.sf * e.sp;
-  const Scalar c10 = e.ct * e.sp, c11 = sfst * e.sp + e.cf * e.cp, c12 = cfst * e.sp - e.sf * e.cp;
-  const Scalar c20 = -e.st, c21 = e.sf * e.ct, c22 = e.cf * e.ct;
+  const Scalar c00 = quaternion ? qc[0] : e.ct * e.cp;
+  const Scalar c01 = quaternion ? qc[1] : sfst * e.cp - e.cf * e.sp;
+  const Scalar c02 = quaternion ? qc[2] : cfst * e.cp + e.sf * e.sp;
+  const Scalar c10 = quaternion ? qc[3] : e.ct * e.sp;
+  const Scalar c11 = quaternion ? qc[4] : sfst * e.sp + e.cf * e.cp;
+  const Scalar c12 = quaternion ? qc[5] : cfst * e.sp - e.sf * e.cp;
+  const Scalar c20 = quaternion ? qc[6] : -e.st;
+  const Scalar c21 = quaternion ? qc[7] : e.sf * e.ct;
+  const Scalar c22 = quaternion ? qc[8] : e.cf * e.ct;
 
   // AIR: velocities relative to the air at the canopy centroid and at the
   // payload (0, 0, l). Still air (a type known at compile time) has no
@@ -168,7 +199,7 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   // Kirchhoff only: d(wind in body axes)/dt along the canopy's path.
   Vector3<Scalar> wind_rate_body = Vector3<Scalar>::Zero();
   if constexpr (!std::is_same_v<Wind, StillAir<Scalar>>) {
-    const Vector3<Scalar> pos_c(y(state::x1), y(state::y1), y(state::z1));
+    const Vector3<Scalar> pos_c(y(ix), y(ix + 1), y(ix + 2));
     const Vector3<Scalar> pos_p = pos_c + l_ * Vector3<Scalar>(c02, c12, c22);
     Vector3<Scalar> wind_c = wind_at(wind, t_s, pos_c, flags);
     Vector3<Scalar> wind_p = wind_at(wind, t_s, pos_p, flags);
@@ -218,7 +249,7 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   // (Its presence costs the constant density's evaluation 14 instructions
   // on the Cortex-M4F; out-of-line variants measured no better.)
   if (standard_atmosphere_) {
-    const Scalar z_c = y(state::z1);
+    const Scalar z_c = y(ix + 2);
     const AtmosphereSample<Scalar> at_c =
         Us1976Atmosphere<Scalar>::at(origin_altitude_msl_m_ - z_c);
     const AtmosphereSample<Scalar> at_p =
@@ -251,7 +282,13 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
 
   // Weight at the mass centre of canopy and payload.
   const Scalar m = mass_.body_mass_kg, a3 = mass_.A3;
-  const Vector3<Scalar> g_b(-g_ * e.st, g_ * e.sf * e.ct, g_ * e.cf * e.ct);
+  const Vector3<Scalar> g_b = [&] {
+    if constexpr (quaternion) {
+      return Vector3<Scalar>(g_ * c20, g_ * c21, g_ * c22);
+    } else {
+      return Vector3<Scalar>(-g_ * e.st, g_ * e.sf * e.ct, g_ * e.cf * e.ct);
+    }
+  }();
   const Vector3<Scalar> m_weight(-a3 * g_b.y(), a3 * g_b.x(), zero);
 
   const Vector3<Scalar> force = m * g_b + f_canopy + f_payload;
@@ -303,18 +340,27 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const StateVector<Scalar>& 
   dydt(state::q) = inv.qu * rx + inv.qq * rm;
   dydt(state::r) = inv.rr * rn;
 
-  // Eq. (3a-3c) and (3d-3f).
-  const Scalar q_sf_r_cf = Q * e.sf + R * e.cf;
-  dydt(state::theta) = Q * e.cf - R * e.sf;
-  dydt(state::phi) = P + q_sf_r_cf * e.st * inv_ct;
-  dydt(state::psi) = q_sf_r_cf * inv_ct;
-  dydt(state::x1) = (c00 * U + c01 * V) + c02 * W;
-  dydt(state::y1) = (c10 * U + c11 * V) + c12 * W;
-  dydt(state::z1) = (c20 * U + c21 * V) + c22 * W;
+  // Eq. (3a-3c), or the quaternion's rates, and (3d-3f).
+  if constexpr (!quaternion) {
+    const Scalar q_sf_r_cf = Q * e.sf + R * e.cf;
+    dydt(state::theta) = Q * e.cf - R * e.sf;
+    dydt(state::phi) = P + q_sf_r_cf * e.st * inv_ct;
+    dydt(state::psi) = q_sf_r_cf * inv_ct;
+    diag.cos_theta = e.ct;
+  } else {
+    Scalar rates[4];
+    quaternion_rates(y(qstate::q0), y(qstate::q0 + 1), y(qstate::q0 + 2), y(qstate::q0 + 3), P, Q,
+                     R, rates);
+    for (int i = 0; i < 4; ++i)
+      dydt(qstate::q0 + i) = rates[i];
+    diag.cos_theta = std::sqrt(c00 * c00 + c10 * c10);  // >= 0: no singularity to watch
+  }
+  dydt(ix) = (c00 * U + c01 * V) + c02 * W;
+  dydt(ix + 1) = (c10 * U + c11 * V) + c12 * W;
+  dydt(ix + 2) = (c20 * U + c21 * V) + c22 * W;
 
   flags |= std::isfinite(dydt.sum()) ? 0u : step_flag::state_not_finite;
 
-  diag.cos_theta = e.ct;
   diag.alpha_c_rad = alpha_c;
   diag.air_velocity_c_body_m_s = rel_c;
   diag.air_velocity_p_body_m_s = rel_p;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "chutedyn/abm4.hpp"
 #include "chutedyn/aero_table.hpp"
@@ -12,6 +13,7 @@
 #include "chutedyn/dynamics.hpp"
 #include "chutedyn/numerics.hpp"
 #include "chutedyn/parameters.hpp"
+#include "chutedyn/quaternion.hpp"
 #include "chutedyn/snapshot.hpp"
 #include "chutedyn/status.hpp"
 #include "chutedyn/telemetry.hpp"
@@ -50,17 +52,30 @@ namespace detail {
 // ever landing that close. Integrated continuously, cos theta can only change
 // sign by passing through zero, so any evaluation whose cos theta has the
 // other sign than at the last (re)start has crossed the singularity.
-template <typename Scalar, class Wind>
+// N = 13 (the quaternion form) has no singularity to watch.
+template <typename Scalar, class Wind, int N = kStateSize>
 struct ModelSystem {
   const Model<Scalar>* model;
   const Wind* wind;
   Diagnostics<Scalar>* diag;
   Scalar cos_theta_sign;  // +1 or -1: sign of cos theta at the (re)start
-  std::uint32_t operator()(Scalar t, const StateVector<Scalar>& y, StateVector<Scalar>& dydt) {
+  using Vector = Eigen::Matrix<Scalar, N, 1>;
+  std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt) {
     std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag);
-    flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
+    if constexpr (N == kStateSize)
+      flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
     return flags;
   }
+};
+
+// What the quaternion form keeps besides its integrated vector: the state
+// in the paper's form (Euler angles), for state() and the outputs. The
+// Euler form has nothing (an empty base: no bytes).
+template <typename Scalar, bool Quaternion>
+struct EulerView {};
+template <typename Scalar>
+struct EulerView<Scalar, true> {
+  StateVector<Scalar> euler = StateVector<Scalar>::Zero();
 };
 
 template <typename Scalar>
@@ -79,8 +94,10 @@ bool all_finite(const Eigen::MatrixBase<Derived>& v) {
 // (a checkpoint restores into a simulator started anywhere), and the types.
 template <typename Scalar, class Wind>
 std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableData<Scalar>& table,
-                                 Scalar step_s, Scalar t0_s, std::size_t snapshot_payload_bytes) {
+                                 Scalar step_s, Scalar t0_s, std::size_t snapshot_payload_bytes,
+                                 AttitudeForm form = AttitudeForm::euler) {
   Fingerprint f;
+  if (form != AttitudeForm::euler) f.add(static_cast<std::uint8_t>(form));
   f.add(static_cast<std::uint32_t>(sizeof(Scalar)));
   f.add(static_cast<std::uint64_t>(sizeof(Wind)));
   f.add(static_cast<std::uint64_t>(snapshot_payload_bytes));
@@ -118,10 +135,19 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableDat
 }
 }  // namespace detail
 
-template <typename Scalar, class Wind = StillAir<Scalar>>
+// Form: how the attitude is integrated (quaternion.hpp). euler, the
+// default, integrates the paper's 12 states; quaternion integrates 13 (the
+// attitude as a unit quaternion, renormalised after every step) and reports
+// the same 12-state form, Euler angles, through state() and the outputs.
+template <typename Scalar, class Wind = StillAir<Scalar>, AttitudeForm Form = AttitudeForm::euler>
 class Simulator {
+  static constexpr bool kQuaternion = Form == AttitudeForm::quaternion;
+
  public:
   using State = StateVector<Scalar>;
+  // The vector the stepper integrates: State, or QuaternionStateVector.
+  using Integrated = std::conditional_t<kQuaternion, QuaternionStateVector<Scalar>, State>;
+  static constexpr int kIntegratedSize = kQuaternion ? kQuaternionStateSize : kStateSize;
 
   // Validates everything, computes the model and evaluates the derivatives
   // at the initial state (which gives the outputs at t0). step_s > 0 is the
@@ -144,7 +170,7 @@ class Simulator {
     StateSizer sizer;
     serialize_state(sizer);
     config_hash_ =
-        detail::config_fingerprint<Scalar, Wind>(params, table, step_s, t0_s, sizer.size());
+        detail::config_fingerprint<Scalar, Wind>(params, table, step_s, t0_s, sizer.size(), Form);
     initialised_ = true;
     s = reset();
     if (s != Status::ok) initialised_ = false;
@@ -181,20 +207,21 @@ class Simulator {
     const Scalar t = time_s();
     std::uint32_t flags = 0;
     if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
-      const WindStepContext<Scalar> context{&now().y, now().diag.airspeed_c_m_s()};
+      const WindStepContext<Scalar> context{&state(), now().diag.airspeed_c_m_s()};
       flags = wind_begin_step(wind_, t, h_, context);
       if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
     }
     const Current& from = now();
     Current& to = current_[active_ ^ 1u];
     // Every evaluation fills to.diag; the last one is at the state reached.
-    detail::ModelSystem<Scalar, Wind> sys{&model_, &wind_, &to.diag, cos_sign_};
+    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &to.diag, cos_sign_};
     // A wind discontinuity restarts the history as part of the step: a
     // failed step keeps the old one.
     const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
     flags |= stepper_.do_step(sys, t, h_, from.y, from.compensation, to.y, to.compensation,
                               to.error, restart);
     if (status_from_flags(flags) != Status::ok) return fail(result, flags);
+    if constexpr (kQuaternion) finish_quaternion_step(from, to);
     active_ ^= 1u;
     ++steps_;
     result.flags = flags;
@@ -210,9 +237,10 @@ class Simulator {
     Telemetry<Scalar> f{};
     f.step_count = steps_;
     f.time_s = static_cast<double>(t0_) + static_cast<double>(steps_) * static_cast<double>(h_);
+    const State& y = state();
     for (int i = 0; i < kStateSize; ++i)
-      f.state[i] = c.y(i);
-    f.attitude_rad = attitude_rad(c.y(state::theta), c.y(state::phi));
+      f.state[i] = y(i);
+    f.attitude_rad = attitude_rad(y(state::theta), y(state::phi));
     f.alpha_c_rad = c.diag.alpha_c_rad;
     f.alpha_p_rad = c.diag.alpha_p_rad();
     f.airspeed_c_m_s = c.diag.airspeed_c_m_s();
@@ -285,18 +313,32 @@ class Simulator {
   }
 
   bool initialised() const { return initialised_; }
-  const State& state() const { return now().y; }
+  // The state in the paper's form (Euler angles) in either form.
+  const State& state() const {
+    if constexpr (kQuaternion) {
+      return now().euler;
+    } else {
+      return now().y;
+    }
+  }
+  // The quaternion form's attitude (unit norm, q0 >= 0 not kept: the
+  // sign follows the motion).
+  template <bool Q = kQuaternion, typename = std::enable_if_t<Q>>
+  Quaternion<Scalar> attitude_quaternion() const {
+    return now().y.template segment<4>(qstate::q0);
+  }
   Scalar time_s() const { return t0_ + static_cast<Scalar>(steps_) * h_; }
   Scalar step_s() const { return h_; }
   std::uint64_t step_count() const { return steps_; }
-  // Per-component local error estimate of the last successful step.
-  const State& error_estimate() const { return now().error; }
+  // Per-component local error estimate of the last successful step (of
+  // the integrated vector: the quaternion's four components in that form).
+  const Integrated& error_estimate() const { return now().error; }
   bool in_startup() const { return stepper_.in_startup(); }
   const Diagnostics<Scalar>& diagnostics() const { return now().diag; }
   Outputs<Scalar> outputs() const {
     Outputs<Scalar> o;
     o.time_s = time_s();
-    o.attitude_rad = attitude_rad(now().y(state::theta), now().y(state::phi));
+    o.attitude_rad = attitude_rad(state()(state::theta), state()(state::phi));
     o.air = now().diag;
     return o;
   }
@@ -319,6 +361,7 @@ class Simulator {
     a(steps_);
     a(cos_sign_);
     a(c.y);
+    if constexpr (kQuaternion) a(c.euler);
     a(c.compensation);
     a(c.error);
     a(c.diag.alpha_c_rad);
@@ -340,14 +383,24 @@ class Simulator {
     if (!detail::all_finite(y)) return Status::initial_state_not_finite;
     Diagnostics<Scalar> diag;
     const Scalar sign = detail::cos_theta_sign(y);
-    detail::ModelSystem<Scalar, Wind> sys{&model_, &wind_, &diag, sign};
-    Abm4Stepper<Scalar, kStateSize> fresh;
-    const std::uint32_t flags = fresh.start(sys, t, y);
+    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &diag, sign};
+    Integrated integrated;
+    if constexpr (kQuaternion) {
+      integrated.template head<6>() = y.template head<6>();
+      integrated.template segment<4>(qstate::q0) =
+          quaternion_from_euler(y(state::theta), y(state::phi), y(state::psi));
+      integrated.template tail<3>() = y.template tail<3>();
+    } else {
+      integrated = y;
+    }
+    Abm4Stepper<Scalar, kIntegratedSize> fresh;
+    const std::uint32_t flags = fresh.start(sys, t, integrated);
     const Status s = status_from_flags(flags);
     if (s != Status::ok) return s;
     stepper_ = fresh;
     Current& c = now();
-    c.y = y;
+    c.y = integrated;
+    if constexpr (kQuaternion) c.euler = y;
     c.compensation.setZero();
     c.error.setZero();
     c.diag = diag;
@@ -359,12 +412,32 @@ class Simulator {
   // writes the other one and, once it succeeds, the simulator switches to
   // it, so nothing is copied per step and a failed step leaves the current
   // one as it was.
-  struct Current {
-    State y = State::Zero();
-    State compensation = State::Zero();  // compensated_sum.hpp
-    State error = State::Zero();         // error estimate of the last step
-    Diagnostics<Scalar> diag{};          // of the last evaluation, at y
+  struct Current : detail::EulerView<Scalar, kQuaternion> {
+    Integrated y = Integrated::Zero();
+    Integrated compensation = Integrated::Zero();  // compensated_sum.hpp
+    Integrated error = Integrated::Zero();         // error estimate of the last step
+    Diagnostics<Scalar> diag{};                    // of the last evaluation, at y
   };
+
+  // The quaternion form after a successful step: back to unit norm (the
+  // integration drifts off it by its local error; the compensation of the
+  // four components is dropped with the rounding it held), and the Euler
+  // view, its angles continued from the last step's.
+  void finish_quaternion_step(const Current& from, Current& to) {
+    if constexpr (kQuaternion) {  // (an explicit instantiation compiles every member)
+      auto q = to.y.template segment<4>(qstate::q0);
+      q /= std::sqrt(q.squaredNorm());
+      to.compensation.template segment<4>(qstate::q0).setZero();
+      to.euler.template head<6>() = to.y.template head<6>();
+      to.euler.template tail<3>() = to.y.template tail<3>();
+      euler_from_quaternion<Scalar>(q, from.euler(state::phi), from.euler(state::psi),
+                                    to.euler(state::theta), to.euler(state::phi),
+                                    to.euler(state::psi));
+    } else {
+      (void)from;
+      (void)to;
+    }
+  }
   Current& now() { return current_[active_]; }
   const Current& now() const { return current_[active_]; }
 
@@ -373,7 +446,7 @@ class Simulator {
   // reach of one load's offset from the object's address.
   Current current_[2]{};
   unsigned active_ = 0;
-  Abm4Stepper<Scalar, kStateSize> stepper_{};
+  Abm4Stepper<Scalar, kIntegratedSize> stepper_{};
   Scalar h_ = 0;
   Scalar t0_ = 0;
   Scalar cos_sign_ = 1;
@@ -382,7 +455,7 @@ class Simulator {
   bool initialised_ = false;
   Wind wind_{};
   std::uint64_t config_hash_ = 0;
-  State initial_ = State::Zero();
+  State initial_ = State::Zero();  // in the paper's form, in either form
   Model<Scalar> model_{};
 };
 
