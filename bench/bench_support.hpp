@@ -68,22 +68,10 @@ Simulator<S, StillAir<S>, Form> settled_variant(const Simulator<S>& settled,
   REQUIRE(host::make_table<S>(spec, table) == Status::ok);
   Parameters<S> p = host::make_parameters<S>(spec);
   p.equations_of_motion = eom;
-  InitialState<S> x;
-  const StateVector<S>& y = settled.state();
-  x.u_m_s = y(state::u);
-  x.v_m_s = y(state::v);
-  x.w_m_s = y(state::w);
-  x.p_rad_s = y(state::p);
-  x.q_rad_s = y(state::q);
-  x.r_rad_s = y(state::r);
-  x.theta_rad = y(state::theta);
-  x.phi_rad = y(state::phi);
-  x.psi_rad = y(state::psi);
-  x.x1_m = y(state::x1);
-  x.y1_m = y(state::y1);
-  x.z1_m = y(state::z1);
   Simulator<S, StillAir<S>, Form> sim;
-  REQUIRE(sim.init(p, table, x, S(0.01), StillAir<S>(), settled.time_s()) == Status::ok);
+  REQUIRE(sim.init(p, table, host::make_initial_state<S>(spec), S(0.01), StillAir<S>(),
+                   settled.time_s()) == Status::ok);
+  REQUIRE(sim.set_state(settled.state()) == Status::ok);
   for (int i = 0; i < 100; ++i)
     REQUIRE(sim.step().ok());
   return sim;

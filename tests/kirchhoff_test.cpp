@@ -311,6 +311,10 @@ TYPED_TEST(KirchhoffTest, InvalidChoiceAndSnapshotFingerprint) {
   Parameters<S> p = plain_parameters<S>();
   p.equations_of_motion = static_cast<EquationsOfMotion>(7);
   EXPECT_EQ(p.validate(), Status::equations_of_motion_invalid);
+  p.equations_of_motion = EquationsOfMotion::paper;
+  p.table_includes_munk_moment = true;  // means nothing without Kirchhoff: named, not ignored
+  EXPECT_EQ(p.validate(), Status::equations_of_motion_invalid);
+  p.table_includes_munk_moment = false;
   EXPECT_NE(std::string(status_name(Status::equations_of_motion_invalid)).find("kirchhoff"),
             std::string::npos);
   p.equations_of_motion = EquationsOfMotion::kirchhoff;

@@ -137,7 +137,8 @@ Status Parameters<Scalar>::validate_fields() const {
       !std::isfinite(environment.origin_altitude_msl_m))
     return Status::atmosphere_invalid;
   if (!(equations_of_motion == EquationsOfMotion::paper ||
-        equations_of_motion == EquationsOfMotion::kirchhoff))
+        equations_of_motion == EquationsOfMotion::kirchhoff) ||
+      (table_includes_munk_moment && equations_of_motion != EquationsOfMotion::kirchhoff))
     return Status::equations_of_motion_invalid;
   if (!(c.mass_kg + p.mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   return Status::ok;

@@ -160,9 +160,9 @@ class Simulator {
     if (s != Status::ok) return s;
     s = wind_validate(wind);
     if (s != Status::ok) return s;
-    if (!(std::isfinite(step_s) && step_s > Scalar(0))) return Status::step_size_invalid;
+    s = model_.set_wind_rate_interval(step_s);  // checks step_s
+    if (s != Status::ok) return s;
     if (!std::isfinite(t0_s)) return Status::initial_state_not_finite;
-    model_.set_wind_rate_interval(step_s);
     wind_ = wind;
     h_ = step_s;
     t0_ = t0_s;

@@ -228,7 +228,8 @@ constexpr const char* status_name(Status s) {
     case Status::plane_symmetry_invalid:
       return "canopy.plane_symmetry: inertia_y, k2 and k2p must be finite and >= 0";
     case Status::equations_of_motion_invalid:
-      return "equations_of_motion: neither paper nor kirchhoff";
+      return "equations_of_motion: neither paper nor kirchhoff (or table_includes_munk_moment "
+             "without kirchhoff)";
   }
   return "unknown status";
 }

@@ -275,7 +275,8 @@ constexpr const char* status_name(Status s) {
     case Status::plane_symmetry_invalid:
       return "canopy.plane_symmetry: inertia_y, k2 and k2p must be finite and >= 0";
     case Status::equations_of_motion_invalid:
-      return "equations_of_motion: neither paper nor kirchhoff";
+      return "equations_of_motion: neither paper nor kirchhoff (or table_includes_munk_moment "
+             "without kirchhoff)";
   }
   return "unknown status";
 }
@@ -2218,7 +2219,8 @@ Status Parameters<Scalar>::validate_fields() const {
       !std::isfinite(environment.origin_altitude_msl_m))
     return Status::atmosphere_invalid;
   if (!(equations_of_motion == EquationsOfMotion::paper ||
-        equations_of_motion == EquationsOfMotion::kirchhoff))
+        equations_of_motion == EquationsOfMotion::kirchhoff) ||
+      (table_includes_munk_moment && equations_of_motion != EquationsOfMotion::kirchhoff))
     return Status::equations_of_motion_invalid;
   if (!(c.mass_kg + p.mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   return Status::ok;
@@ -2624,7 +2626,8 @@ namespace chutedyn {
 template <typename Scalar>
 struct Diagnostics {
   Scalar alpha_c_rad = 0;  // incidence at the canopy, [0, pi]
-  Scalar cos_theta = 1;    // cos of the Euler pitch angle at this state
+  Scalar cos_theta = 1;    // cos of the Euler pitch angle (Euler form; the quaternion form,
+                           // which has no singularity to watch, leaves it at 1)
   Vector3<Scalar> air_velocity_c_body_m_s = Vector3<Scalar>::Zero();  // C relative to the air
   Vector3<Scalar> air_velocity_p_body_m_s = Vector3<Scalar>::Zero();  // payload, ditto
   Vector3<Scalar> force_body_n = Vector3<Scalar>::Zero();             // (X, Y, Z)
@@ -2684,10 +2687,12 @@ class Model {
   // canopy's path, taken as the central difference over +-interval/2
   // (lib/docs/kirchhoff.md): Simulator::init sets it to the step, so the
   // evaluations' windows tile the time axis and a wind jump's impulse
-  // is kept whole. Ignored by the paper's equations; must be > 0.
-  void set_wind_rate_interval(Scalar interval_s) {
-    if (std::isfinite(interval_s) && interval_s > Scalar(0))
-      wind_rate_half_interval_s_ = interval_s / Scalar(2);
+  // is kept whole. Ignored by the paper's equations. step_size_invalid
+  // (nothing changed) unless finite and > 0.
+  Status set_wind_rate_interval(Scalar interval_s) {
+    if (!(std::isfinite(interval_s) && interval_s > Scalar(0))) return Status::step_size_invalid;
+    wind_rate_half_interval_s_ = interval_s / Scalar(2);
+    return Status::ok;
   }
 
   bool initialised() const { return initialised_; }
@@ -2791,6 +2796,11 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   // wind to evaluate or rotate.
   Vector3<Scalar> rel_c(U, V, W);
   Vector3<Scalar> rel_p(U + Q * l_, V - P * l_, W);
+  // C's Earth velocity C_eb (U, V, W): eq. (3d-3f), and Kirchhoff's path.
+  const auto earth_velocity = [&] {
+    return Vector3<Scalar>((c00 * U + c01 * V) + c02 * W, (c10 * U + c11 * V) + c12 * W,
+                           (c20 * U + c21 * V) + c22 * W);
+  };
   // Kirchhoff only: d(wind in body axes)/dt along the canopy's path.
   Vector3<Scalar> wind_rate_body = Vector3<Scalar>::Zero();
   if constexpr (!std::is_same_v<Wind, StillAir<Scalar>>) {
@@ -2817,9 +2827,7 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
       // C_be dw/dt - omega x w_b, dw/dt by a central difference along the
       // canopy's Earth velocity (lib/docs/kirchhoff.md).
       const Scalar dt = wind_rate_half_interval_s_;
-      const Vector3<Scalar> path =
-          dt * Vector3<Scalar>((c00 * U + c01 * V) + c02 * W, (c10 * U + c11 * V) + c12 * W,
-                               (c20 * U + c21 * V) + c22 * W);
+      const Vector3<Scalar> path = dt * earth_velocity();
       const Vector3<Scalar> ahead = wind_at(wind, t_s + dt, Vector3<Scalar>(pos_c + path), flags);
       const Vector3<Scalar> behind = wind_at(wind, t_s - dt, Vector3<Scalar>(pos_c - path), flags);
       Vector3<Scalar> rate_earth = (ahead - behind) / (dt + dt);
@@ -2948,11 +2956,11 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
                      R, rates);
     for (int i = 0; i < 4; ++i)
       dydt(qstate::q0 + i) = rates[i];
-    diag.cos_theta = std::sqrt(c00 * c00 + c10 * c10);  // >= 0: no singularity to watch
   }
-  dydt(ix) = (c00 * U + c01 * V) + c02 * W;
-  dydt(ix + 1) = (c10 * U + c11 * V) + c12 * W;
-  dydt(ix + 2) = (c20 * U + c21 * V) + c22 * W;
+  const Vector3<Scalar> position_rate = earth_velocity();
+  dydt(ix) = position_rate.x();
+  dydt(ix + 1) = position_rate.y();
+  dydt(ix + 2) = position_rate.z();
 
   flags |= std::isfinite(dydt.sum()) ? 0u : step_flag::state_not_finite;
 
@@ -3928,9 +3936,9 @@ class Simulator {
     if (s != Status::ok) return s;
     s = wind_validate(wind);
     if (s != Status::ok) return s;
-    if (!(std::isfinite(step_s) && step_s > Scalar(0))) return Status::step_size_invalid;
+    s = model_.set_wind_rate_interval(step_s);  // checks step_s
+    if (s != Status::ok) return s;
     if (!std::isfinite(t0_s)) return Status::initial_state_not_finite;
-    model_.set_wind_rate_interval(step_s);
     wind_ = wind;
     h_ = step_s;
     t0_ = t0_s;
