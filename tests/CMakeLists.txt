@@ -15,6 +15,7 @@ file(MAKE_DIRECTORY ${scratch})
 
 # Everything that needs the case reader, the CLI or both scalars.
 add_executable(chutedyn_tests
+  aero_grid_test.cpp
   aero_test.cpp
   animate_test.cpp
   atmosphere_test.cpp

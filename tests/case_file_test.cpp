@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "modes.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {
@@ -459,6 +460,52 @@ TEST(CliTest, KirchhoffGustTumblesThroughNinetyDegreesWithTheQuaternion) {
   const CliResult adaptive = run_cli("run '" + dir + "/quaternion.json' --adaptive 1e-6", dir);
   EXPECT_NE(adaptive.exit_code, 0);
   EXPECT_NE(adaptive.err.find("quaternion"), std::string::npos) << adaptive.err;
+}
+
+// The two-angle grid through the case file (canopy.aero_grid): the
+// drive-slot case glides where its axisymmetric data descend vertically;
+// the modes command finds the glide trim and the simulated drop's
+// horizontal speed at the end is that trim's.
+TEST(CliTest, TheDriveSlotGridGlidesAtItsTrim) {
+  const std::string dir = scratch_dir("cli-grid");
+  const CliResult r = run_cli("run '" + case_path("aeroconical-drive-slots.json") + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv csv = parse_csv(r.out);
+  ASSERT_EQ(csv.rows.size(), 601u);
+  host::Case c;
+  std::string error;
+  ASSERT_TRUE(host::load_case(case_path("aeroconical-drive-slots.json"), c, error)) << error;
+  std::vector<host::TrimModes> trims;
+  ASSERT_TRUE(host::find_trims(c, trims, error)) << error;
+  ASSERT_EQ(trims.size(), 1u);
+  const Trim<double>& t = trims[0].trim;
+  EXPECT_GT(t.horizontal_speed_m_s, 0.3);
+  const auto& a = csv.rows[csv.rows.size() - 11];
+  const auto& b = csv.rows.back();  // 1 s later
+  EXPECT_NEAR((b[Csv::x1] - a[Csv::x1]) / (b[Csv::t] - a[Csv::t]), t.horizontal_speed_m_s, 1e-3);
+  EXPECT_NEAR((b[Csv::z1] - a[Csv::z1]) / (b[Csv::t] - a[Csv::t]), t.descent_rate_m_s, 1e-3);
+  const CliResult modes = run_cli("modes '" + case_path("aeroconical-drive-slots.json") + "'", dir);
+  ASSERT_EQ(modes.exit_code, 0) << modes.err;
+  EXPECT_NE(modes.out.find("two-angle grid"), std::string::npos) << modes.out;
+  EXPECT_NE(modes.out.find("stable: every mode decays"), std::string::npos) << modes.out;
+  // Both tables, a grid that is not rectangular: named.
+  json j = json::parse(read_text(case_path("aeroconical-drive-slots.json")));
+  std::ofstream(dir + "/grid.csv") << read_text(case_path("aeroconical-drive-slots.csv"));
+  j["canopy"]["aero_grid"] = "grid.csv";
+  j["canopy"]["aero_table"] = "flat-circular.csv";
+  std::ofstream(dir + "/both.json") << j.dump(2);
+  EXPECT_FALSE(host::load_case(dir + "/both.json", c, error));
+  EXPECT_NE(error.find("exactly one of aero_table and aero_grid"), std::string::npos) << error;
+  j["canopy"].erase("aero_table");
+  std::ofstream(dir + "/ragged.json") << j.dump(2);
+  std::string text = read_text(case_path("aeroconical-drive-slots.csv"));
+  text.erase(text.find("\n0,15,"), text.find("\n0,30,") - text.find("\n0,15,"));  // one row less
+  std::ofstream(dir + "/grid.csv") << text;
+  EXPECT_FALSE(host::load_case(dir + "/ragged.json", c, error));
+  EXPECT_NE(error.find("alpha-major grid"), std::string::npos) << error;
+  std::ofstream(dir + "/grid.csv")
+      << read_text(case_path("aeroconical-drive-slots.csv")) + "90,0,1,2,3,4,5,6\n";
+  EXPECT_FALSE(host::load_case(dir + "/ragged.json", c, error));
 }
 
 TEST(CliTest, CsvGoesToStdoutWithoutOutputFile) {

@@ -225,6 +225,34 @@ TYPED_TEST(NoAllocationTest, KirchhoffAndQuaternionAttitude) {
   EXPECT_EQ(allocations, 0);
 }
 
+// The two-angle grid: a view of the caller's arrays, never a copy.
+TYPED_TEST(NoAllocationTest, TwoAngleGrid) {
+  using S = TypeParam;
+  const auto ref = load_reference<S>("aeroconical-still-air.json");
+  std::vector<S> azimuth(13);
+  for (std::size_t j = 0; j < azimuth.size(); ++j)
+    azimuth[j] = kPi<S> * S(j) / S(12);
+  std::vector<AeroGridPoint<S>> points(ref.table.count * azimuth.size());
+  ASSERT_EQ(axisymmetric_grid_points(ref.table, azimuth.data(), azimuth.size(), points.data()),
+            Status::ok);
+  const AeroGrid<S> grid{ref.table.alpha_rad, ref.table.count, azimuth.data(), azimuth.size(),
+                         points.data()};
+  InitialState<S> x0 = ref.initial;
+  x0.phi_rad = deg_to_rad(S(10));  // off the grid's azimuths
+  long allocations = -1;
+  int failures = 0;
+  {
+    CountingWindow window;
+    Simulator<S> sim;
+    failures += sim.init(ref.params, grid, x0, S(0.01)) == Status::ok ? 0 : 1;
+    for (int i = 0; i < 1000; ++i)
+      failures += sim.step().ok() ? 0 : 1;
+    allocations = window.count();
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(allocations, 0);
+}
+
 TYPED_TEST(NoAllocationTest, VariableStepMode) {
   using S = TypeParam;
   const auto ref = load_reference<S>("flat-circular-still-air.json");

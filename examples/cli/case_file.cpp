@@ -150,10 +150,15 @@ std::string folder_of(const std::string& path) {
 bool read_canopy(const json& j, Case& c, std::string& err) {
   Reader r(j, "canopy", err);
   if (!r.only({"nominal_diameter", "inflated_diameter", "apex_to_centroid", "ellipsoid_axis_ratio",
-               "mass", "inertia_equatorial", "inertia_axial", "aero_table",
+               "mass", "inertia_equatorial", "inertia_axial", "aero_table", "aero_grid",
                "apparent_mass_coefficients", "plane_symmetry"}))
     return false;
-  std::string table;
+  std::string table, grid;
+  // One of the two: the single-angle table or the two-angle grid.
+  if (r.has("aero_table") == r.has("aero_grid")) {
+    err = "canopy: give exactly one of aero_table and aero_grid";
+    return false;
+  }
   if (!(r.number("nominal_diameter", c.nominal_diameter, true) &&
         r.number("inflated_diameter", c.inflated_diameter, true) &&
         r.number("apex_to_centroid", c.apex_to_centroid, true) &&
@@ -161,7 +166,7 @@ bool read_canopy(const json& j, Case& c, std::string& err) {
         r.number("mass", c.canopy_mass, true) &&
         r.number("inertia_equatorial", c.canopy_inertia_equatorial, true) &&
         r.number("inertia_axial", c.canopy_inertia_axial, true) &&
-        r.text("aero_table", table, true)))
+        r.text("aero_table", table, false) && r.text("aero_grid", grid, false)))
     return false;
   if (r.has("apparent_mass_coefficients")) {
     const json* k = r.object("apparent_mass_coefficients", false);
@@ -182,7 +187,11 @@ bool read_canopy(const json& j, Case& c, std::string& err) {
       return false;
     c.plane_symmetric = true;
   }
-  c.aero_table_path = (!table.empty() && table[0] == '/') ? table : folder_of(c.path) + table;
+  const auto resolve = [&](const std::string& f) {
+    return f.empty() ? f : (f[0] == '/' ? f : folder_of(c.path) + f);
+  };
+  c.aero_table_path = resolve(table);
+  c.aero_grid_path = resolve(grid);
   return true;
 }
 
@@ -490,7 +499,11 @@ bool whole_multiple(double value, double base, std::int64_t& k) {
   return true;
 }
 
-bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error) {
+namespace {
+// A CSV of finite numbers under a fixed header (spaces and tabs ignored,
+// blank lines skipped); errors name the file and the line.
+bool load_numbers(const std::string& path, const std::string& header, std::size_t columns,
+                  std::vector<std::vector<double>>& rows, std::string& error) {
   std::string text;
   if (!read_file(path, text, error)) return false;
   rows.clear();
@@ -498,6 +511,7 @@ bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::
   std::string line;
   int number = 0;
   bool header_seen = false;
+  const std::string n = std::to_string(columns);
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -507,43 +521,53 @@ bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::
       std::string compact;
       for (char ch : line)
         if (ch != ' ' && ch != '\t') compact += ch;
-      if (compact != "alpha_deg,CL,CD,CM_apex") {
-        error = where + "expected the header 'alpha_deg,CL,CD,CM_apex'";
+      if (compact != header) {
+        error = where + "expected the header '" + header + "'";
         return false;
       }
       header_seen = true;
       continue;
     }
-    double v[4];
+    std::vector<double> v(columns);
     const char* p = line.c_str();
-    for (int i = 0; i < 4; ++i) {
+    for (std::size_t i = 0; i < columns; ++i) {
       char* end = nullptr;
       v[i] = std::strtod(p, &end);
       if (end == p || !std::isfinite(v[i])) {
-        error = where + "expected 4 finite numbers (alpha_deg,CL,CD,CM_apex)";
+        error = where + "expected " + n + " finite numbers (" + header + ")";
         return false;
       }
       p = end;
       while (*p == ' ' || *p == '\t')
         ++p;
-      if (i < 3) {
+      if (i + 1 < columns) {
         if (*p != ',') {
-          error = where + "expected 4 comma-separated numbers (alpha_deg,CL,CD,CM_apex)";
+          error = where + "expected " + n + " comma-separated numbers (" + header + ")";
           return false;
         }
         ++p;
       }
     }
     if (*p != '\0') {
-      error = where + "unexpected text after the 4th number";
+      error = where + "unexpected text after the " + n + "th number";
       return false;
     }
-    rows.push_back({v[0], v[1], v[2], v[3]});
+    rows.push_back(std::move(v));
   }
   if (!header_seen) {
-    error = path + ": empty table (expected the header 'alpha_deg,CL,CD,CM_apex')";
+    error = path + ": empty table (expected the header '" + header + "')";
     return false;
   }
+  return true;
+}
+}  // namespace
+
+bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error) {
+  std::vector<std::vector<double>> numbers;
+  if (!load_numbers(path, "alpha_deg,CL,CD,CM_apex", 4, numbers, error)) return false;
+  rows.clear();
+  for (const auto& v : numbers)
+    rows.push_back({v[0], v[1], v[2], v[3]});
   // The core checks the shape (monotonic, range, size) for each scalar; check
   // it here once in double so the message can name the file and the row.
   AeroTableData<double> table;
@@ -556,6 +580,37 @@ bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::
     }
   }
   const Status s = table.validate();
+  if (s != Status::ok) {
+    error = path + ": " + status_name(s);
+    return false;
+  }
+  return true;
+}
+
+bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::string& error) {
+  std::vector<std::vector<double>> numbers;
+  if (!load_numbers(path, kAeroGridHeader, 8, numbers, error)) return false;
+  rows.clear();
+  for (const auto& v : numbers)
+    rows.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
+  // Alpha-major and rectangular: the first alpha's rows give the azimuths,
+  // every alpha repeats them in order.
+  std::size_t per_alpha = 0;
+  while (per_alpha < rows.size() && rows[per_alpha].alpha_deg == rows[0].alpha_deg)
+    ++per_alpha;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::size_t i = k / (per_alpha ? per_alpha : 1), j = k % (per_alpha ? per_alpha : 1);
+    if (rows[k].alpha_deg != rows[i * per_alpha].alpha_deg ||
+        rows[k].azimuth_deg != rows[j].azimuth_deg || rows.size() % per_alpha != 0) {
+      error = path + ": row " + std::to_string(k + 1) +
+              ": expected every alpha_deg to list the first one's azimuth_deg values, in order "
+              "(alpha-major grid)";
+      return false;
+    }
+  }
+  // The core's checks, once in double, so the message names the file.
+  HostGrid<double> grid;
+  const Status s = make_grid_from_rows(rows, grid);
   if (s != Status::ok) {
     error = path + ": " + status_name(s);
     return false;
@@ -580,7 +635,12 @@ bool load_case(const std::string& path, Case& out, std::string& error) {
     error = path + ": " + err;
     return false;
   }
-  if (!load_aero_table(c.aero_table_path, c.table, error)) {
+  if (!c.aero_grid_path.empty()) {
+    if (!load_aero_grid(c.aero_grid_path, c.grid, error)) {
+      error = path + ": canopy.aero_grid: " + error;
+      return false;
+    }
+  } else if (!load_aero_table(c.aero_table_path, c.table, error)) {
     error = path + ": canopy.aero_table: " + error;
     return false;
   }

@@ -17,6 +17,13 @@ struct TableRow {
   double alpha_deg, cl, cd, cm_apex;
 };
 
+// One row of a two-angle grid CSV (aero_grid.hpp's coefficients).
+struct GridRow {
+  double alpha_deg, azimuth_deg, cx, cy, cz, cl_apex, cm_apex, cn_apex;
+};
+inline constexpr const char* kAeroGridHeader =
+    "alpha_deg,azimuth_deg,cx,cy,cz,cl_apex,cm_apex,cn_apex";
+
 enum class WindType { still, steady, half_sine_gust, one_minus_cosine_gust, profile, dryden };
 
 // One wind source of the case (a "sum" is a list of these).
@@ -51,7 +58,9 @@ struct Case {
   double ellipsoid_axis_ratio = 0.5;
   double canopy_mass = 0, canopy_inertia_equatorial = 0, canopy_inertia_axial = 0;
   std::string aero_table_path;  // resolved against the case file's folder
-  std::vector<TableRow> table;
+  std::vector<TableRow> table;  // empty when the grid is given
+  std::string aero_grid_path;   // canopy.aero_grid (lib/docs/plane_symmetry.md), or empty
+  std::vector<GridRow> grid;
   bool has_apparent_mass = false;
   double k1 = 0, k3 = 0, k1p = 0, k3p = 0;
   bool plane_symmetric = false;  // canopy.plane_symmetry (lib/docs/plane_symmetry.md)
@@ -74,6 +83,8 @@ bool load_case(const std::string& path, Case& out, std::string& error);
 
 // Reads an aerodynamic table CSV (alpha_deg,CL,CD,CM_apex).
 bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error);
+// Reads a two-angle grid CSV (kAeroGridHeader), alpha-major.
+bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::string& error);
 
 template <typename Scalar>
 Parameters<Scalar> make_parameters(const Case& c) {
@@ -117,6 +128,55 @@ Status make_table(const Case& c, AeroTableData<Scalar>& table) {
   }
   return table.validate();
 }
+
+// The caller-owned arrays an AeroGrid views (aero_grid.hpp).
+template <typename Scalar>
+struct HostGrid {
+  std::vector<Scalar> alpha, azimuth;
+  std::vector<AeroGridPoint<Scalar>> points;
+  AeroGrid<Scalar> view() const {
+    return {alpha.data(), alpha.size(), azimuth.data(), azimuth.size(), points.data()};
+  }
+};
+
+// Rows in the file's order (alpha-major, checked by load_aero_grid).
+template <typename Scalar>
+Status make_grid_from_rows(const std::vector<GridRow>& rows, HostGrid<Scalar>& g) {
+  g = HostGrid<Scalar>{};
+  const auto s = [](double x) { return static_cast<Scalar>(x); };
+  for (const GridRow& r : rows) {
+    // Degrees converted in Scalar, as make_table does.
+    const Scalar alpha = deg_to_rad(s(r.alpha_deg)), azimuth = deg_to_rad(s(r.azimuth_deg));
+    if (g.alpha.empty() || alpha != g.alpha.back()) g.alpha.push_back(alpha);
+    if (g.alpha.size() == 1) g.azimuth.push_back(azimuth);
+    g.points.push_back({s(r.cx), s(r.cy), s(r.cz), s(r.cl_apex), s(r.cm_apex), s(r.cn_apex)});
+  }
+  if (g.points.size() != g.alpha.size() * g.azimuth.size()) return Status::aero_grid_shape_invalid;
+  return g.view().validate();
+}
+
+template <typename Scalar>
+Status make_grid(const Case& c, HostGrid<Scalar>& g) {
+  return make_grid_from_rows(c.grid, g);
+}
+
+// The case's aerodynamic data, whichever of the two it gives: with(f)
+// calls f with the AeroTableData or the AeroGrid (an init, say).
+template <typename Scalar>
+struct CaseAero {
+  AeroTableData<Scalar> table;
+  HostGrid<Scalar> grid;
+  bool two_angle = false;
+
+  Status make(const Case& c) {
+    two_angle = !c.grid.empty();
+    return two_angle ? make_grid(c, grid) : make_table(c, table);
+  }
+  template <class F>
+  Status with(F f) const {
+    return two_angle ? f(grid.view()) : f(table);
+  }
+};
 
 template <typename Scalar>
 InitialState<Scalar> make_initial_state(const Case& c) {

@@ -66,9 +66,34 @@ std::vector<DropInput> drop_inputs(const Case& c) {
       }
     };
   };
-  in.push_back({"table.cl_scale", 1.0, false, scale(0)});
-  in.push_back({"table.cd_scale", 1.0, false, scale(1)});
-  in.push_back({"table.cm_scale", 1.0, false, scale(2)});
+  // A two-angle grid's force and moment coefficients, each group by one
+  // factor.
+  const std::vector<GridRow> grid = c.grid;
+  const auto scale_grid = [grid](bool moments) {
+    return [grid, moments](Case& x, double factor) {
+      for (size_t i = 0; i < x.grid.size() && i < grid.size(); ++i) {
+        GridRow& r = x.grid[i];
+        const GridRow& o = grid[i];
+        if (moments) {
+          r.cl_apex = o.cl_apex * factor;
+          r.cm_apex = o.cm_apex * factor;
+          r.cn_apex = o.cn_apex * factor;
+        } else {
+          r.cx = o.cx * factor;
+          r.cy = o.cy * factor;
+          r.cz = o.cz * factor;
+        }
+      }
+    };
+  };
+  if (grid.empty()) {
+    in.push_back({"table.cl_scale", 1.0, false, scale(0)});
+    in.push_back({"table.cd_scale", 1.0, false, scale(1)});
+    in.push_back({"table.cm_scale", 1.0, false, scale(2)});
+  } else {
+    in.push_back({"grid.force_scale", 1.0, false, scale_grid(false)});
+    in.push_back({"grid.moment_scale", 1.0, false, scale_grid(true)});
+  }
   in.push_back({"initial.w", c.initial[state::w], false,
                 [](Case& x, double v) { x.initial[state::w] = v; }});
   in.push_back({"initial.theta_deg", rad_to_deg(c.initial[state::theta]), true,

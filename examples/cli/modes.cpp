@@ -9,21 +9,25 @@ namespace chutedyn::host {
 bool find_trims(const Case& c, std::vector<TrimModes>& out, std::string& error) {
   out.clear();
   const Parameters<double> params = make_parameters<double>(c);
-  AeroTableData<double> table;
-  Status s = make_table<double>(c, table);
+  CaseAero<double> aero;  // viewed by the model (the grid): outlives it
+  Status s = aero.make(c);
   Model<double> model;
-  if (s == Status::ok) s = model.init(params, table);
+  if (s == Status::ok) s = aero.with([&](const auto& data) { return model.init(params, data); });
   if (s != Status::ok) {
     error = c.path + ": " + status_name(s);
     return false;
   }
-  for (int guess_deg = 0; guess_deg <= 60; guess_deg += 5) {
+  // A grid need not be symmetric in pitch: guesses on both sides.
+  for (int guess_deg = aero.two_angle ? -60 : 0; guess_deg <= 60; guess_deg += 5) {
     TrimModes tm;
     if (find_trim(model, deg_to_rad(static_cast<double>(guess_deg)), tm.trim) != Status::ok)
       continue;
-    // One trim and its mirror image (theta, u of the other sign) are one.
+    // One trim and its mirror image (theta, u of the other sign) are one,
+    // for the single-angle table (a grid's data need not be symmetric in
+    // pitch: drive slots glide one way).
     Trim<double>& t = tm.trim;
-    if (t.state(state::theta) < 0 || (t.state(state::theta) == 0 && t.state(state::u) > 0)) {
+    if (!aero.two_angle &&
+        (t.state(state::theta) < 0 || (t.state(state::theta) == 0 && t.state(state::u) > 0))) {
       t.state(state::theta) = -t.state(state::theta);
       t.state(state::u) = -t.state(state::u);
       t.horizontal_speed_m_s = -t.horizontal_speed_m_s;
@@ -31,7 +35,8 @@ bool find_trims(const Case& c, std::vector<TrimModes>& out, std::string& error) 
     }
     bool seen = false;
     for (const TrimModes& o : out)
-      seen = seen || std::abs(o.trim.alpha_c_rad - t.alpha_c_rad) < 1e-6;
+      seen = seen || (std::abs(o.trim.alpha_c_rad - t.alpha_c_rad) < 1e-6 &&
+                      std::abs(o.trim.state(state::theta) - t.state(state::theta)) < 1e-6);
     if (seen) continue;
     StateMatrix<double> jac;
     if (linearise(model, t.state, jac) != Status::ok) continue;
@@ -75,7 +80,10 @@ std::string format_modes(const Case& c, const std::vector<TrimModes>& trims) {
   r += "# steady descents in still air (the case's wind is not used)";
   r += c.atmosphere == "us1976" ? ", density of the standard atmosphere at the origin\n"
                                 : ", constant density\n";
-  r += "# theta >= 0 shown; each trim at an incidence has its mirror image at -theta\n";
+  r += c.grid.empty()
+           ? "# theta >= 0 shown; each trim at an incidence has its mirror image at -theta\n"
+           : "# two-angle grid: the trims in the x-z plane, theta of either sign (no mirror "
+             "image assumed)\n";
   int n = 0;
   for (const TrimModes& tm : trims) {
     const Trim<double>& t = tm.trim;

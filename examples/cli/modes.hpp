@@ -19,10 +19,11 @@ struct TrimModes {
 
 // Every distinct trim with theta >= 0 that Newton's method reaches from the
 // guesses 0, 5, ..., 60 deg (the mirror images at -theta are the same
-// motions), vertical first, then by incidence. The analysis is in double
-// whatever the build's scalar (float's central differences are too coarse
-// for small real parts; stability.md). False with error set if the case's
-// parameters are refused or no trim is found.
+// motions; with a two-angle grid, which need not be symmetric in pitch,
+// guesses from -60 deg and every trim), vertical first, then by incidence. The analysis is in
+// double whatever the build's scalar (float's central differences are too coarse for small real
+// parts; stability.md). False with error set if the case's parameters are refused or no trim is
+// found.
 bool find_trims(const Case& c, std::vector<TrimModes>& out, std::string& error);
 
 // The report `chutedyn modes` prints: one block per trim, one line per mode.

@@ -52,14 +52,16 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
     return RunStatus::bad_option;
   }
   whole_multiple(c.duration, h, total);
-  AeroTableData<Scalar> table;
-  Status s = make_table<Scalar>(c, table);
+  CaseAero<Scalar> aero;  // viewed by the simulator (the grid): outlives it
+  Status s = aero.make(c);
   WindMix<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind);
   Simulator<Scalar, WindMix<Scalar>, Form> sim;
   if (s == Status::ok)
-    s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c),
-                 static_cast<Scalar>(h), wind);
+    s = aero.with([&](const auto& data) {
+      return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c),
+                      static_cast<Scalar>(h), wind);
+    });
   if (s != Status::ok) {
     error = std::string("initialisation failed: ") + status_name(s);
     return RunStatus::failed;
@@ -103,13 +105,15 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
         "--adaptive";
     return RunStatus::bad_option;
   }
-  AeroTableData<Scalar> table;
-  Status s = make_table<Scalar>(c, table);
+  CaseAero<Scalar> aero;  // viewed by the simulator (the grid): outlives it
+  Status s = aero.make(c);
   StaticWind<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind.mix);
   VariableStepSimulator<Scalar, StaticWind<Scalar>> sim;
   if (s == Status::ok)
-    s = sim.init(make_parameters<Scalar>(c), table, make_initial_state<Scalar>(c), vo, wind);
+    s = aero.with([&](const auto& data) {
+      return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c), vo, wind);
+    });
   if (s != Status::ok) {
     error = std::string("initialisation failed: ") + status_name(s);
     return RunStatus::failed;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <new>
+#include <type_traits>
 
 #include "chutedyn/chutedyn.hpp"
 
@@ -131,8 +132,14 @@ CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TRIM_NOT_CONVERGED, trim_not_converged);
 CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_EIGENVALUES_NOT_CONVERGED, eigenvalues_not_converged);
 CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID, plane_symmetry_invalid);
 CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID, equations_of_motion_invalid);
+CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_SHAPE_INVALID, aero_grid_shape_invalid);
+CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_VALUE_NOT_FINITE, aero_grid_value_not_finite);
+CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_ALPHA_INVALID, aero_grid_alpha_invalid);
+CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_AZIMUTH_INVALID, aero_grid_azimuth_invalid);
+CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_POLE_NOT_UNIQUE, aero_grid_pole_not_unique);
+CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_NOT_PLANE_SYMMETRIC, aero_grid_not_plane_symmetric);
 #undef CHUTEDYN_SAME_STATUS
-static_assert(chutedyn::kStatusCount == 59u, "a Status was added: add it to chutedyn.h");
+static_assert(chutedyn::kStatusCount == 65u, "a Status was added: add it to chutedyn.h");
 
 chutedyn_status to_c(Status s) {
   return static_cast<chutedyn_status>(static_cast<int>(s));
@@ -188,10 +195,28 @@ chutedyn_status chutedyn_params_defaults(chutedyn_params* params) {
   return CHUTEDYN_STATUS_OK;
 }
 
-chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_bytes,
-                                      const chutedyn_params* params, const chutedyn_table* table,
-                                      const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
-                                      const chutedyn_config* config) {
+}  // extern "C"
+
+namespace {
+
+// The C grid is read in place as the core's grid points: the same six
+// scalars in the same order (checked here), and the library only reads them.
+static_assert(std::is_standard_layout<chutedyn_grid_point>::value &&
+                  std::is_standard_layout<chutedyn::AeroGridPoint<Scalar>>::value,
+              "grid points are plain structs");
+static_assert(sizeof(chutedyn_grid_point) == sizeof(chutedyn::AeroGridPoint<Scalar>) &&
+                  offsetof(chutedyn_grid_point, cn_apex) ==
+                      offsetof(chutedyn::AeroGridPoint<Scalar>, cn_apex) &&
+                  offsetof(chutedyn_grid_point, cl_apex) ==
+                      offsetof(chutedyn::AeroGridPoint<Scalar>, cl_apex),
+              "chutedyn_grid_point must have AeroGridPoint's layout");
+
+// chutedyn_init and chutedyn_init_grid: exactly one of table and grid.
+chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_bytes,
+                            const chutedyn_params* params, const chutedyn_table* table,
+                            const chutedyn_aero_grid* grid,
+                            const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
+                            const chutedyn_config* config) {
   // The tag first: with the wrong header not even the storage is touched,
   // the structs cannot be read the right way.
   if ((abi_tag >> 8) != CHUTEDYN_C_API_VERSION) return CHUTEDYN_STATUS_API_VERSION_MISMATCH;
@@ -204,7 +229,8 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
   auto* mark = reinterpret_cast<std::uint32_t*>(sim->storage.bytes);
   if (live(sim) != nullptr) live(sim)->sim.~Sim();
   *mark = 0u;
-  if (params == nullptr || table == nullptr || initial_state == nullptr || config == nullptr)
+  if (params == nullptr || (table == nullptr && grid == nullptr) || initial_state == nullptr ||
+      config == nullptr)
     return CHUTEDYN_STATUS_NULL_ARGUMENT;
 
   chutedyn::Parameters<Scalar> p;
@@ -245,12 +271,18 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
                              params->k2, params->k2p};
 
   chutedyn::AeroTableData<Scalar> t;
-  if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||
-                            table->cd == nullptr || table->cm_apex == nullptr))
-    return CHUTEDYN_STATUS_TABLE_POINTER_NULL;
-  if (table->count > chutedyn::kTableCapacity) return CHUTEDYN_STATUS_TABLE_TOO_LONG;
-  for (size_t i = 0; i < table->count; ++i)
-    t.add_point(table->alpha_rad[i], table->cl[i], table->cd[i], table->cm_apex[i]);
+  chutedyn::AeroGrid<Scalar> view;
+  if (table != nullptr) {
+    if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||
+                              table->cd == nullptr || table->cm_apex == nullptr))
+      return CHUTEDYN_STATUS_TABLE_POINTER_NULL;
+    if (table->count > chutedyn::kTableCapacity) return CHUTEDYN_STATUS_TABLE_TOO_LONG;
+    for (size_t i = 0; i < table->count; ++i)
+      t.add_point(table->alpha_rad[i], table->cl[i], table->cd[i], table->cm_apex[i]);
+  } else {
+    view = {grid->alpha_rad, grid->alpha_count, grid->azimuth_rad, grid->azimuth_count,
+            reinterpret_cast<const chutedyn::AeroGridPoint<Scalar>*>(grid->points)};
+  }
 
   chutedyn::InitialState<Scalar> x;
   const chutedyn_real* y = initial_state;
@@ -276,7 +308,9 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
 
   auto* h = ::new (static_cast<void*>(sim->storage.bytes)) Handle;  // constructed in place
   h->magic = 0u;
-  const Status s = h->sim.init(p, t, x, config->step_s, wind, config->start_time_s);
+  const Status s = table != nullptr
+                       ? h->sim.init(p, t, x, config->step_s, wind, config->start_time_s)
+                       : h->sim.init(p, view, x, config->step_s, wind, config->start_time_s);
   if (s != Status::ok) {
     h->sim.~Sim();
     *mark = 0u;
@@ -284,6 +318,25 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
   }
   h->magic = kMagic;
   return CHUTEDYN_STATUS_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_bytes,
+                                      const chutedyn_params* params, const chutedyn_table* table,
+                                      const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
+                                      const chutedyn_config* config) {
+  return init_either(abi_tag, sim, storage_bytes, params, table, nullptr, initial_state, config);
+}
+
+chutedyn_status chutedyn_init_grid_checked(uint32_t abi_tag, chutedyn_sim* sim,
+                                           size_t storage_bytes, const chutedyn_params* params,
+                                           const chutedyn_aero_grid* grid,
+                                           const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
+                                           const chutedyn_config* config) {
+  return init_either(abi_tag, sim, storage_bytes, params, nullptr, grid, initial_state, config);
 }
 
 chutedyn_status chutedyn_step(chutedyn_sim* sim, const chutedyn_real wind_earth_m_s[3],

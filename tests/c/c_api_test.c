@@ -91,7 +91,7 @@ static unsigned char snap[CHUTEDYN_SNAPSHOT_MAX_BYTES], forged[CHUTEDYN_SNAPSHOT
 
 static void test_status_names(void) {
   int v, unknown = 0;
-  for (v = 0; v <= 58; ++v) {
+  for (v = 0; v <= 64; ++v) {
     const char* name = chutedyn_status_name((chutedyn_status)v);
     if (name == NULL || strcmp(name, "unknown status") == 0) ++unknown;
   }
@@ -101,7 +101,7 @@ static void test_status_names(void) {
   }
   CHECK(unknown == 0);
   CHECK(strcmp(chutedyn_status_name(CHUTEDYN_STATUS_OK), "ok") == 0);
-  CHECK(strcmp(chutedyn_status_name((chutedyn_status)59), "unknown status") == 0);
+  CHECK(strcmp(chutedyn_status_name((chutedyn_status)65), "unknown status") == 0);
   CHECK(strcmp(chutedyn_status_name((chutedyn_status)99), "unknown status") == 0);
   CHECK(strstr(chutedyn_status_name(CHUTEDYN_STATUS_TABLE_NOT_MONOTONIC), "strictly increasing") !=
         NULL);
@@ -551,6 +551,83 @@ static void test_equations_and_plane_symmetry(void) {
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID);
 }
 
+/* The two-angle grid (API version 4, lib/docs/plane_symmetry.md): the
+ * flat circular table sampled at azimuths 0, 45, ..., 180 deg is, in the
+ * x-z plane, the table's drop; the caller's arrays are viewed, not copied;
+ * its checks are named. */
+static chutedyn_real grid_azimuth[5];
+static chutedyn_grid_point grid_points[6 * 5];
+
+static void fill_grid(void) {
+  size_t i, j;
+  for (j = 0; j < 5; ++j)
+    grid_azimuth[j] = (chutedyn_real)(kPi * (double)j / 4.0);
+  for (i = 0; i < 6; ++i) {
+    const double a = (double)alpha[i];
+    const double cn = (double)cl[i] * cos(a) + (double)cd[i] * sin(a);
+    const double ct = (double)cd[i] * cos(a) - (double)cl[i] * sin(a);
+    for (j = 0; j < 5; ++j) {
+      const double z = (double)grid_azimuth[j];
+      const double sz = (j == 0 || j == 4) ? 0.0 : sin(z);
+      chutedyn_grid_point* g = &grid_points[i * 5 + j];
+      g->cx = (chutedyn_real)(-cn * cos(z));
+      g->cy = (chutedyn_real)(-cn * sz);
+      g->cz = (chutedyn_real)(-ct);
+      g->cl_apex = (chutedyn_real)((double)cm[i] * sz);
+      g->cm_apex = (chutedyn_real)(-(double)cm[i] * cos(z));
+      g->cn_apex = 0;
+    }
+  }
+}
+
+static void test_two_angle_grid(void) {
+  chutedyn_params p = flat_circular();
+  chutedyn_table t = table_of(6);
+  chutedyn_config c = config_of((chutedyn_real)0.01, CHUTEDYN_WIND_HOLD);
+  chutedyn_real y[CHUTEDYN_STATE_SIZE], a[CHUTEDYN_STATE_SIZE], b[CHUTEDYN_STATE_SIZE];
+  chutedyn_aero_grid g;
+  const double tol = sizeof(chutedyn_real) == 4 ? 2e-3 : 1e-9;
+  int i;
+  fill_grid();
+  g.alpha_rad = alpha;
+  g.alpha_count = 6;
+  g.azimuth_rad = grid_azimuth;
+  g.azimuth_count = 5;
+  g.points = grid_points;
+  initial_of(y);
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_OK);
+  fly_both(1000, a, b);
+  for (i = 0; i < CHUTEDYN_STATE_SIZE; ++i)
+    CHECK(fabs((double)a[i] - (double)b[i]) <= tol * (1.0 + fabs((double)b[i])));
+  CHECK(fabs((double)a[CHUTEDYN_X1]) > 1.0); /* it swings and drifts */
+  /* A drive force along body x: the same start drifts further downrange. */
+  for (i = 0; i < 6 * 5; ++i)
+    grid_points[i].cx += (chutedyn_real)0.05;
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  fly_both(1000, a, b);
+  CHECK(fabs((double)a[CHUTEDYN_X1] - (double)b[CHUTEDYN_X1]) > 1.0);
+  /* The checks, named (and the simulator left uninitialised). */
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, NULL, y, &c), CHUTEDYN_STATUS_NULL_ARGUMENT);
+  CHECK_STATUS(chutedyn_step(&sim, a, NULL), CHUTEDYN_STATUS_NOT_INITIALISED);
+  grid_points[2].cx += (chutedyn_real)0.01; /* alpha = 0, azimuth 90 deg */
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_AERO_GRID_POLE_NOT_UNIQUE);
+  grid_points[2].cx -= (chutedyn_real)0.01;
+  grid_points[5 + 4].cn_apex = 0.01f; /* alpha = 20 deg, azimuth 180 deg */
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c),
+               CHUTEDYN_STATUS_AERO_GRID_NOT_PLANE_SYMMETRIC);
+  grid_points[5 + 4].cn_apex = 0;
+  g.azimuth_count = 1;
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_AERO_GRID_SHAPE_INVALID);
+  g.azimuth_count = 4; /* ends at 135 deg */
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_AERO_GRID_AZIMUTH_INVALID);
+  g.azimuth_count = 5;
+  g.points = NULL;
+  CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_AERO_GRID_SHAPE_INVALID);
+  CHECK(strstr(chutedyn_status_name(CHUTEDYN_STATUS_AERO_GRID_POLE_NOT_UNIQUE), "azimuth") != NULL);
+}
+
 int main(void) {
   alpha[0] = 0;
   alpha[1] = (chutedyn_real)(20.0 * kPi / 180.0);
@@ -565,6 +642,7 @@ int main(void) {
   test_snapshots();
   test_standard_atmosphere();
   test_equations_and_plane_symmetry();
+  test_two_angle_grid();
   printf("%d checks, %d failed (chutedyn_real is %s)\n", checks, failures,
          sizeof(chutedyn_real) == 8 ? "double" : "float");
   if (checks < 115) {

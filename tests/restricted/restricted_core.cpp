@@ -52,6 +52,17 @@ int run_descent(double* w_final, double* attitude_final) {
   if (quat.init(k, table, x0, S(0.01), gust) != Status::ok) return 5;
   for (int i = 0; i < 2000; ++i)
     if (!quat.step().ok()) return 6;
+  // The two-angle grid (a const table, as in flash), built from the table.
+  static S azimuth[5];
+  static AeroGridPoint<S> points[3 * 5];
+  for (int j = 0; j < 5; ++j)
+    azimuth[j] = kPi<S> * S(j) / S(4);
+  if (axisymmetric_grid_points(table, azimuth, 5, points) != Status::ok) return 7;
+  const AeroGrid<S> grid{table.alpha_rad, 3, azimuth, 5, points};
+  Simulator<S, HalfSineGust<S>> two_angle;
+  if (two_angle.init(p, grid, x0, S(0.01), gust) != Status::ok) return 8;
+  for (int i = 0; i < 2000; ++i)
+    if (!two_angle.step().ok()) return 9;
   VariableStepSimulator<S> var;
   VariableStepOptions<S> o;
   o.absolute_tolerance = S(1e-5);

@@ -9,6 +9,7 @@
 
 #include "chutedyn/aero_table.hpp"
 #include "chutedyn/profile.hpp"
+#include "chutedyn/segment_search.hpp"
 #include "chutedyn/status.hpp"
 #include "chutedyn/trig.hpp"
 #include "chutedyn/units.hpp"
@@ -101,18 +102,7 @@ class AeroCoefficients {
     return static_cast<std::size_t>(x);
   }
 
-  // Largest i <= last_segment_ with alpha_[i] <= a, in ceil(log2(count - 1))
-  // iterations whatever a is; the comparison becomes a select.
-  std::size_t searched_index(Scalar a) const {
-    std::size_t base = 0;
-    std::size_t n = count_ - 1;  // number of segments
-    while (n > 1) {
-      const std::size_t half = n / 2;
-      base = (alpha_[base + half] <= a) ? base + half : base;
-      n -= half;
-    }
-    return base;
-  }
+  std::size_t searched_index(Scalar a) const { return detail::segment_index(alpha_, count_, a); }
 
   std::size_t count_ = 0;
   std::size_t last_segment_ = 0;

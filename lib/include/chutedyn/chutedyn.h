@@ -26,8 +26,9 @@ extern "C" {
 
 /* 2: chutedyn_params gained atmosphere and origin_altitude_msl_m.
  * 3: chutedyn_params gained equations_of_motion, table_includes_munk_moment
- *    and the plane-symmetry fields. */
-#define CHUTEDYN_C_API_VERSION 3
+ *    and the plane-symmetry fields.
+ * 4: the two-angle aerodynamic grid (chutedyn_init_grid) and its statuses. */
+#define CHUTEDYN_C_API_VERSION 4
 
 #ifndef CHUTEDYN_C_REAL_DOUBLE
 #define CHUTEDYN_C_REAL_DOUBLE 1
@@ -128,6 +129,12 @@ typedef enum chutedyn_status {
   CHUTEDYN_STATUS_EIGENVALUES_NOT_CONVERGED = 56,   /* stability.hpp (C++ only) */
   CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID = 57,      /* inertia_y, k2, k2p: finite, >= 0 */
   CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID = 58, /* neither PAPER nor KIRCHHOFF */
+  CHUTEDYN_STATUS_AERO_GRID_SHAPE_INVALID = 59,     /* chutedyn_init_grid: the grid's checks */
+  CHUTEDYN_STATUS_AERO_GRID_VALUE_NOT_FINITE = 60,
+  CHUTEDYN_STATUS_AERO_GRID_ALPHA_INVALID = 61,
+  CHUTEDYN_STATUS_AERO_GRID_AZIMUTH_INVALID = 62,
+  CHUTEDYN_STATUS_AERO_GRID_POLE_NOT_UNIQUE = 63,
+  CHUTEDYN_STATUS_AERO_GRID_NOT_PLANE_SYMMETRIC = 64,
 
   /* C API only */
   CHUTEDYN_STATUS_NULL_ARGUMENT = 100,        /* a required pointer is NULL */
@@ -196,6 +203,24 @@ typedef struct chutedyn_table {
   const chutedyn_real* cd;
   const chutedyn_real* cm_apex;
 } chutedyn_table;
+
+/* One point of a two-angle aerodynamic grid (lib/docs/plane_symmetry.md):
+ * force = q S0 (cx, cy, cz), moment about the apex = q S0 D0 (cl, cm, cn),
+ * body axes. Same layout as chutedyn::AeroGridPoint<Scalar>. */
+typedef struct chutedyn_grid_point {
+  chutedyn_real cx, cy, cz;
+  chutedyn_real cl_apex, cm_apex, cn_apex;
+} chutedyn_grid_point;
+
+/* A view of the caller's arrays, NOT copied: they must stay valid and
+ * unchanged while the simulator is used (a const table in flash, say). */
+typedef struct chutedyn_aero_grid {
+  const chutedyn_real* alpha_rad;    /* from 0, strictly increasing, ending in [pi/2, pi] */
+  size_t alpha_count;                /* 2 .. 1024 */
+  const chutedyn_real* azimuth_rad;  /* from 0, strictly increasing, ending at pi */
+  size_t azimuth_count;              /* 2 .. 1024 */
+  const chutedyn_grid_point* points; /* alpha_count * azimuth_count, alpha-major */
+} chutedyn_aero_grid;
 
 /* State layout (12 values): u v w (m/s, body), p q r (rad/s, body),
  * theta phi psi (rad, 3-2-1 Euler), x1 y1 z1 (m, Earth, z1 down). */
@@ -266,6 +291,22 @@ static inline chutedyn_status chutedyn_init(chutedyn_sim* sim, const chutedyn_pa
                                             const chutedyn_config* config) {
   return chutedyn_init_checked(CHUTEDYN_C_ABI_TAG, sim, sizeof(*sim), params, table, initial_state,
                                config);
+}
+
+/* As chutedyn_init(), with aerodynamic data over two angles (the incidence
+ * and the azimuth of the cross-flow) in place of the single-angle table.
+ * The grid's arrays are viewed, not copied (see chutedyn_aero_grid). */
+chutedyn_status chutedyn_init_grid_checked(uint32_t abi_tag, chutedyn_sim* sim,
+                                           size_t storage_bytes, const chutedyn_params* params,
+                                           const chutedyn_aero_grid* grid,
+                                           const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
+                                           const chutedyn_config* config);
+
+static inline chutedyn_status chutedyn_init_grid(
+    chutedyn_sim* sim, const chutedyn_params* params, const chutedyn_aero_grid* grid,
+    const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE], const chutedyn_config* config) {
+  return chutedyn_init_grid_checked(CHUTEDYN_C_ABI_TAG, sim, sizeof(*sim), params, grid,
+                                    initial_state, config);
 }
 
 /* Parameters as the paper's reference values would be filled in: everything

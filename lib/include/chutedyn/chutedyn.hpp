@@ -7,6 +7,7 @@
 
 #include "chutedyn/abm4.hpp"
 #include "chutedyn/aero_coefficients.hpp"
+#include "chutedyn/aero_grid.hpp"
 #include "chutedyn/aero_table.hpp"
 #include "chutedyn/apparent_mass.hpp"
 #include "chutedyn/atmosphere.hpp"
@@ -25,6 +26,7 @@
 #include "chutedyn/quaternion.hpp"
 #include "chutedyn/random.hpp"
 #include "chutedyn/rk4.hpp"
+#include "chutedyn/segment_search.hpp"
 #include "chutedyn/simulator.hpp"
 #include "chutedyn/snapshot.hpp"
 #include "chutedyn/stability.hpp"

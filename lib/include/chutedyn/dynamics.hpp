@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "chutedyn/aero_coefficients.hpp"
+#include "chutedyn/aero_grid.hpp"
 #include "chutedyn/aero_table.hpp"
 #include "chutedyn/attitude.hpp"
 #include "chutedyn/mass_properties.hpp"
@@ -53,35 +54,28 @@ class Model {
   // is repeated per step.
   Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>& table) {
     initialised_ = false;
-    Status s = params.validate();
-    if (s != Status::ok) return s;
-    // The mass matrix's included and apparent air: with the standard
-    // atmosphere, at the origin's density, held constant through the drop
-    // (lib/docs/atmosphere.md says why and what that leaves out).
-    Parameters<Scalar> for_mass = params;
-    if (params.environment.atmosphere == AtmosphereModel::us1976)
-      for_mass.environment.air_density_kg_m3 =
-          Us1976Atmosphere<Scalar>::at(params.environment.origin_altitude_msl_m).density_kg_m3;
-    s = mass_.compute(for_mass);
+    Status s = init_common(params);
     if (s != Status::ok) return s;
     const auto& c = params.canopy;
     s = aero_.build(table, c.apex_to_centroid_m / c.nominal_diameter_m);
     if (s != Status::ok) return s;
-    params_ = params;
-    const Scalar rho = params.environment.air_density_kg_m3;
-    const Scalar s0 = kPi<Scalar> * c.nominal_diameter_m * c.nominal_diameter_m / Scalar(4);
-    half_rho_s0_ = rho * s0 / Scalar(2);
-    d0_ = c.nominal_diameter_m;
-    half_rho_cdp_sp_ =
-        rho * params.payload.drag_coefficient * params.payload.reference_area_m2 / Scalar(2);
-    half_s0_ = s0 / Scalar(2);
-    half_cdp_sp_ = params.payload.drag_coefficient * params.payload.reference_area_m2 / Scalar(2);
-    standard_atmosphere_ = params.environment.atmosphere == AtmosphereModel::us1976;
-    kirchhoff_ = params.equations_of_motion == EquationsOfMotion::kirchhoff;
-    munk_in_equations_ = !params.table_includes_munk_moment;
-    origin_altitude_msl_m_ = params.environment.origin_altitude_msl_m;
-    l_ = params.payload.distance_m;
-    g_ = params.environment.gravity_m_s2;
+    grid_ = AeroGridLookup<Scalar>{};
+    two_angle_ = false;
+    initialised_ = true;
+    return Status::ok;
+  }
+
+  // The same with aerodynamic data over two angles (aero_grid.hpp): a view
+  // of the caller's arrays, which must outlive the model and not change.
+  Status init(const Parameters<Scalar>& params, const AeroGrid<Scalar>& grid) {
+    initialised_ = false;
+    Status s = init_common(params);
+    if (s != Status::ok) return s;
+    const auto& c = params.canopy;
+    s = grid_.build(grid, c.apex_to_centroid_m / c.nominal_diameter_m);
+    if (s != Status::ok) return s;
+    aero_ = AeroCoefficients<Scalar>{};
+    two_angle_ = true;
     initialised_ = true;
     return Status::ok;
   }
@@ -101,7 +95,14 @@ class Model {
   bool initialised() const { return initialised_; }
   const Parameters<Scalar>& parameters() const { return params_; }
   const MassProperties<Scalar>& mass_properties() const { return mass_; }
+  // The single-angle table's coefficients (empty with a grid), and the grid.
   const AeroCoefficients<Scalar>& aero() const { return aero_; }
+  const AeroGridLookup<Scalar>& aero_grid() const { return grid_; }
+  bool two_angle_table() const { return two_angle_; }
+  // The canopy's drag coefficient in axial flow (alpha = 0), either table.
+  Scalar axial_drag_coefficient() const {
+    return two_angle_ ? -grid_.grid().at(0, 0).cz : aero_.ct(0);
+  }
 
   // dy/dt at (t, y) with the given wind source. Returns step_flag bits; on
   // an error bit the derivatives are not meaningful (but are finite unless
@@ -121,6 +122,38 @@ class Model {
   }
 
  private:
+  // The parameters' part of init (everything but the aerodynamic data).
+  Status init_common(const Parameters<Scalar>& params) {
+    Status s = params.validate();
+    if (s != Status::ok) return s;
+    // The mass matrix's included and apparent air: with the standard
+    // atmosphere, at the origin's density, held constant through the drop
+    // (lib/docs/atmosphere.md says why and what that leaves out).
+    Parameters<Scalar> for_mass = params;
+    if (params.environment.atmosphere == AtmosphereModel::us1976)
+      for_mass.environment.air_density_kg_m3 =
+          Us1976Atmosphere<Scalar>::at(params.environment.origin_altitude_msl_m).density_kg_m3;
+    s = mass_.compute(for_mass);
+    if (s != Status::ok) return s;
+    const auto& c = params.canopy;
+    params_ = params;
+    const Scalar rho = params.environment.air_density_kg_m3;
+    const Scalar s0 = kPi<Scalar> * c.nominal_diameter_m * c.nominal_diameter_m / Scalar(4);
+    half_rho_s0_ = rho * s0 / Scalar(2);
+    d0_ = c.nominal_diameter_m;
+    half_rho_cdp_sp_ =
+        rho * params.payload.drag_coefficient * params.payload.reference_area_m2 / Scalar(2);
+    half_s0_ = s0 / Scalar(2);
+    half_cdp_sp_ = params.payload.drag_coefficient * params.payload.reference_area_m2 / Scalar(2);
+    standard_atmosphere_ = params.environment.atmosphere == AtmosphereModel::us1976;
+    kirchhoff_ = params.equations_of_motion == EquationsOfMotion::kirchhoff;
+    munk_in_equations_ = !params.table_includes_munk_moment;
+    origin_altitude_msl_m_ = params.environment.origin_altitude_msl_m;
+    l_ = params.payload.distance_m;
+    g_ = params.environment.gravity_m_s2;
+    return Status::ok;
+  }
+
   // What every evaluation reads first, the table (most of the object) last.
   Scalar half_rho_s0_ = 0;      // rho S0 / 2
   Scalar d0_ = 0;               // reference length D0
@@ -140,6 +173,8 @@ class Model {
   Scalar origin_altitude_msl_m_ = 0;
   Scalar half_s0_ = 0;      // S0 / 2
   Scalar half_cdp_sp_ = 0;  // CDp Sp / 2
+  bool two_angle_ = false;  // the grid, not aero_, gives the coefficients
+  AeroGridLookup<Scalar> grid_{};
 };
 
 template <typename Scalar>
@@ -270,16 +305,28 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   const Scalar lateral_c = std::sqrt(lateral2_c);
   const Scalar speed2_c = lateral2_c + rel_c.z() * rel_c.z();
   const Scalar alpha_c = trig::incidence(lateral_c, rel_c.z());
-  // e_lat = (u_c, v_c) / s_c; with s_c = 0 it is taken as zero, so the force
-  // is axial and the moment zero (MODEL.md section 4).
-  const Scalar inv_lateral_c = lateral_c > zero ? one / lateral_c : zero;
-  const Scalar ex = rel_c.x() * inv_lateral_c, ey = rel_c.y() * inv_lateral_c;
-  const AeroSample<Scalar> coef = aero_.lookup(alpha_c);
-  flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
   const Scalar qs = half_rho_s0 * speed2_c;  // q_c S0
-  const Vector3<Scalar> f_canopy(-qs * coef.cn * ex, -qs * coef.cn * ey, -qs * coef.ct);
-  const Scalar qsd_cm = qs * d0_ * coef.cm;
-  const Vector3<Scalar> m_canopy(qsd_cm * ey, -qsd_cm * ex, zero);  // e_lat x e_z
+  Vector3<Scalar> f_canopy, m_canopy;
+  // The choice is fixed at init: the branch goes the same way every time.
+  // (It costs the single-angle table's evaluation 10 instructions on the
+  // Cortex-M4F; computing that path always and replacing its result by an
+  // out-of-line grid lookup measured 18.)
+  if (two_angle_) {
+    const AeroGridSample<Scalar> coef = grid_.lookup(alpha_c, rel_c.x(), rel_c.y());
+    flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
+    f_canopy = qs * coef.force;
+    m_canopy = (qs * d0_) * coef.moment;
+  } else {
+    // e_lat = (u_c, v_c) / s_c; with s_c = 0 it is taken as zero, so the
+    // force is axial and the moment zero (MODEL.md section 4).
+    const Scalar inv_lateral_c = lateral_c > zero ? one / lateral_c : zero;
+    const Scalar ex = rel_c.x() * inv_lateral_c, ey = rel_c.y() * inv_lateral_c;
+    const AeroSample<Scalar> coef = aero_.lookup(alpha_c);
+    flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
+    f_canopy = Vector3<Scalar>(-qs * coef.cn * ex, -qs * coef.cn * ey, -qs * coef.ct);
+    const Scalar qsd_cm = qs * d0_ * coef.cm;
+    m_canopy = Vector3<Scalar>(qsd_cm * ey, -qsd_cm * ex, zero);  // e_lat x e_z
+  }
 
   // Payload: drag only, at (0, 0, l).
   const Scalar speed_p = rel_p.norm();

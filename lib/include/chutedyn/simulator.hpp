@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "chutedyn/abm4.hpp"
+#include "chutedyn/aero_grid.hpp"
 #include "chutedyn/aero_table.hpp"
 #include "chutedyn/attitude.hpp"
 #include "chutedyn/dynamics.hpp"
@@ -92,9 +93,38 @@ bool all_finite(const Eigen::MatrixBase<Derived>& v) {
 
 // What a snapshot must match: every input of init() but the initial state
 // (a checkpoint restores into a simulator started anywhere), and the types.
-template <typename Scalar, class Wind>
-std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableData<Scalar>& table,
-                                 Scalar step_s, Scalar t0_s, std::size_t snapshot_payload_bytes,
+template <typename Scalar>
+void add_aero_data(Fingerprint& f, const AeroTableData<Scalar>& table) {
+  f.add(static_cast<std::uint64_t>(table.count));
+  for (std::size_t i = 0; i < table.count; ++i) {
+    f.add(table.alpha_rad[i]);
+    f.add(table.cl[i]);
+    f.add(table.cd[i]);
+    f.add(table.cm_apex[i]);
+  }
+}
+
+// The grid's values, not its addresses: the same data elsewhere in memory
+// restore the same snapshots.
+template <typename Scalar>
+void add_aero_data(Fingerprint& f, const AeroGrid<Scalar>& grid) {
+  f.add(static_cast<std::uint8_t>(2));  // not a single-angle table
+  f.add(static_cast<std::uint64_t>(grid.alpha_count));
+  f.add(static_cast<std::uint64_t>(grid.azimuth_count));
+  for (std::size_t i = 0; i < grid.alpha_count; ++i)
+    f.add(grid.alpha_rad[i]);
+  for (std::size_t j = 0; j < grid.azimuth_count; ++j)
+    f.add(grid.azimuth_rad[j]);
+  for (std::size_t k = 0; k < grid.alpha_count * grid.azimuth_count; ++k) {
+    const AeroGridPoint<Scalar>& c = grid.points[k];
+    for (Scalar v : {c.cx, c.cy, c.cz, c.cl_apex, c.cm_apex, c.cn_apex})
+      f.add(v);
+  }
+}
+
+template <typename Scalar, class Wind, class AeroData>
+std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& aero, Scalar step_s,
+                                 Scalar t0_s, std::size_t snapshot_payload_bytes,
                                  AttitudeForm form = AttitudeForm::euler) {
   Fingerprint f;
   if (form != AttitudeForm::euler) f.add(static_cast<std::uint8_t>(form));
@@ -124,13 +154,7 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroTableDat
     f.add(static_cast<std::uint8_t>(p.equations_of_motion));
     f.add(static_cast<std::uint8_t>(p.table_includes_munk_moment ? 1 : 0));
   }
-  f.add(static_cast<std::uint64_t>(table.count));
-  for (std::size_t i = 0; i < table.count; ++i) {
-    f.add(table.alpha_rad[i]);
-    f.add(table.cl[i]);
-    f.add(table.cd[i]);
-    f.add(table.cm_apex[i]);
-  }
+  add_aero_data(f, aero);
   return f.value();
 }
 }  // namespace detail
@@ -155,6 +179,21 @@ class Simulator {
   Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>& table,
               const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
               Scalar t0_s = Scalar(0)) {
+    return init_with(params, table, initial, step_s, wind, t0_s);
+  }
+  // With aerodynamic data over two angles (aero_grid.hpp): the grid's
+  // arrays are the caller's and must outlive the simulator unchanged.
+  Status init(const Parameters<Scalar>& params, const AeroGrid<Scalar>& grid,
+              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
+              Scalar t0_s = Scalar(0)) {
+    return init_with(params, grid, initial, step_s, wind, t0_s);
+  }
+
+ private:
+  template <class AeroData>
+  Status init_with(const Parameters<Scalar>& params, const AeroData& table,
+                   const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind,
+                   Scalar t0_s) {
     initialised_ = false;
     Status s = model_.init(params, table);
     if (s != Status::ok) return s;
@@ -177,6 +216,7 @@ class Simulator {
     return s;
   }
 
+ public:
   // Back to the initial state and time, and the wind source to its start
   // (its reset(), if it has one); restarts the history.
   Status reset() {

@@ -135,8 +135,8 @@ Status find_trim(const Model<Scalar>& model, Scalar theta_guess_rad, Trim<Scalar
           : p.environment.air_density_kg_m3;
   const Scalar s0 =
       kPi<Scalar> * p.canopy.nominal_diameter_m * p.canopy.nominal_diameter_m / Scalar(4);
-  const Scalar drag_area =
-      rho * (model.aero().ct(0) * s0 + p.payload.drag_coefficient * p.payload.reference_area_m2);
+  const Scalar drag_area = rho * (model.axial_drag_coefficient() * s0 +
+                                  p.payload.drag_coefficient * p.payload.reference_area_m2);
   const Scalar mass = p.canopy.mass_kg + p.payload.mass_kg;
   const Scalar speed = std::sqrt(Scalar(2) * mass * g / std::max(drag_area, Scalar(1e-6)));
   const Scalar st = std::sin(theta_guess_rad), ct = std::cos(theta_guess_rad);

@@ -92,11 +92,19 @@ enum class Status : std::uint8_t {
 
   // Equations of motion (parameters.hpp)
   equations_of_motion_invalid,
+
+  // Two-angle aerodynamic grid (aero_grid.hpp)
+  aero_grid_shape_invalid,
+  aero_grid_value_not_finite,
+  aero_grid_alpha_invalid,
+  aero_grid_azimuth_invalid,
+  aero_grid_pole_not_unique,
+  aero_grid_not_plane_symmetric,
 };
 
 // One past the last Status value (for tables and the C API's checks).
 inline constexpr unsigned kStatusCount =
-    static_cast<unsigned>(Status::equations_of_motion_invalid) + 1u;
+    static_cast<unsigned>(Status::aero_grid_not_plane_symmetric) + 1u;
 
 // Human-readable name of a status; never null.
 constexpr const char* status_name(Status s) {
@@ -230,6 +238,22 @@ constexpr const char* status_name(Status s) {
     case Status::equations_of_motion_invalid:
       return "equations_of_motion: neither paper nor kirchhoff (or table_includes_munk_moment "
              "without kirchhoff)";
+    case Status::aero_grid_shape_invalid:
+      return "canopy.aero_grid: an array missing, or fewer than 2 or more than 1024 angles on an "
+             "axis";
+    case Status::aero_grid_value_not_finite:
+      return "canopy.aero_grid holds a non-finite angle or coefficient";
+    case Status::aero_grid_alpha_invalid:
+      return "canopy.aero_grid alpha must start at 0 deg, increase strictly and end in [90, 180] "
+             "deg";
+    case Status::aero_grid_azimuth_invalid:
+      return "canopy.aero_grid azimuth must start at 0 deg, increase strictly and end at 180 deg";
+    case Status::aero_grid_pole_not_unique:
+      return "canopy.aero_grid: at alpha = 0 (and 180) deg the coefficients must not depend on "
+             "the azimuth";
+    case Status::aero_grid_not_plane_symmetric:
+      return "canopy.aero_grid: cy, cl and cn must be zero at azimuth 0 and 180 deg (symmetry "
+             "about the x-z plane)";
   }
   return "unknown status";
 }

@@ -181,7 +181,10 @@ class VariableStepSimulator {
  public:
   using State = StateVector<Scalar>;
 
-  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>& table,
+  // AeroData: the single-angle AeroTableData or the two-angle AeroGrid
+  // (whose arrays must outlive the simulator unchanged).
+  template <class AeroData>
+  Status init(const Parameters<Scalar>& params, const AeroData& table,
               const InitialState<Scalar>& initial, const VariableStepOptions<Scalar>& options,
               const Wind& wind = Wind(), Scalar t0_s = Scalar(0)) {
     initialised_ = false;
