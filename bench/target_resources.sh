@@ -48,6 +48,7 @@ fi
 
 rows=""
 costs_rows=""
+grid_rows=""
 failed=0
 for combo in $combos; do
   IFS=: read -r target scalar dir <<<"$combo"
@@ -92,6 +93,10 @@ for combo in $combos; do
     "$(val 'step mean')" "$(val 'steady step min')" "$(val 'steady step max')" "$(val 'both drops steady max\/min')" \
     "$(val 'step max')" "$(val 'op right-hand side')" "$(val 'op sin')" "$(val 'op cos')" "$(val 'op atan2')" "$(val 'op trig::incidence')" \
     "$(val 'op trig::sincos')" "$(val '3-D steady step min')" "$(val '3-D steady step max')"
+  printf '  two-angle grid: lookup %s to %s over four kinds of query; 3-D drop step mean %s, steady min %s, max %s\n' \
+    "$(val 'op grid lookup min')" "$(val 'op grid lookup max')" "$(val 'grid 3-D step mean')" \
+    "$(val 'grid 3-D steady step min')" "$(val 'grid 3-D steady step max')"
+  grid_rows+="| $target | $scalar | $(val 'op grid lookup min') / $(val 'op grid lookup max') | $(val 'op table lookup') | $(val 'grid 3-D step mean') | $(val 'grid 3-D steady step min') / $(val 'grid 3-D steady step max') | $(val '3-D step mean') |"$'\n'
   costs_rows+="| $target | $scalar | $(val 'step mean') | $(val 'steady step min') / $(val 'steady step max') | $(val '3-D steady step min') / $(val '3-D steady step max') | $(val 'both drops steady max\/min') | $(val 'step max') | $(val 'op right-hand side') | $(val 'op sin') / $(val 'op cos') / $(val 'op atan2') | $(val 'op trig::incidence') / $(val 'op trig::sincos') |"$'\n'
 done
 
@@ -112,6 +117,12 @@ if [ $check = 0 ]; then
     echo "| target | scalar | still-air step, mean | steady min / max | 3-D drop steady min / max | steady max/min (both) | first step (RK4) | right-hand side | C library sin / cos / atan2 | trig::incidence / trig::sincos |"
     echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     printf '%s' "$costs_rows"
+    echo
+    echo "The two-angle aerodynamic grid (lib/docs/plane_symmetry.md): the reference table sampled every 15 deg of azimuth. Lookup: 1000 varying queries of each of four kinds (small incidence and azimuth; mid incidence, azimuth past 90 deg; incidence beyond the table, mirrored; a negative azimuth), net of computing the query; min / max over the four kinds. Step: the 3-D drop above flown with the grid in place of the table."
+    echo
+    echo "| target | scalar | grid lookup min / max over the query kinds | table lookup | 3-D drop step with the grid, mean | steady min / max | 3-D drop step with the table, mean |"
+    echo "| --- | --- | --- | --- | --- | --- | --- |"
+    printf '%s' "$grid_rows"
   } > bench/TARGETS.md
   echo "wrote bench/TARGETS.md"
 fi

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "chutedyn/stability.hpp"
@@ -71,7 +72,8 @@ TYPED_TEST(AeroGridTest, InvalidGridsAreNamed) {
         "one azimuth");
   check([](OwnedGrid<S>&, AeroGrid<S>& v) { v.alpha_count = kAeroGridAxisLimit + 1; },
         Status::aero_grid_shape_invalid, "too many angles");
-  check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.at(4, 5).cm_apex = std::nan(""); },
+  check([](OwnedGrid<S>& g,
+           AeroGrid<S>&) { g.at(4, 5).cm_apex = std::numeric_limits<S>::quiet_NaN(); },
         Status::aero_grid_value_not_finite, "NaN coefficient");
   check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.azimuth[3] = S(INFINITY); },
         Status::aero_grid_value_not_finite, "infinite azimuth");
@@ -129,7 +131,7 @@ TYPED_TEST(AeroGridTest, AtItsAzimuthsTheAxisymmetricGridIsTheSingleAngleTable) 
       const AeroGridSample<S> c = grid.lookup(alpha, std::cos(az), std::sin(az));
       EXPECT_EQ(c.beyond_table, alpha > ref.table.alpha_rad[ref.table.count - 1]);
       const double err =
-          std::max((c.force - f).cwiseAbs().maxCoeff(), (c.moment - m).cwiseAbs().maxCoeff());
+          d(std::max((c.force - f).cwiseAbs().maxCoeff(), (c.moment - m).cwiseAbs().maxCoeff()));
       if (iz % 4 == 0) {  // a grid azimuth
         EXPECT_LE(err, tol) << "alpha " << d(alpha) << " azimuth " << d(az);
       } else {

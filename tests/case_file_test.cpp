@@ -488,6 +488,13 @@ TEST(CliTest, TheDriveSlotGridGlidesAtItsTrim) {
   ASSERT_EQ(modes.exit_code, 0) << modes.err;
   EXPECT_NE(modes.out.find("two-angle grid"), std::string::npos) << modes.out;
   EXPECT_NE(modes.out.find("stable: every mode decays"), std::string::npos) << modes.out;
+  // The sensitivity tool scales the grid's coefficients (there is no table).
+  const CliResult sens =
+      run_cli("sensitivity '" + case_path("aeroconical-drive-slots.json") + "'", dir);
+  ASSERT_EQ(sens.exit_code, 0) << sens.err;
+  EXPECT_NE(sens.out.find("grid.force_scale"), std::string::npos) << sens.out;
+  EXPECT_NE(sens.out.find("grid.moment_scale"), std::string::npos) << sens.out;
+  EXPECT_EQ(sens.out.find("table.cd_scale"), std::string::npos) << sens.out;
   // Both tables, a grid that is not rectangular: named.
   json j = json::parse(read_text(case_path("aeroconical-drive-slots.json")));
   std::ofstream(dir + "/grid.csv") << read_text(case_path("aeroconical-drive-slots.csv"));

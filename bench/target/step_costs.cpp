@@ -66,10 +66,12 @@ struct DropCost {
 
 // Flies the 40 s drop from x0 in still air; before each step, the K copies
 // take that same step inside one SysTick window.
-DropCost fly(const chutedyn::InitialState<S>& x0, const chutedyn::AeroTableData<S>& table) {
+// Aero: the single-angle table or the two-angle grid.
+template <class Aero>
+DropCost fly(const chutedyn::InitialState<S>& x0, const Aero& aero) {
   using namespace chutedyn;
   DropCost r;
-  if (g_sim.init(drop_case::parameters<S>(), table, x0, c(drop_case::step_s)) != Status::ok)
+  if (g_sim.init(drop_case::parameters<S>(), aero, x0, c(drop_case::step_s)) != Status::ok)
     return r;
   r.steps = static_cast<long>(drop_case::duration_s / drop_case::step_s + 0.5);
   double sum = 0;
@@ -101,6 +103,12 @@ DropCost fly(const chutedyn::InitialState<S>& x0, const chutedyn::AeroTableData<
   return r;
 }
 
+// The two-angle grid of the reference table, 13 azimuths (every 15 deg).
+constexpr std::size_t kAzimuths = 13;
+chutedyn::AeroTableData<S> g_table;
+S g_azimuth[kAzimuths];
+chutedyn::AeroGridPoint<S> g_points[chutedyn::kTableCapacity * kAzimuths];
+
 }  // namespace
 
 int main() {
@@ -113,8 +121,12 @@ int main() {
   std::printf("# calibration: %.3f instructions per tick\n", per_tick);
   g_per_tick = per_tick;
 
-  AeroTableData<S> table;
+  AeroTableData<S>& table = g_table;
   if (drop_case::aero_table(table) != Status::ok) return 2;
+  for (std::size_t j = 0; j < kAzimuths; ++j)
+    g_azimuth[j] = kPi<S> * static_cast<S>(j) / static_cast<S>(kAzimuths - 1);
+  if (axisymmetric_grid_points(table, g_azimuth, kAzimuths, g_points) != Status::ok) return 2;
+  const AeroGrid<S> grid{table.alpha_rad, table.count, g_azimuth, kAzimuths, g_points};
   if (g_sim.init(drop_case::parameters<S>(), table, drop_case::initial_state<S>(),
                  c(drop_case::step_s)) != Status::ok)
     return 2;
@@ -162,6 +174,38 @@ int main() {
                          per_tick) -
                     empty);
   }
+  {
+    // The grid's lookup on four kinds of query (each 1000 varying ones):
+    // its cost must not depend on which (aero_grid.hpp).
+    AeroGridLookup<S> lookup;
+    if (lookup.build(grid, c(0.17)) != Status::ok) return 2;
+    // The queries are computed beforehand: the loop only loads them.
+    static S qa[1000], qx[1000], qy[1000];
+    const auto at = [&](S alpha0, S azimuth0, S sign) {
+      for (int i = 0; i < 1000; ++i) {
+        const S az = azimuth0 + arg(i);
+        qa[i] = alpha0 + c(0.5) * arg(i);
+        qx[i] = std::cos(az);
+        qy[i] = sign * std::sin(az);
+      }
+      return per_call(
+                 [&](int i) {
+                   const AeroGridSample<S> r = lookup.lookup(qa[i], qx[i], qy[i]);
+                   g_sink = r.force.sum() + r.moment.sum();  // all six used
+                 },
+                 per_tick) -
+             per_call([&](int i) { g_sink = qa[i] + qx[i] + qy[i]; }, per_tick);
+    };
+    const double q[4] = {at(c(0.45), c(0.45), c(1)), at(c(0.9), c(1.8), c(1)),
+                         at(c(2.6), c(0.9), c(1)), at(c(0.7), c(2.6), c(-1))};
+    double lo = q[0], hi = q[0];
+    for (double v : q) {
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
+    }
+    std::printf("# op grid lookup min: %.1f\n", lo);
+    std::printf("# op grid lookup max: %.1f\n", hi);
+  }
 
   // Every step of the reference drop, then of the same drop in 3-D.
   const DropCost planar = fly(drop_case::initial_state<S>(), table);
@@ -193,5 +237,11 @@ int main() {
   const double hi =
       planar.worst_steady > spatial.worst_steady ? planar.worst_steady : spatial.worst_steady;
   std::printf("# both drops steady max/min: %.4f\n", hi / lo);
+  // The 3-D drop with the two-angle grid in place of the table.
+  const DropCost gridded = fly(x3, grid);
+  if (!gridded.ok) return 3;
+  std::printf("# grid 3-D step mean: %.1f\n", gridded.mean);
+  std::printf("# grid 3-D steady step min: %.1f\n", gridded.best_steady);
+  std::printf("# grid 3-D steady step max: %.1f\n", gridded.worst_steady);
   return 0;
 }
