@@ -13,7 +13,7 @@ namespace {
 class GoldenTest : public ::testing::TestWithParam<const char*> {};
 INSTANTIATE_TEST_SUITE_P(Cases, GoldenTest,
                          ::testing::Values("flat-circular-still-air", "aeroconical-still-air",
-                                           "flat-circular-gust"));
+                                           "flat-circular-gust", "aeroconical-drive-slots"));
 
 TEST_P(GoldenTest, CsvMatchesTheGoldenFile) {
   const std::string name = GetParam();

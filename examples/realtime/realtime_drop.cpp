@@ -125,15 +125,18 @@ int main(int argc, char** argv) {
 
   // The weather: the case's wind, sampled once per frame.
   WindMix<S> weather;
-  AeroTableData<S> table;
+  host::CaseAero<S> aero;  // the table or the grid (viewed by the simulator: outlives it)
   Status st = host::make_wind<S>(c, weather);
-  if (st == Status::ok) st = host::make_table<S>(c, table);
+  if (st == Status::ok) st = aero.make(c);
   Simulator<S, InputWind<S>> sim;
   InputWind<S> input(WindInputMode::ramp);
   const InitialState<S> x0 = host::make_initial_state<S>(c);
   std::uint32_t ignored = 0;
   input.set_sample(weather(S(0), Vector3<S>(x0.x1_m, x0.y1_m, x0.z1_m), ignored));
-  if (st == Status::ok) st = sim.init(host::make_parameters<S>(c), table, x0, step_s, input);
+  if (st == Status::ok)
+    st = aero.with([&](const auto& data) {
+      return sim.init(host::make_parameters<S>(c), data, x0, step_s, input);
+    });
   if (st != Status::ok) {
     std::fprintf(stderr, "realtime_drop: %s: %s\n", o.case_path.c_str(), status_name(st));
     return 2;
