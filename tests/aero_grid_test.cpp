@@ -152,6 +152,56 @@ TYPED_TEST(AeroGridTest, AtItsAzimuthsTheAxisymmetricGridIsTheSingleAngleTable) 
   EXPECT_GT(worst_between, 0.2 * bound_between);
 }
 
+// Evenly spaced angles are indexed directly, others searched: the same
+// grid with a row and a column inserted at cell midpoints (values
+// interpolated, so the bilinear surface is unchanged) makes both axes
+// uneven, and every lookup agrees with the direct one to rounding.
+TYPED_TEST(AeroGridTest, DirectAndSearchedIndexingAgree) {
+  using S = TypeParam;
+  const ReferenceCase<S> ref = load_reference<S>("flat-circular-still-air.json");
+  const OwnedGrid<S> even(ref.table, 13);
+  OwnedGrid<S> uneven = even;
+  const std::size_t na = even.alpha.size(), nz = even.azimuth.size();
+  uneven.alpha.insert(uneven.alpha.begin() + 2, (even.alpha[1] + even.alpha[2]) / S(2));
+  uneven.azimuth.insert(uneven.azimuth.begin() + 5, (even.azimuth[4] + even.azimuth[5]) / S(2));
+  uneven.points.assign((na + 1) * (nz + 1), AeroGridPoint<S>{});
+  const auto source = [&](std::size_t i, std::size_t j) {  // even's point, or a midpoint
+    const auto mid = [](const AeroGridPoint<S>& a, const AeroGridPoint<S>& b) {
+      return AeroGridPoint<S>{(a.cx + b.cx) / S(2),           (a.cy + b.cy) / S(2),
+                              (a.cz + b.cz) / S(2),           (a.cl_apex + b.cl_apex) / S(2),
+                              (a.cm_apex + b.cm_apex) / S(2), (a.cn_apex + b.cn_apex) / S(2)};
+    };
+    const auto column = [&](std::size_t ei) {
+      if (j < 5) return even.points[ei * nz + j];
+      if (j > 5) return even.points[ei * nz + j - 1];
+      return mid(even.points[ei * nz + 4], even.points[ei * nz + 5]);
+    };
+    if (i < 2) return column(i);
+    if (i > 2) return column(i - 1);
+    return mid(column(1), column(2));
+  };
+  for (std::size_t i = 0; i <= na; ++i)
+    for (std::size_t j = 0; j <= nz; ++j)
+      uneven.at(i, j) = source(i, j);
+  AeroGridLookup<S> a, b;
+  ASSERT_EQ(a.build(even.view(), S(0.17)), Status::ok);
+  ASSERT_EQ(b.build(uneven.view(), S(0.17)), Status::ok);
+  EXPECT_TRUE(a.uniform_alpha() && a.uniform_azimuth());
+  EXPECT_FALSE(b.uniform_alpha() || b.uniform_azimuth());
+  const S tol = tolerance<S>(5e-6, 1e-14);
+  for (int ia = 0; ia <= 180; ++ia)
+    for (int iz = -40; iz <= 40; ++iz) {
+      const S alpha = kPi<S> * static_cast<S>(ia) / S(180);
+      const S az = kPi<S> * static_cast<S>(iz) / S(40) + S(0.01);
+      const AeroGridSample<S> p = a.lookup(alpha, std::cos(az), std::sin(az));
+      const AeroGridSample<S> q = b.lookup(alpha, std::cos(az), std::sin(az));
+      EXPECT_LE(d(std::max((p.force - q.force).cwiseAbs().maxCoeff(),
+                           (p.moment - q.moment).cwiseAbs().maxCoeff())),
+                d(tol))
+          << "alpha " << d(alpha) << " azimuth " << d(az);
+    }
+}
+
 template <typename S, class AeroData>
 std::vector<StateVector<S>> fly(const Parameters<S>& p, const AeroData& data,
                                 const InitialState<S>& x0, int steps, int every) {

@@ -160,9 +160,56 @@ struct AeroGridSample {
   bool beyond_table = false;                         // alpha past the last angle: mirrored
 };
 
+namespace detail {
+// One axis of a grid (its angles start at 0): the segment holding a value
+// and the fraction within it, held to [0, 1] (NaN and rounding past the
+// ends must not extrapolate; the model's angles are in range). Evenly
+// spaced angles (to rounding: 64 ulps of the last) are indexed directly,
+// others by the fixed-length search; the choice is made once per grid, so
+// the cost is the same for every query.
+template <typename Scalar>
+class GridAxis {
+ public:
+  void build(const Scalar* x, std::size_t n) {
+    x_ = x;
+    n_ = n;
+    const Scalar spacing = x[n - 1] / static_cast<Scalar>(n - 1);
+    const Scalar tolerance = Scalar(64) * std::numeric_limits<Scalar>::epsilon() * x[n - 1];
+    uniform_ = true;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::abs(x[i] - spacing * static_cast<Scalar>(i)) > tolerance) uniform_ = false;
+    inv_spacing_ = Scalar(1) / spacing;
+    top_ = static_cast<Scalar>(n - 2);
+  }
+
+  void locate(Scalar a, std::size_t& i, Scalar& t) const {
+    if (uniform_) {
+      Scalar u = a * inv_spacing_;
+      u = !(u >= Scalar(0)) ? Scalar(0) : u;  // before the conversion: NaN, negative
+      u = u > top_ ? top_ : u;
+      i = static_cast<std::size_t>(u);
+    } else {
+      i = segment_index(x_, n_, a);
+    }
+    const Scalar f = (a - x_[i]) / (x_[i + 1] - x_[i]);
+    t = !(f > Scalar(0)) ? Scalar(0) : (f > Scalar(1) ? Scalar(1) : f);
+  }
+
+  bool uniform() const { return uniform_; }
+
+ private:
+  const Scalar* x_ = nullptr;
+  std::size_t n_ = 0;
+  bool uniform_ = false;
+  Scalar inv_spacing_ = 0;
+  Scalar top_ = 0;
+};
+}  // namespace detail
+
 // The lookup: bilinear in (alpha, |azimuth|), then the moment moved from
 // the apex to C, then the mirror images. The same operations for every
-// query: two fixed-length searches, 24 loads, no branch on the data.
+// query: two cells located (directly on evenly spaced angles, else by
+// fixed-length searches), 24 loads, no branch on the data.
 template <typename Scalar>
 class AeroGridLookup {
  public:
@@ -173,11 +220,16 @@ class AeroGridLookup {
     if (s != Status::ok) return s;
     grid_ = grid;
     d_over_d0_ = d_over_d0;
+    alpha_.build(grid.alpha_rad, grid.alpha_count);
+    azimuth_.build(grid.azimuth_rad, grid.azimuth_count);
     return Status::ok;
   }
 
   bool empty() const { return grid_.points == nullptr; }
   const AeroGrid<Scalar>& grid() const { return grid_; }
+  // Whether each axis is indexed directly (evenly spaced angles).
+  bool uniform_alpha() const { return alpha_.uniform(); }
+  bool uniform_azimuth() const { return azimuth_.uniform(); }
 
   // alpha in [0, pi]; (lateral_x, lateral_y): the centroid's lateral
   // velocity relative to the air, whose direction is the azimuth (zero
@@ -188,21 +240,15 @@ class AeroGridLookup {
   AeroGridSample<Scalar> lookup(Scalar alpha, Scalar lateral_x, Scalar lateral_y) const {
     const Scalar last = grid_.alpha_rad[grid_.alpha_count - 1];
     const bool beyond = alpha > last;
-    Scalar a = beyond ? kPi<Scalar> - alpha : alpha;
+    const Scalar a = beyond ? kPi<Scalar> - alpha : alpha;
     const Scalar azimuth = trig::incidence(std::abs(lateral_y), lateral_x);  // [0, pi]
     const Scalar z_sign = beyond ? Scalar(-1) : Scalar(1);
     const Scalar y_sign = lateral_y < Scalar(0) ? Scalar(-1) : Scalar(1);
 
-    const std::size_t i = detail::segment_index(grid_.alpha_rad, grid_.alpha_count, a);
-    const std::size_t j = detail::segment_index(grid_.azimuth_rad, grid_.azimuth_count, azimuth);
-    // Fractions within the cell, held to [0, 1]: NaN and rounding past the
-    // ends must not extrapolate (alpha and the azimuth are in range).
-    const auto fraction = [](Scalar x, Scalar lo, Scalar hi) {
-      const Scalar t = (x - lo) / (hi - lo);
-      return !(t > Scalar(0)) ? Scalar(0) : (t > Scalar(1) ? Scalar(1) : t);
-    };
-    const Scalar s = fraction(a, grid_.alpha_rad[i], grid_.alpha_rad[i + 1]);
-    const Scalar t = fraction(azimuth, grid_.azimuth_rad[j], grid_.azimuth_rad[j + 1]);
+    std::size_t i = 0, j = 0;
+    Scalar s = 0, t = 0;
+    alpha_.locate(a, i, s);
+    azimuth_.locate(azimuth, j, t);
     const Scalar w00 = (Scalar(1) - s) * (Scalar(1) - t), w01 = (Scalar(1) - s) * t,
                  w10 = s * (Scalar(1) - t), w11 = s * t;
     const AeroGridPoint<Scalar>&p00 = grid_.at(i, j), &p01 = grid_.at(i, j + 1),
@@ -225,6 +271,7 @@ class AeroGridLookup {
  private:
   AeroGrid<Scalar> grid_{};
   Scalar d_over_d0_ = 0;
+  detail::GridAxis<Scalar> alpha_{}, azimuth_{};
 };
 
 }  // namespace chutedyn
