@@ -1346,7 +1346,6 @@ class AeroGridLookup {
     return Status::ok;
   }
 
-  bool empty() const { return grid_.points == nullptr; }
   const AeroGrid<Scalar>& grid() const { return grid_; }
   // Whether each axis is indexed directly (evenly spaced angles).
   bool uniform_alpha() const { return alpha_.uniform(); }
