@@ -32,18 +32,31 @@ endif()
 target_link_libraries(chutedyn INTERFACE Eigen3::Eigen)
 target_compile_features(chutedyn INTERFACE cxx_std_17)
 target_compile_definitions(chutedyn INTERFACE CHUTEDYN_DEFAULT_SCALAR=${CHUTEDYN_SCALAR})
-# The core's arithmetic is specified without fused multiply-add contraction:
-# GCC contracts a * b + c by default in C++ (also with -std=c++17) wherever
-# the target has FMA (Cortex-M4F and M7, x86-64 with -mfma), which changes
-# results in the last bits from one target to the next. Off, the same
-# operations round the same way everywhere: the turbulence is bit-identical
-# across platforms (tests/determinism_golden.hpp), and since the model calls
-# no C library transcendental (trig.hpp), a drop flown by the Cortex-M
-# firmware prints the host's CSV digit for digit (Firmware.MatchesTheHostRun,
-# tolerance zero). Measured cost of this choice on the Cortex-M4F: a float
-# step took 1956 instructions, 1746 with contraction (bench/RESULTS.md).
+# Fused multiply-add: explicit, never by contraction. GCC contracts
+# a * b + c by default in C++ (also with -std=c++17) wherever the target has
+# FMA (Cortex-M4F and M7, x86-64 with -mfma), wherever its cost model
+# likes; that would change the turbulence's deterministic arithmetic from
+# one target to the next (tests/determinism_golden.hpp holds its bits on
+# the host and both targets). So contraction is off, and the model, the
+# steppers and their trigonometry fuse by name instead (mul_add,
+# fused.hpp): where the FPU fuses (both Cortex-M targets; measured: the
+# Cortex-M4F's float step 2030 -> 1917 instructions), not on the default
+# x86-64 host. CHUTEDYN_FUSED_MULTIPLY_ADD: AUTO (that), ON (always, by
+# std::fma: a host then computes what the targets compute, slowly) or OFF
+# (never: every target then rounds alike, and the firmware prints the
+# host's CSV digit for digit, Firmware.UnfusedMatchesTheHostRunExactly).
 target_compile_options(chutedyn INTERFACE
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>)
+set(CHUTEDYN_FUSED_MULTIPLY_ADD "AUTO" CACHE STRING
+    "Fused multiply-add in the core: AUTO (where the FPU has it), ON or OFF (lib/include/chutedyn/fused.hpp)")
+set_property(CACHE CHUTEDYN_FUSED_MULTIPLY_ADD PROPERTY STRINGS AUTO ON OFF)
+if(CHUTEDYN_FUSED_MULTIPLY_ADD STREQUAL "ON")
+  target_compile_definitions(chutedyn INTERFACE CHUTEDYN_FUSED_MULTIPLY_ADD=1)
+elseif(CHUTEDYN_FUSED_MULTIPLY_ADD STREQUAL "OFF")
+  target_compile_definitions(chutedyn INTERFACE CHUTEDYN_FUSED_MULTIPLY_ADD=0)
+elseif(NOT CHUTEDYN_FUSED_MULTIPLY_ADD STREQUAL "AUTO")
+  message(FATAL_ERROR "CHUTEDYN_FUSED_MULTIPLY_ADD must be AUTO, ON or OFF, not '${CHUTEDYN_FUSED_MULTIPLY_ADD}'")
+endif()
 
 # Warning set of the project's own code (not exported): the core's headers
 # must compile cleanly under it, float code must not promote to double.

@@ -28,6 +28,7 @@ add_executable(chutedyn_tests
   faults_test.cpp
   forces_test.cpp
   free_fall_test.cpp
+  fused_test.cpp
   golden_test.cpp
   integrator_test.cpp
   kirchhoff_test.cpp
@@ -184,6 +185,23 @@ set_tests_properties(Realtime.FixedRateLoopAt100HzAnd1kHz Realtime.StopsCleanlyO
   PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 60
   RUN_SERIAL TRUE)
 
+# The physics tests with fused multiply-add (fused.hpp), as the Cortex-M
+# targets compute: on this host std::fma, correctly rounded like the
+# targets' instruction (and the target suite below, fused, for the same).
+add_executable(chutedyn_fused_tests
+  conservation_test.cpp
+  forces_test.cpp
+  free_fall_test.cpp
+  fused_test.cpp
+  integrator_test.cpp
+  trig_test.cpp)
+target_link_libraries(chutedyn_fused_tests PRIVATE chutedyn_case GTest::gtest_main
+                      chutedyn_warnings)
+target_compile_definitions(chutedyn_fused_tests PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=1
+  CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(chutedyn_fused_tests TEST_PREFIX Fused. DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300)
+
 # The target suite (tests/target) also runs on the host, with the build's
 # default scalar, so a failure there is seen before the emulator.
 add_executable(chutedyn_target_tests_host target/target_tests.cpp)
@@ -191,6 +209,13 @@ target_link_libraries(chutedyn_target_tests_host PRIVATE chutedyn::chutedyn chut
                       chutedyn_warnings)
 add_test(NAME TargetSuite.OnTheHost COMMAND chutedyn_target_tests_host)
 set_tests_properties(TargetSuite.OnTheHost PROPERTIES
+  PASS_REGULAR_EXPRESSION "\n14 tests run, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")
+add_executable(chutedyn_target_tests_host_fused target/target_tests.cpp)
+target_link_libraries(chutedyn_target_tests_host_fused PRIVATE chutedyn::chutedyn chutedyn_port
+                      chutedyn_warnings)
+target_compile_definitions(chutedyn_target_tests_host_fused PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=1)
+add_test(NAME TargetSuite.OnTheHostFused COMMAND chutedyn_target_tests_host_fused)
+set_tests_properties(TargetSuite.OnTheHostFused PROPERTIES
   PASS_REGULAR_EXPRESSION "\n14 tests run, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")
 
 add_test(NAME SingleHeader.IsCurrent

@@ -57,12 +57,15 @@ TYPED_TEST(TrigTest, IncidenceWithinThreeUlpOfAtan2) {
   EXPECT_EQ(trig::incidence(S(5), S(5)), static_cast<S>(0.785398163397448309616));
 }
 
-// Where no reduction happens (|x| <= pi/4, r = x exactly) the error is the
-// series' and its rounding only: relative, in ulp of the exact value.
-// Beyond, the reduction's rounding (about k 2^-48 float, k 2^-86 double in
-// r) adds an absolute error, so it is measured in units of epsilon (the ulp
-// of 1): what a product with an O(1) factor sees.
-TYPED_TEST(TrigTest, SincosWithinOneAndAHalfUlpOfTheCLibrary) {
+// Within pi/4 of zero the error is relative, in ulp of the exact value: the
+// table entry's rounding, the series' and the sums'. The worst case is
+// where the result is well below the entry it starts from (x between pi/64
+// and pi/32, the entry of pi/32 taken down by the correction): the entry's
+// half ulp is a whole one of the result. Beyond pi/4 the reduction's
+// rounding (about k 2^-48 float, k 2^-86 double in r) adds an absolute
+// error, so it is measured in units of epsilon (the ulp of 1): what a
+// product with an O(1) factor sees.
+TYPED_TEST(TrigTest, SincosWithinTwoUlpOfTheCLibrary) {
   using S = TypeParam;
   double worst_near = 0, worst_far = 0;
   S at_near = 0, at_far = 0;
@@ -86,22 +89,28 @@ TYPED_TEST(TrigTest, SincosWithinOneAndAHalfUlpOfTheCLibrary) {
     check(static_cast<S>(i * 6.2831853071795864769 / 100000.0));
   for (int i = -100000; i <= 100000; ++i)  // the whole direct range
     check(static_cast<S>(i * 0.01 * static_cast<double>(trig::sincos_direct_limit<S>) / 1000.0));
-  for (int i = 1; i <= 4000; ++i) {  // next to the multiples of pi/4 (the selects switch)
+  for (int i = -2000000; i <= 2000000; ++i)  // every 0.4 urad within pi/4
+    check(static_cast<S>(i * 0.785398163397448309616 / 2000000.0));
+  for (int i = 1; i <= 32000; ++i) {  // next to the odd multiples of pi/64 (the entry changes)
     for (int d = -3; d <= 3; ++d) {
-      const S m = static_cast<S>(i * 0.785398163397448309616);
+      const S m = static_cast<S>((2 * i - 1) * 0.0490873852123405193510);
       check(d < 0 ? std::nextafter(m, S(-1e9)) : (d > 0 ? std::nextafter(m, S(1e9)) : m));
     }
   }
   this->RecordProperty("worst_sincos_ulp_near", std::to_string(worst_near));
   this->RecordProperty("worst_sincos_eps_far", std::to_string(worst_far));
-  // Measured here: 1.01 / 0.73 (float), 0.99 / 0.76 (double).
-  EXPECT_LE(worst_near, 1.5) << "at x " << at_near;
+  // Measured here: 2.01 / 0.51 (float), 1.94 / 0.53 (double).
+  EXPECT_LE(worst_near, 2.1) << "at x " << at_near;
   EXPECT_LE(worst_far, 1.0) << "at x " << at_far;
   // Exact where the values are exact.
   S s = 1, c = 0;
   trig::sincos(S(0), s, c);
   EXPECT_EQ(s, S(0));
   EXPECT_EQ(c, S(1));
+  // Negative multiples of pi/32 reach the table's top entries.
+  trig::sincos(static_cast<S>(-0.0981747704246810387019576), s, c);
+  EXPECT_NEAR(s, S(-0.0980171403295606020), std::numeric_limits<S>::epsilon());
+  EXPECT_NEAR(c, S(0.995184726672196886245), std::numeric_limits<S>::epsilon());
   // Beyond the direct range: the C library's values.
   const S big = trig::sincos_direct_limit<S> * S(3);
   trig::sincos(big, s, c);
@@ -109,6 +118,28 @@ TYPED_TEST(TrigTest, SincosWithinOneAndAHalfUlpOfTheCLibrary) {
   EXPECT_EQ(c, std::cos(big));
   trig::sincos(std::numeric_limits<S>::quiet_NaN(), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+// Every entry of the table sincos() reduces to (sincos_table.hpp) is the
+// exact value rounded to nearest: within half an ulp of long double's sin
+// and cos of j pi/32 (their own error is 2^-64 relative), zeros exact.
+TYPED_TEST(TrigTest, TableEntriesAreCorrectlyRounded) {
+  using S = TypeParam;
+  const long double pi = 3.141592653589793238462643383279502884L;
+  for (int j = 0; j < 64; ++j) {
+    const long double a = pi * j / 32;
+    const long double es = std::sin(a), ec = std::cos(a);
+    const S s = trig::detail::SincosTable<S>::value[j][0];
+    const S c = trig::detail::SincosTable<S>::value[j][1];
+    if (j % 32 == 0)
+      EXPECT_EQ(s, S(0)) << j;
+    else
+      EXPECT_LE(ulps(s, es), 0.5001) << j;
+    if (j % 32 == 16)
+      EXPECT_EQ(c, S(0)) << j;
+    else
+      EXPECT_LE(ulps(c, ec), 0.5001) << j;
+  }
 }
 
 }  // namespace

@@ -14,3 +14,11 @@ set_target_properties(step_costs PROPERTIES SUFFIX .elf)
 target_include_directories(step_costs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/examples/firmware)
 target_link_libraries(step_costs PRIVATE chutedyn::chutedyn chutedyn_port_cortex_m chutedyn_warnings)
+
+# step_profile.elf, read by bench/target_profile.sh (instructions of a step
+# by function and source line).
+add_executable(step_profile step_profile.cpp ${case_header})
+set_target_properties(step_profile PROPERTIES SUFFIX .elf)
+target_include_directories(step_profile PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
+                           ${PROJECT_SOURCE_DIR}/examples/firmware)
+target_link_libraries(step_profile PRIVATE chutedyn::chutedyn chutedyn_port_cortex_m chutedyn_warnings)

@@ -27,19 +27,43 @@ set_tests_properties(Firmware.FliesTheReferenceDrop PROPERTIES
 # The firmware's trajectory against the host CLI's, same case, same scalar.
 # Give the host tool with -DCHUTEDYN_HOST_CLI=/path/to/build/chutedyn.
 #
-# Tolerance: none. The two runs execute the same IEEE arithmetic in the
-# same order (single or double, no FMA contraction: lib/CMakeLists.txt) and
-# the model calls no C library function whose rounding could differ: sin,
-# cos and atan2 are the core's own (trig.hpp), sqrt and division are exact
-# roundings everywhere. So the firmware prints the host's CSV digit for
-# digit (float on the M4F, double on the M7). Where that would not hold:
-# the host reads state components below 1e-8 (float) as zero and the
-# Cortex-M FPUs, which handle subnormals at full speed, do not
-# (numerics.hpp); a case whose states pass that close to zero may differ
-# in the last digits from then on. The reference case does not.
+# Two firmware builds. drop_firmware fuses multiply-adds as these FPUs do
+# (fused.hpp; the host's default build does not), so it agrees with the
+# host to tolerances: each fused operation rounds once instead of twice,
+# and those last-bit differences move the swing a little. Measured on the
+# reference drop (40 s), M4F float against host float: at most 3.1e-5 m
+# (one float ulp of z1 at 309 m), 2.6e-6 m/s, 2.1e-5 deg/s and 2.1e-5 deg;
+# M7 double against host double: identical in all printed digits. The
+# tolerances: float 1 mm, 1e-4 m/s, 1e-3 deg/s and 1e-3 deg (30 to 50 times
+# the measured difference and 13 times below the float/double spread of
+# 0.013 deg), double 1e-6 in every unit.
+#
+# drop_firmware_unfused is the same program built with
+# CHUTEDYN_FUSED_MULTIPLY_ADD=0: tolerance none. The two runs then execute
+# the same IEEE arithmetic in the same order (single or double, no FMA
+# contraction: lib/CMakeLists.txt) and the model calls no C library
+# function whose rounding could differ: sin, cos and atan2 are the core's
+# own (trig.hpp), sqrt and division are exact roundings everywhere. So it
+# prints the host's CSV digit for digit (float on the M4F, double on the
+# M7). Where that would not hold: the host reads state components below
+# 1e-8 (float) as zero and the Cortex-M FPUs, which handle subnormals at
+# full speed, do not (numerics.hpp); a case whose states pass that close to
+# zero may differ in the last digits from then on. The reference case
+# does not.
+add_executable(drop_firmware_unfused drop_firmware.cpp ${case_header})
+set_target_properties(drop_firmware_unfused PROPERTIES SUFFIX .elf)
+target_include_directories(drop_firmware_unfused PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(drop_firmware_unfused PRIVATE chutedyn::chutedyn chutedyn_port
+                      chutedyn_port_cortex_m chutedyn_warnings)
+target_compile_definitions(drop_firmware_unfused PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=0)
+
 set(CHUTEDYN_HOST_CLI "" CACHE FILEPATH "Host chutedyn CLI, for comparing the firmware's CSV")
 if(CHUTEDYN_HOST_CLI)
-  set(tolerances --position-m 0 --velocity-m-s 0 --rate-deg-s 0 --angle-deg 0)
+  if(CHUTEDYN_SCALAR STREQUAL "float")
+    set(tolerances --position-m 1e-3 --velocity-m-s 1e-4 --rate-deg-s 1e-3 --angle-deg 1e-3)
+  else()
+    set(tolerances --position-m 1e-6 --velocity-m-s 1e-6 --rate-deg-s 1e-6 --angle-deg 1e-6)
+  endif()
   add_test(NAME Firmware.MatchesTheHostRun
            COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
                    -DFIRMWARE=$<TARGET_FILE:drop_firmware> -DHOST_CLI=${CHUTEDYN_HOST_CLI}
@@ -47,6 +71,14 @@ if(CHUTEDYN_HOST_CLI)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compare "-DTOLERANCES=${tolerances}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_host.cmake)
   set_tests_properties(Firmware.MatchesTheHostRun PROPERTIES TIMEOUT 300)
+  set(exact --position-m 0 --velocity-m-s 0 --rate-deg-s 0 --angle-deg 0)
+  add_test(NAME Firmware.UnfusedMatchesTheHostRunExactly
+           COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+                   -DFIRMWARE=$<TARGET_FILE:drop_firmware_unfused> -DHOST_CLI=${CHUTEDYN_HOST_CLI}
+                   -DCASE=${case_json} -DSCALAR=${CHUTEDYN_SCALAR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compare_unfused "-DTOLERANCES=${exact}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_host.cmake)
+  set_tests_properties(Firmware.UnfusedMatchesTheHostRunExactly PROPERTIES TIMEOUT 300)
 else()
   message(STATUS "CHUTEDYN_HOST_CLI not set: the firmware is not compared with the host run")
 endif()

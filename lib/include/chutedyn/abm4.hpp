@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "chutedyn/compensated_sum.hpp"
+#include "chutedyn/fused.hpp"
 #include "chutedyn/rk4.hpp"
 #include "chutedyn/status.hpp"
 
@@ -82,6 +83,7 @@ class Abm4Stepper {
     }
     const bool startup = count_ < 4;
     Vector k4, startup_f_next;  // start-up only
+    Scalar state_sum = 0;       // of y_next: finite if and only if every component is
     if (startup) {
       // Start-up: classic RK4. Its estimate compares it with the embedded
       // third-order solution y + h/6 (k1 + 2 k2 + 2 k3 + f(y_next)), which
@@ -94,6 +96,7 @@ class Abm4Stepper {
       y_next = y;
       comp_next = compensation;
       compensated_add(y_next, comp_next, increment);
+      state_sum = y_next.sum();
     } else {
       const Vector& f0 = f(0);
       const Vector& f1 = f(1);
@@ -111,12 +114,13 @@ class Abm4Stepper {
       // and cost 70 instructions per step more (M4F float; measured), on the
       // host they save instructions but no time.
       Vector y_pred, predictor_increment, corrector_rest;
+#pragma GCC unroll 16
       for (int i = 0; i < N; ++i) {
         const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
-        const Scalar increment = ((p0 * a + p1 * b) + p2 * c) + p3 * d;
+        const Scalar increment = mul_add(p3, d, mul_add(p2, c, mul_add(p1, b, p0 * a)));
         predictor_increment(i) = increment;
         y_pred(i) = y(i) + increment;
-        corrector_rest(i) = (c0 * a + c1 * b) + h24 * c;
+        corrector_rest(i) = mul_add(h24, c, mul_add(c1, b, c0 * a));
       }
       // Evaluate at the prediction.
       Vector f_pred;
@@ -127,18 +131,20 @@ class Abm4Stepper {
       // two increments, (3h/8) times the fourth difference of f (both are
       // small numbers: the estimate is free of the rounding of a large state).
       const Scalar milne = Scalar(19) / Scalar(270);
+#pragma GCC unroll 16
       for (int i = 0; i < N; ++i) {
-        const Scalar corrector_increment = c_pred * f_pred(i) + corrector_rest(i);
+        const Scalar corrector_increment = mul_add(c_pred, f_pred(i), corrector_rest(i));
         const Scalar corrected = corrector_increment - compensation(i);
         const Scalar next = y(i) + corrected;
         comp_next(i) = (next - y(i)) - corrected;
         y_next(i) = next;
+        state_sum += next;
         error_estimate(i) = std::abs(milne * (corrector_increment - predictor_increment(i)));
       }
     }
     // The derivatives were finite, but a state can still overflow (or hold
     // a non-finite component the derivatives do not depend on).
-    if (!std::isfinite(y_next.sum())) return fail(flags | step_flag::state_not_finite);
+    if (!std::isfinite(state_sum)) return fail(flags | step_flag::state_not_finite);
     // Evaluate at the new state: the newest derivative. It goes straight
     // into the ring's spare slot, except in start-up: after a restart within
     // this step start() has advanced the ring, and the spare is then the old
@@ -146,6 +152,11 @@ class Abm4Stepper {
     Vector& f_next = startup ? startup_f_next : slot(1);
     flags |= sys(t + h, y_next, f_next);
     if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+    // The newest derivative is kept for the steps to come, so it is tested
+    // here (the system may leave that out: ModelSystem::check_finite). The
+    // step's other derivatives need no test of their own: one that is not
+    // finite makes y_next not finite, tested above.
+    if (!std::isfinite(f_next.sum())) return fail(flags | step_flag::state_not_finite);
     if (startup) {
       error_estimate = ((h / Scalar(6)) * (k4 - f_next)).cwiseAbs();
       slot(1) = f_next;
@@ -209,7 +220,9 @@ class Abm4Stepper {
   }
 
   // Newest derivative, f(t_n, y_n); valid when history_size() > 0.
-  const Vector& newest_derivative() const { return f(0); }
+  const Vector& newest_derivative() const {
+    return f(0);
+  }
 
  private:
   static constexpr int kSlots = MaxHistory + 1;  // one spare for the step in progress
@@ -221,9 +234,15 @@ class Abm4Stepper {
     i -= (i >= kSlots) ? kSlots : 0;
     return i;
   }
-  const Vector& f(int back) const { return f_[static_cast<std::size_t>(index(back))]; }
-  Vector& f(int back) { return f_[static_cast<std::size_t>(index(back))]; }
-  Vector& slot(int ahead) { return f(-ahead); }
+  const Vector& f(int back) const {
+    return f_[static_cast<std::size_t>(index(back))];
+  }
+  Vector& f(int back) {
+    return f_[static_cast<std::size_t>(index(back))];
+  }
+  Vector& slot(int ahead) {
+    return f(-ahead);
+  }
   void advance() {
     head_ = index(-1);
     count_ += (count_ < MaxHistory) ? 1 : 0;

@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "chutedyn/aero_table.hpp"
+#include "chutedyn/fused.hpp"
 #include "chutedyn/profile.hpp"
 #include "chutedyn/segment_search.hpp"
 #include "chutedyn/status.hpp"
@@ -76,9 +77,9 @@ class AeroCoefficients {
     const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
     const Scalar da = a - alpha_[i];
     AeroSample<Scalar> out;
-    out.cn = cn_[i] + dcn_[i] * da;
-    out.ct = sign * (ct_[i] + dct_[i] * da);
-    out.cm = sign * (cm_[i] + dcm_[i] * da);
+    out.cn = mul_add(dcn_[i], da, cn_[i]);  // fused where the target fuses (fused.hpp)
+    out.ct = sign * mul_add(dct_[i], da, ct_[i]);
+    out.cm = sign * mul_add(dcm_[i], da, cm_[i]);
     out.beyond_table = beyond;
     return out;
   }

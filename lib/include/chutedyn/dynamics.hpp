@@ -12,6 +12,7 @@
 #include "chutedyn/aero_grid.hpp"
 #include "chutedyn/aero_table.hpp"
 #include "chutedyn/attitude.hpp"
+#include "chutedyn/fused.hpp"
 #include "chutedyn/mass_properties.hpp"
 #include "chutedyn/numerics.hpp"
 #include "chutedyn/parameters.hpp"
@@ -106,12 +107,15 @@ class Model {
 
   // dy/dt at (t, y) with the given wind source. Returns step_flag bits; on
   // an error bit the derivatives are not meaningful (but are finite unless
-  // the state itself was not). The paper's state (StateVector, Euler
-  // angles), or the quaternion form's (QuaternionStateVector,
-  // quaternion.hpp): the same equations with the attitude as a quaternion.
+  // the state itself was not). check_finite = false leaves out the final
+  // test of the derivatives for non-finite values (state_not_finite), for a
+  // caller that tests what it computes from them (Abm4Stepper). The paper's state (StateVector,
+  // Euler angles), or the quaternion form's (QuaternionStateVector, quaternion.hpp): the same
+  // equations with the attitude as a quaternion.
   template <class Wind, int N>
   std::uint32_t derivatives(Scalar t_s, const Eigen::Matrix<Scalar, N, 1>& y, const Wind& wind,
-                            Eigen::Matrix<Scalar, N, 1>& dydt, Diagnostics<Scalar>& diag) const;
+                            Eigen::Matrix<Scalar, N, 1>& dydt, Diagnostics<Scalar>& diag,
+                            bool check_finite = true) const;
   // The paper's state given as any Eigen expression (a Map over the
   // caller's array, say): evaluated into a StateVector first.
   template <class Wind, class Derived>
@@ -181,7 +185,7 @@ template <typename Scalar>
 template <class Wind, int N>
 std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar, N, 1>& y,
                                          const Wind& wind, Eigen::Matrix<Scalar, N, 1>& dydt,
-                                         Diagnostics<Scalar>& diag) const {
+                                         Diagnostics<Scalar>& diag, bool check_finite) const {
   static_assert(N == kStateSize || N == kQuaternionStateSize,
                 "the state is StateVector or QuaternionStateVector");
   constexpr bool quaternion = N == kQuaternionStateSize;
@@ -214,17 +218,19 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   const Scalar inv_ct = one / ct_safe;
 
   // C_eb by its entries, as scalars: each is used once or twice, and a 3x3
-  // temporary would go through memory.
+  // temporary would go through memory. The sums of products here and below
+  // are mul_add (fused.hpp): fused where the target fuses, otherwise the
+  // same operations in the same order as written out.
   Scalar qc[9] = {};  // the quaternion form's (unused, and removed, in the Euler form's)
   if constexpr (quaternion)
     quaternion_to_dcm(y(qstate::q0), y(qstate::q0 + 1), y(qstate::q0 + 2), y(qstate::q0 + 3), qc);
   const Scalar sfst = e.sf * e.st, cfst = e.cf * e.st;
   const Scalar c00 = quaternion ? qc[0] : e.ct * e.cp;
-  const Scalar c01 = quaternion ? qc[1] : sfst * e.cp - e.cf * e.sp;
-  const Scalar c02 = quaternion ? qc[2] : cfst * e.cp + e.sf * e.sp;
+  const Scalar c01 = quaternion ? qc[1] : mul_add(sfst, e.cp, -(e.cf * e.sp));
+  const Scalar c02 = quaternion ? qc[2] : mul_add(cfst, e.cp, e.sf * e.sp);
   const Scalar c10 = quaternion ? qc[3] : e.ct * e.sp;
-  const Scalar c11 = quaternion ? qc[4] : sfst * e.sp + e.cf * e.cp;
-  const Scalar c12 = quaternion ? qc[5] : cfst * e.sp - e.sf * e.cp;
+  const Scalar c11 = quaternion ? qc[4] : mul_add(sfst, e.sp, e.cf * e.cp);
+  const Scalar c12 = quaternion ? qc[5] : mul_add(cfst, e.sp, -(e.sf * e.cp));
   const Scalar c20 = quaternion ? qc[6] : -e.st;
   const Scalar c21 = quaternion ? qc[7] : e.sf * e.ct;
   const Scalar c22 = quaternion ? qc[8] : e.cf * e.ct;
@@ -236,8 +242,9 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   Vector3<Scalar> rel_p(U + Q * l_, V - P * l_, W);
   // C's Earth velocity C_eb (U, V, W): eq. (3d-3f), and Kirchhoff's path.
   const auto earth_velocity = [&] {
-    return Vector3<Scalar>((c00 * U + c01 * V) + c02 * W, (c10 * U + c11 * V) + c12 * W,
-                           (c20 * U + c21 * V) + c22 * W);
+    return Vector3<Scalar>(mul_add(c02, W, mul_add(c01, V, c00 * U)),
+                           mul_add(c12, W, mul_add(c11, V, c10 * U)),
+                           mul_add(c22, W, mul_add(c21, V, c20 * U)));
   };
   // Kirchhoff only: d(wind in body axes)/dt along the canopy's path.
   Vector3<Scalar> wind_rate_body = Vector3<Scalar>::Zero();
@@ -254,9 +261,9 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
     }
     // Minus C_eb^T times the wind, each in body axes.
     const auto to_body = [&](const Vector3<Scalar>& w) {
-      return Vector3<Scalar>((c00 * w.x() + c10 * w.y()) + c20 * w.z(),
-                             (c01 * w.x() + c11 * w.y()) + c21 * w.z(),
-                             (c02 * w.x() + c12 * w.y()) + c22 * w.z());
+      return Vector3<Scalar>(mul_add(c20, w.z(), mul_add(c10, w.y(), c00 * w.x())),
+                             mul_add(c21, w.z(), mul_add(c11, w.y(), c01 * w.x())),
+                             mul_add(c22, w.z(), mul_add(c12, w.y(), c02 * w.x())));
     };
     const Vector3<Scalar> wind_c_body = to_body(wind_c);
     rel_c -= wind_c_body;
@@ -301,9 +308,9 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   }
 
   // Canopy: incidence, lateral direction, coefficients.
-  const Scalar lateral2_c = rel_c.x() * rel_c.x() + rel_c.y() * rel_c.y();
+  const Scalar lateral2_c = mul_add(rel_c.x(), rel_c.x(), rel_c.y() * rel_c.y());
   const Scalar lateral_c = std::sqrt(lateral2_c);
-  const Scalar speed2_c = lateral2_c + rel_c.z() * rel_c.z();
+  const Scalar speed2_c = mul_add(rel_c.z(), rel_c.z(), lateral2_c);
   const Scalar alpha_c = trig::incidence(lateral_c, rel_c.z());
   const Scalar qs = half_rho_s0 * speed2_c;  // q_c S0
   Vector3<Scalar> f_canopy, m_canopy;
@@ -344,23 +351,25 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   }();
   const Vector3<Scalar> m_weight(-a3 * g_b.y(), a3 * g_b.x(), zero);
 
-  const Vector3<Scalar> force = m * g_b + f_canopy + f_payload;
+  const Vector3<Scalar> force(mul_add(m, g_b.x(), f_canopy.x()) + f_payload.x(),
+                              mul_add(m, g_b.y(), f_canopy.y()) + f_payload.y(),
+                              mul_add(m, g_b.z(), f_canopy.z()) + f_payload.z());
   const Vector3<Scalar> moment = m_weight + m_canopy + m_payload;
 
   // Eq. (1): force = mass_matrix * acceleration + velocity products.
   const Scalar M1 = mass_.M1, M2 = mass_.M2, M3 = mass_.M3;
   const Scalar I1 = mass_.I1, I2 = mass_.I2, I3 = mass_.I3;
-  const Scalar cross_u = -R * V + Q * W;  // (dU - R V + Q W) without dU
-  const Scalar cross_v = -P * W + R * U;
-  const Scalar cross_w = -Q * U + P * V;
+  const Scalar cross_u = mul_add(Q, W, -R * V);  // (dU - R V + Q W) without dU
+  const Scalar cross_v = mul_add(R, U, -P * W);
+  const Scalar cross_w = mul_add(P, V, -Q * U);
   Scalar rx, ry, rz, rl, rm, rn;
   // The choice is fixed at init: the branch goes the same way every time.
   if (!kirchhoff_) {
-    rx = force.x() - (M1 * cross_u + R * P * a3);
-    ry = force.y() - (M2 * cross_v + R * Q * a3);
-    rz = force.z() - (M3 * cross_w - (P * P + Q * Q) * a3);
-    rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
-    rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
+    rx = force.x() - mul_add(M1, cross_u, R * P * a3);
+    ry = force.y() - mul_add(M2, cross_v, R * Q * a3);
+    rz = force.z() - mul_add(M3, cross_w, -(mul_add(P, P, Q * Q) * a3));
+    rl = moment.x() - mul_add(-cross_v, a3, -((I2 - I3) * Q * R));
+    rm = moment.y() - mul_add(cross_u, a3, (I1 - I3) * R * P);
     rn = moment.z() - ((I2 - I1) * P * Q);
   } else {
     // Kirchhoff (lib/docs/kirchhoff.md): the solid mass m with inertial
@@ -386,18 +395,18 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   }
   // The inverse mass matrix's product, by its blocks (mass_properties.hpp).
   const auto& inv = mass_.inverse;
-  dydt(state::u) = inv.uu * rx + inv.uq * rm;
-  dydt(state::v) = inv.vv * ry + inv.vp * rl;
+  dydt(state::u) = mul_add(inv.uq, rm, inv.uu * rx);
+  dydt(state::v) = mul_add(inv.vp, rl, inv.vv * ry);
   dydt(state::w) = inv.ww * rz;
-  dydt(state::p) = inv.pv * ry + inv.pp * rl;
-  dydt(state::q) = inv.qu * rx + inv.qq * rm;
+  dydt(state::p) = mul_add(inv.pp, rl, inv.pv * ry);
+  dydt(state::q) = mul_add(inv.qq, rm, inv.qu * rx);
   dydt(state::r) = inv.rr * rn;
 
   // Eq. (3a-3c), or the quaternion's rates, and (3d-3f).
   if constexpr (!quaternion) {
-    const Scalar q_sf_r_cf = Q * e.sf + R * e.cf;
-    dydt(state::theta) = Q * e.cf - R * e.sf;
-    dydt(state::phi) = P + q_sf_r_cf * e.st * inv_ct;
+    const Scalar q_sf_r_cf = mul_add(R, e.cf, Q * e.sf);
+    dydt(state::theta) = mul_add(Q, e.cf, -(R * e.sf));
+    dydt(state::phi) = mul_add(q_sf_r_cf * e.st, inv_ct, P);
     dydt(state::psi) = q_sf_r_cf * inv_ct;
     diag.cos_theta = e.ct;
   } else {
@@ -412,7 +421,7 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   dydt(ix + 1) = position_rate.y();
   dydt(ix + 2) = position_rate.z();
 
-  flags |= std::isfinite(dydt.sum()) ? 0u : step_flag::state_not_finite;
+  if (check_finite) flags |= std::isfinite(dydt.sum()) ? 0u : step_flag::state_not_finite;
 
   diag.alpha_c_rad = alpha_c;
   diag.air_velocity_c_body_m_s = rel_c;

@@ -60,9 +60,13 @@ struct ModelSystem {
   const Wind* wind;
   Diagnostics<Scalar>* diag;
   Scalar cos_theta_sign;  // +1 or -1: sign of cos theta at the (re)start
+  // false: the model leaves out its test of the derivatives for non-finite
+  // values, for Abm4Stepper::do_step, which tests the states made from them
+  // and the derivatives it keeps (one sum less per step).
+  bool check_finite = true;
   using Vector = Eigen::Matrix<Scalar, N, 1>;
   std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt) {
-    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag);
+    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite);
     if constexpr (N == kStateSize)
       flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
     return flags;
@@ -254,7 +258,8 @@ class Simulator {
     const Current& from = now();
     Current& to = current_[active_ ^ 1u];
     // Every evaluation fills to.diag; the last one is at the state reached.
-    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &to.diag, cos_sign_};
+    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &to.diag, cos_sign_,
+                                                           false};
     // A wind discontinuity restarts the history as part of the step: a
     // failed step keeps the old one.
     const bool restart = (flags & step_flag::wind_discontinuity) != 0u;

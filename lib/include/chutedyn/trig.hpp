@@ -22,6 +22,9 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "chutedyn/fused.hpp"
+#include "chutedyn/sincos_table.hpp"
+
 namespace chutedyn::trig {
 
 // atan2(y, x) for y >= 0 (not NaN), in [0, pi]; 0 when both are zero.
@@ -49,84 +52,97 @@ inline Scalar incidence(Scalar y, Scalar x) {
   const bool upper = a > tan_eighth_pi;
   const Scalar t = upper ? (a - Scalar(1)) / (a + Scalar(1)) : a;
   const Scalar t2 = t * t;
-  const Scalar p = (((p4 * t2 + p3) * t2 + p2) * t2 + p1) * t2 + p0;
-  const Scalar q = ((((t2 + q4) * t2 + q3) * t2 + q2) * t2 + q1) * t2 + q0;
+  const Scalar p = mul_add(mul_add(mul_add(mul_add(p4, t2, p3), t2, p2), t2, p1), t2, p0);
+  const Scalar q = mul_add(mul_add(mul_add(mul_add(t2 + q4, t2, q3), t2, q2), t2, q1), t2, q0);
   const Scalar atan_a = (upper ? quarter_pi : Scalar(0)) + t * p / q;
   const Scalar first = steep ? half_pi - atan_a : atan_a;  // atan(y / |x|), [0, pi/2]
   return x < Scalar(0) ? pi - first : first;
 }
 
 // Largest |x| that sincos() reduces itself: below it k (the multiple of
-// pi/2) has at most 12 (float) or 20 (double) bits, so k times each leading
-// part of pi/2 is exact. Beyond it (1024 turns in float) sincos() hands over
-// to the C library: the only branch, and never taken in a descent.
+// pi/32) has at most 16 (float) or 24 (double) bits, so k times each of the
+// two leading parts of pi/32 is exact. Beyond it (1024 turns in float)
+// sincos() hands over to the C library: the only branch, and never taken in
+// a descent.
 template <typename Scalar>
 inline constexpr Scalar sincos_direct_limit = std::is_same_v<Scalar, float> ? Scalar(6400)
                                                                             : Scalar(1.6e6);
+
+namespace detail {
+// Beyond the direct range (and NaN): the C library's, out of line so that
+// sincos() itself stays small enough to be inlined into the model.
+template <typename Scalar>
+[[gnu::noinline, gnu::cold]] void sincos_library(Scalar x, Scalar& sin_x, Scalar& cos_x) {
+  sin_x = std::sin(x);
+  cos_x = std::cos(x);
+}
+}  // namespace detail
 
 // sin x and cos x of one angle, sharing the reduction.
 //
 // Why: each evaluation needs the sines and cosines of the three Euler
 // angles. picolibc computes sinf and cosf in separate calls (about 80
 // instructions per angle on the Cortex-M4F) and glibc picks FMA variants at
-// run time; this uses + - * and one conversion only, so a float run gives
-// the same bits on the host and on the targets (contraction is off, see
-// lib/CMakeLists.txt).
+// run time; this uses + - * (mul_add, fused.hpp), one conversion and two
+// table loads, so a run gives the same bits on every target that fuses
+// alike (lib/CMakeLists.txt).
 //
-// x = k pi/2 + r with k the nearest integer of x 2/pi (by adding and
+// x = k pi/32 + r, with k the nearest integer of x 32/pi (by adding and
 // subtracting 1.5 2^mantissa_bits, which rounds to nearest) and r computed
-// Cody-Waite style with pi/2 in three parts, the first two with trailing
-// zeros (float: 1.5703125 and 4.837512969970703125e-4; double: the first
-// 33 bits and the next 33, as in fdlibm's reduction), |r| <= pi/4.
-// sin r and cos r by their Taylor series to the first term below a quarter
-// ulp at r = pi/4 (float: r^9 and r^10, remainder 1.8e-9 and 1.1e-10;
-// double: r^15 and r^16, remainder 4.6e-17 and 2e-18), Horner form; then
-// the quadrant k mod 4 by selects. Within 1.5 ulp of the exact value for
-// |x| <= pi/4 and within one epsilon absolute beyond, over the direct range
-// (tests/trig_test.cpp).
+// Cody-Waite style with pi/32 in three parts, the first two short enough
+// that k times them is exact (float: 8 and 8 bits; double: 29 and 29), so
+// |r| <= pi/64 (0.0491). Then, with sin and cos of j pi/32, j = k mod 64,
+// from the table (sincos_table.hpp):
+//   sin x = S + (S (cos r - 1) + C sin r),  cos x = C + (C (cos r - 1) - S sin r),
+// the table's value plus a small correction. sin r and cos r - 1 by their
+// Taylor series to the first term below a quarter ulp at r = 0.05 (float:
+// r^5 and r^4, remainder 3e-12 and 2e-11 relative; double: r^9 and r^8,
+// remainder 2.4e-21 and 2.7e-20), Horner form. Why the table: the series
+// over pi/64 are half as long as over pi/4 (the previous reduction by
+// pi/2), and a table entry replaces the quadrant's selects; it costs
+// 512 bytes (float) or 1 KiB (double) of read-only data. Within 2 ulp of
+// the exact value for |x| <= pi/4 and within one epsilon absolute beyond,
+// over the direct range (tests/trig_test.cpp).
 template <typename Scalar>
 inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
   if (!(std::abs(x) <= sincos_direct_limit<Scalar>)) {  // also NaN
-    sin_x = std::sin(x);
-    cos_x = std::cos(x);
+    detail::sincos_library(x, sin_x, cos_x);
     return;
   }
   constexpr bool is_float = std::is_same_v<Scalar, float>;
-  constexpr Scalar two_over_pi = static_cast<Scalar>(0.636619772367581343075535053490057448);
+  constexpr Scalar thirty_two_over_pi = static_cast<Scalar>(10.18591635788130148920856);
   constexpr Scalar round_magic = is_float ? Scalar(12582912.0) : Scalar(6755399441055744.0);
-  constexpr Scalar pio2_1 = is_float ? Scalar(1.5703125) : Scalar(1.57079632673412561417e+00);
-  constexpr Scalar pio2_2 =
-      is_float ? Scalar(4.837512969970703125e-4) : Scalar(6.07710050630396597660e-11);
-  constexpr Scalar pio2_3 =
-      is_float ? Scalar(7.549790126404332e-08) : Scalar(2.02226624879595063e-21);
-  const Scalar k = (x * two_over_pi + round_magic) - round_magic;
-  const Scalar r = ((x - k * pio2_1) - k * pio2_2) - k * pio2_3;
+  constexpr Scalar part1 = is_float ? Scalar(0.09814453125) : Scalar(0.09817477036267518997192383);
+  constexpr Scalar part2 =
+      is_float ? Scalar(3.02791595458984375e-5) : Scalar(6.200584880614035121482175e-11);
+  constexpr Scalar part3 =
+      is_float ? Scalar(-3.998486519662947102915496e-8) : Scalar(-7.610657361233728630531471e-20);
+  const Scalar k = mul_add(x, thirty_two_over_pi, round_magic) - round_magic;
+  // k part1 and k part2 are exact, and so are the first two differences.
+  const Scalar r = mul_add(-k, part3, (x - k * part1) - k * part2);
   const Scalar r2 = r * r;
   // 1/n! with alternating signs.
   constexpr Scalar s3 = Scalar(-1.0 / 6), s5 = Scalar(1.0 / 120), s7 = Scalar(-1.0 / 5040),
-                   s9 = Scalar(1.0 / 362880), s11 = Scalar(-1.0 / 39916800),
-                   s13 = Scalar(1.0 / 6227020800.0), s15 = Scalar(-1.0 / 1307674368000.0);
+                   s9 = Scalar(1.0 / 362880);
   constexpr Scalar c2 = Scalar(-0.5), c4 = Scalar(1.0 / 24), c6 = Scalar(-1.0 / 720),
-                   c8 = Scalar(1.0 / 40320), c10 = Scalar(-1.0 / 3628800),
-                   c12 = Scalar(1.0 / 479001600), c14 = Scalar(-1.0 / 87178291200.0),
-                   c16 = Scalar(1.0 / 20922789888000.0);
-  Scalar sp, cp;  // the series without their leading terms, in r^2
+                   c8 = Scalar(1.0 / 40320);
+  Scalar sp, cm;  // sin r's series without its leading term, in r^2; cos r - 1
   if constexpr (is_float) {
-    sp = s3 + r2 * (s5 + r2 * (s7 + r2 * s9));
-    cp = c2 + r2 * (c4 + r2 * (c6 + r2 * (c8 + r2 * c10)));
+    sp = mul_add(r2, s5, s3);
+    cm = r2 * mul_add(r2, c4, c2);
   } else {
-    sp = s3 + r2 * (s5 + r2 * (s7 + r2 * (s9 + r2 * (s11 + r2 * (s13 + r2 * s15)))));
-    cp = c2 + r2 * (c4 + r2 * (c6 + r2 * (c8 + r2 * (c10 + r2 * (c12 + r2 * (c14 + r2 * c16))))));
+    sp = mul_add(r2, mul_add(r2, mul_add(r2, s9, s7), s5), s3);
+    cm = r2 * mul_add(r2, mul_add(r2, mul_add(r2, c8, c6), c4), c2);
   }
-  const Scalar sin_r = r + (r * r2) * sp;
-  const Scalar cos_r = Scalar(1) + r2 * cp;
-  const auto quadrant = static_cast<std::uint32_t>(static_cast<std::int32_t>(k));
-  const bool swap = (quadrant & 1u) != 0u;
-  const Scalar s = swap ? cos_r : sin_r;
-  const Scalar c = swap ? sin_r : cos_r;
-  sin_x = (quadrant & 2u) != 0u ? -s : s;
-  cos_x = ((quadrant + 1u) & 2u) != 0u ? -c : c;
+  const Scalar sin_r = mul_add(r * r2, sp, r);
+  // k fits the conversion (|k| < 2^17); its two's complement modulo 64 is
+  // j's index also for negative k.
+  const auto j = static_cast<std::uint32_t>(static_cast<std::int32_t>(k)) & 63u;
+  const Scalar* entry = detail::SincosTable<Scalar>::value[j];
+  const Scalar table_sin = entry[0], table_cos = entry[1];
+  sin_x = table_sin + mul_add(table_sin, cm, table_cos * sin_r);
+  cos_x = table_cos + mul_add(table_cos, cm, -(table_sin * sin_r));
 }
 
 }  // namespace chutedyn::trig
