@@ -49,6 +49,9 @@ ratios_table=$(awk '
 read -r f_rhs f_ode d_rhs d_ode < <(awk '
   /chutedyn step \/ right-hand side/ { gsub(/;/, ""); r[++n] = $6; o[n] = $11 }
   END { print r[1], o[1], r[2], o[2] }' "$raw/ratios.txt")
+read -r f_chain d_chain < <(awk '
+  /chutedyn step \/ chained right-hand side/ { c[++n] = $NF }
+  END { print c[1], c[2] }' "$raw/ratios.txt")
 
 # jitter.txt: "float, ..." / "double, ..." then rows "  LABEL min A median B p99 C p99.9 D max E ns ..."
 jitter_table=$(awk '
@@ -117,7 +120,8 @@ yes_no() { awk -v a="$1" -v b="$2" -v op="$3" 'BEGIN { ok = (op == "le") ? (a + 
 summary_table=$(cat <<EOF
 | figure | float | double | target | reached |
 | --- | --- | --- | --- | --- |
-| host: step / right-hand side | $f_rhs | $d_rhs | <= 2.3 | float $(yes_no "$f_rhs" 2.3 le), double $(yes_no "$d_rhs" 2.3 le) |
+| host: step / right-hand side, independent calls | $f_rhs | $d_rhs | <= 2.3 | float $(yes_no "$f_rhs" 2.3 le), double $(yes_no "$d_rhs" 2.3 le) |
+| host: step / right-hand side, chained calls (as inside a step) | $f_chain | $d_chain | <= 2.3 | float $(yes_no "$f_chain" 2.3 le), double $(yes_no "$d_chain" 2.3 le) |
 | host: step / odeint ABM4 | $f_ode | $d_ode | <= 0.9 | float $(yes_no "$f_ode" 0.9 le), double $(yes_no "$d_ode" 0.9 le) |
 | host: p99.9 / median step time, worst case | $f_worst | $d_worst | < 2 | float $(yes_no "$f_worst" 2 lt), double $(yes_no "$d_worst" 2 lt) |
 | host: heap allocations | 0 | 0 | 0 | yes (\`chutedyn_alloc_tests\`, a test) |

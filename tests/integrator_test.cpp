@@ -85,7 +85,7 @@ TYPED_TEST(StepperTest, FirstThreeStepsAreRk4ThenAdams) {
   using V = Eigen::Matrix<S, 2, 1>;
   Oscillator<S> sys;
   Abm4Stepper<S, 2> stepper;
-  V y(S(1), S(0.5)), comp = V::Zero(), err;
+  V y(S(1), S(0.5)), comp = V::Zero(), err = V::Zero();
   V independent = y;
   const S h = S(0.1);
   for (int i = 0; i < 6; ++i) {
@@ -108,6 +108,26 @@ TYPED_TEST(StepperTest, FirstThreeStepsAreRk4ThenAdams) {
       EXPECT_EQ(used, 2) << "PECE: two evaluations per step";
     }
     EXPECT_EQ(stepper.history_size(), std::min(i + 2, 4));
+    // The maximum is found while the estimate is written, in start-up and
+    // after: it must be the estimate's largest component.
+    EXPECT_EQ(stepper.max_error_estimate(), err.maxCoeff()) << i;
+    EXPECT_GT(stepper.max_error_estimate(), S(0)) << i;
+  }
+}
+
+// A step of the full model reports its largest error component, in
+// start-up and after (the simulator's stepper takes the whole-vector path
+// where Eigen has SIMD, the loops elsewhere).
+TYPED_TEST(StepperTest, StepResultCarriesTheLargestErrorComponent) {
+  using S = TypeParam;
+  const ReferenceCase<S> ref = load_reference<S>("flat-circular-still-air.json");
+  Simulator<S> sim;
+  ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01)), Status::ok);
+  for (int n = 0; n < 50; ++n) {
+    const StepResult<S> r = sim.step();
+    ASSERT_TRUE(r.ok()) << n;
+    EXPECT_EQ(r.max_error_estimate, sim.error_estimate().maxCoeff()) << n;
+    EXPECT_GT(r.max_error_estimate, S(0)) << n;
   }
 }
 

@@ -17,6 +17,7 @@
 
 #include "chutedyn/compensated_sum.hpp"
 #include "chutedyn/fused.hpp"
+#include "chutedyn/numerics.hpp"
 #include "chutedyn/rk4.hpp"
 #include "chutedyn/status.hpp"
 
@@ -84,6 +85,7 @@ class Abm4Stepper {
     const bool startup = count_ < 4;
     Vector k4, startup_f_next;  // start-up only
     Scalar state_sum = 0;       // of y_next: finite if and only if every component is
+    Scalar max_error = 0;       // the largest component of error_estimate
     if (startup) {
       // Start-up: classic RK4. Its estimate compares it with the embedded
       // third-order solution y + h/6 (k1 + 2 k2 + 2 k3 + f(y_next)), which
@@ -109,37 +111,52 @@ class Abm4Stepper {
       const Scalar p0 = Scalar(55) * h24, p1 = Scalar(-59) * h24, p2 = Scalar(37) * h24,
                    p3 = Scalar(-9) * h24;
       const Scalar c_pred = Scalar(9) * h24, c0 = Scalar(19) * h24, c1 = Scalar(-5) * h24;
-      // Plain loops over the components, not whole-vector Eigen
-      // expressions: on the Cortex-M (no SIMD) those store every temporary
-      // and cost 70 instructions per step more (M4F float; measured), on the
-      // host they save instructions but no time.
-      Vector y_pred, predictor_increment, corrector_rest;
-#pragma GCC unroll 16
-      for (int i = 0; i < N; ++i) {
-        const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
-        const Scalar increment = mul_add(p3, d, mul_add(p2, c, mul_add(p1, b, p0 * a)));
-        predictor_increment(i) = increment;
-        y_pred(i) = y(i) + increment;
-        corrector_rest(i) = mul_add(h24, c, mul_add(c1, b, c0 * a));
-      }
-      // Evaluate at the prediction.
-      Vector f_pred;
-      flags |= sys(t + h, y_pred, f_pred);
-      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-      // Correct (compensated sum, see compensated_sum.hpp) and estimate.
       // Milne: E = 19/270 |y_corr - y_pred|, taken as the difference of the
       // two increments, (3h/8) times the fourth difference of f (both are
       // small numbers: the estimate is free of the rounding of a large state).
       const Scalar milne = Scalar(19) / Scalar(270);
-#pragma GCC unroll 16
-      for (int i = 0; i < N; ++i) {
-        const Scalar corrector_increment = mul_add(c_pred, f_pred(i), corrector_rest(i));
-        const Scalar corrected = corrector_increment - compensation(i);
-        const Scalar next = y(i) + corrected;
-        comp_next(i) = (next - y(i)) - corrected;
-        y_next(i) = next;
-        state_sum += next;
-        error_estimate(i) = std::abs(milne * (corrector_increment - predictor_increment(i)));
+      Vector y_pred, predictor_increment, corrector_rest, f_pred;
+      if constexpr (kWholeVectors) {
+        // The same operations in the same order as the loops below (unfused),
+        // as whole-vector Eigen expressions: SIMD on the host (3 packets of
+        // float, 6 of double).
+        predictor_increment = ((p0 * f0 + p1 * f1) + p2 * f2) + p3 * f3;
+        y_pred = y + predictor_increment;
+        corrector_rest = (c0 * f0 + c1 * f1) + h24 * f2;
+        flags |= sys(t + h, y_pred, f_pred);
+        if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+        const Vector corrector_increment = c_pred * f_pred + corrector_rest;
+        const Vector corrected = corrector_increment - compensation;
+        y_next = y + corrected;
+        comp_next = (y_next - y) - corrected;
+        state_sum = y_next.sum();
+        error_estimate = (milne * (corrector_increment - predictor_increment)).cwiseAbs();
+        max_error = error_estimate.maxCoeff();
+      } else {
+        // Plain loops over the components: on the Cortex-M (no SIMD) the
+        // whole-vector expressions store every temporary and cost 70
+        // instructions per step more (M4F float; measured).
+        for (int i = 0; i < N; ++i) {
+          const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
+          const Scalar increment = mul_add(p3, d, mul_add(p2, c, mul_add(p1, b, p0 * a)));
+          predictor_increment(i) = increment;
+          y_pred(i) = y(i) + increment;
+          corrector_rest(i) = mul_add(h24, c, mul_add(c1, b, c0 * a));
+        }
+        flags |= sys(t + h, y_pred, f_pred);
+        if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+        // Correct (compensated sum, see compensated_sum.hpp) and estimate.
+        for (int i = 0; i < N; ++i) {
+          const Scalar corrector_increment = mul_add(c_pred, f_pred(i), corrector_rest(i));
+          const Scalar corrected = corrector_increment - compensation(i);
+          const Scalar next = y(i) + corrected;
+          comp_next(i) = (next - y(i)) - corrected;
+          y_next(i) = next;
+          state_sum += next;
+          const Scalar error = std::abs(milne * (corrector_increment - predictor_increment(i)));
+          error_estimate(i) = error;
+          max_error = Numerics<Scalar>::larger(max_error, error);
+        }
       }
     }
     // The derivatives were finite, but a state can still overflow (or hold
@@ -159,8 +176,10 @@ class Abm4Stepper {
     if (!std::isfinite(f_next.sum())) return fail(flags | step_flag::state_not_finite);
     if (startup) {
       error_estimate = ((h / Scalar(6)) * (k4 - f_next)).cwiseAbs();
+      max_error = error_estimate.maxCoeff();
       slot(1) = f_next;
     }
+    max_error_ = max_error;
     advance();
     return flags;
   }
@@ -219,13 +238,22 @@ class Abm4Stepper {
     }
   }
 
+  // The largest component of the last successful step's error estimate
+  // (found while it is written: no second pass over it).
+  Scalar max_error_estimate() const { return max_error_; }
+
   // Newest derivative, f(t_n, y_n); valid when history_size() > 0.
-  const Vector& newest_derivative() const {
-    return f(0);
-  }
+  const Vector& newest_derivative() const { return f(0); }
 
  private:
   static constexpr int kSlots = MaxHistory + 1;  // one spare for the step in progress
+  // Whole-vector expressions where Eigen has SIMD and nothing is fused
+  // (fused.hpp: they would not fuse like the loops).
+#ifdef EIGEN_VECTORIZE
+  static constexpr bool kWholeVectors = !kFusedMultiplyAdd<Scalar>;
+#else
+  static constexpr bool kWholeVectors = false;
+#endif
 
   // back = 0 is the newest entry; back = -1 (slot(1)) the spare.
   int index(int back) const {
@@ -251,6 +279,7 @@ class Abm4Stepper {
   std::array<Vector, kSlots> f_{};
   int head_ = 0;
   int count_ = 0;
+  Scalar max_error_ = 0;
 };
 
 }  // namespace chutedyn

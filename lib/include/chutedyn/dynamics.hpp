@@ -336,19 +336,15 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   }
 
   // Payload: drag only, at (0, 0, l).
-  const Scalar speed_p = rel_p.norm();
+  const Scalar speed_p = std::sqrt(
+      mul_add(rel_p.z(), rel_p.z(), mul_add(rel_p.y(), rel_p.y(), rel_p.x() * rel_p.x())));
   const Vector3<Scalar> f_payload = (-half_rho_cdp_sp * speed_p) * rel_p;
   const Vector3<Scalar> m_payload(-l_ * f_payload.y(), l_ * f_payload.x(), zero);
 
   // Weight at the mass centre of canopy and payload.
   const Scalar m = mass_.body_mass_kg, a3 = mass_.A3;
-  const Vector3<Scalar> g_b = [&] {
-    if constexpr (quaternion) {
-      return Vector3<Scalar>(g_ * c20, g_ * c21, g_ * c22);
-    } else {
-      return Vector3<Scalar>(-g_ * e.st, g_ * e.sf * e.ct, g_ * e.cf * e.ct);
-    }
-  }();
+  // g C_eb^T (0, 0, 1): C_eb's last row, in either attitude form.
+  const Vector3<Scalar> g_b(g_ * c20, g_ * c21, g_ * c22);
   const Vector3<Scalar> m_weight(-a3 * g_b.y(), a3 * g_b.x(), zero);
 
   const Vector3<Scalar> force(mul_add(m, g_b.x(), f_canopy.x()) + f_payload.x(),
@@ -358,7 +354,7 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
 
   // Eq. (1): force = mass_matrix * acceleration + velocity products.
   const Scalar M1 = mass_.M1, M2 = mass_.M2, M3 = mass_.M3;
-  const Scalar I1 = mass_.I1, I2 = mass_.I2, I3 = mass_.I3;
+  const Scalar i2_i3 = mass_.I2_minus_I3, i1_i3 = mass_.I1_minus_I3, i2_i1 = mass_.I2_minus_I1;
   const Scalar cross_u = mul_add(Q, W, -R * V);  // (dU - R V + Q W) without dU
   const Scalar cross_v = mul_add(R, U, -P * W);
   const Scalar cross_w = mul_add(P, V, -Q * U);
@@ -368,9 +364,9 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
     rx = force.x() - mul_add(M1, cross_u, R * P * a3);
     ry = force.y() - mul_add(M2, cross_v, R * Q * a3);
     rz = force.z() - mul_add(M3, cross_w, -(mul_add(P, P, Q * Q) * a3));
-    rl = moment.x() - mul_add(-cross_v, a3, -((I2 - I3) * Q * R));
-    rm = moment.y() - mul_add(cross_u, a3, (I1 - I3) * R * P);
-    rn = moment.z() - ((I2 - I1) * P * Q);
+    rl = moment.x() - mul_add(-cross_v, a3, -(i2_i3 * Q * R));
+    rm = moment.y() - mul_add(cross_u, a3, i1_i3 * R * P);
+    rn = moment.z() - (i2_i1 * P * Q);
   } else {
     // Kirchhoff (lib/docs/kirchhoff.md): the solid mass m with inertial
     // velocities; the air's (1 + k_i) m_e with the air-relative velocity
@@ -384,9 +380,9 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
     ry = force.y() - (m * cross_v + R * Q * a3 + ((R * pu - P * pw) - ma2 * wind_rate_body.y()));
     rz = force.z() -
          (m * cross_w - (P * P + Q * Q) * a3 + ((P * pv - Q * pu) - ma3 * wind_rate_body.z()));
-    rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
-    rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
-    rn = moment.z() - ((I2 - I1) * P * Q);
+    rl = moment.x() - (-cross_v * a3 - i2_i3 * Q * R);
+    rm = moment.y() - (cross_u * a3 + i1_i3 * R * P);
+    rn = moment.z() - (i2_i1 * P * Q);
     if (munk_in_equations_) {
       rl -= vr * pw - wr * pv;
       rm -= wr * pu - ur * pw;

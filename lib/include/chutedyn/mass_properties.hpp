@@ -20,8 +20,10 @@ struct MassProperties {
   Scalar included_mass_kg = 0;           // m_e, the spheroid of air
   Scalar M1 = 0, M2 = 0, M3 = 0;         // effective masses, kg
   Scalar I1 = 0, I2 = 0, I3 = 0;         // effective inertias about C, kg m^2
-  Scalar A3 = 0;                         // first moment m_p l, kg m
-  Scalar body_mass_kg = 0;               // m_c + m_p: the mass that has weight
+  // The differences of the rotational velocity products (eq. 1), once.
+  Scalar I2_minus_I3 = 0, I1_minus_I3 = 0, I2_minus_I1 = 0;
+  Scalar A3 = 0;            // first moment m_p l, kg m
+  Scalar body_mass_kg = 0;  // m_c + m_p: the mass that has weight
   // The air's part of M1, M2, M3: (1 + k_i) m_e, included plus apparent
   // (Kirchhoff's equations give it the air-relative velocity).
   Scalar air_mass1_kg = 0, air_mass2_kg = 0, air_mass3_kg = 0;
@@ -119,6 +121,9 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
       !(M2 * I1 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
     return Status::pitch_coupling_singular;
   if (!(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
+  I2_minus_I3 = I2 - I3;
+  I1_minus_I3 = I1 - I3;
+  I2_minus_I1 = I2 - I1;
 
   mass_matrix.setZero();
   mass_matrix(0, 0) = M1;

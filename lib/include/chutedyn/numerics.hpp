@@ -77,6 +77,27 @@ struct Numerics {
       return x;
     }
   }
+
+  // The larger of two numbers that are not NaN. Where the FPU has VMAXNM
+  // for this precision (FPv5: the Cortex-M7's, __ARM_FP bit 3 on an
+  // ARMv7E-M core, or an ARMv8 FPU) std::fmax is that one instruction;
+  // elsewhere std::max (a compare and a select, or x86's maxss / maxsd)
+  // is cheaper than fmax's NaN handling.
+  static Scalar larger(Scalar a, Scalar b) {
+    if constexpr (kVmaxnm) {
+      return std::fmax(a, b);
+    } else {
+      return a < b ? b : a;
+    }
+  }
+
+ private:
+#if defined(__ARM_FEATURE_NUMERIC_MAXMIN) || \
+    (defined(__ARM_ARCH_7EM__) && ((CHUTEDYN_DETAIL_M_FPU_BITS & 8) != 0))
+  static constexpr bool kVmaxnm = true;
+#else
+  static constexpr bool kVmaxnm = false;
+#endif
 };
 
 }  // namespace chutedyn

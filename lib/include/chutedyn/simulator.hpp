@@ -271,7 +271,7 @@ class Simulator {
     ++steps_;
     result.flags = flags;
     result.status = Status::ok;
-    result.max_error_estimate = now().error.maxCoeff();
+    result.max_error_estimate = stepper_.max_error_estimate();
     last_ = result;
     return result;
   }

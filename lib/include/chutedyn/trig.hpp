@@ -94,13 +94,13 @@ template <typename Scalar>
 // |r| <= pi/64 (0.0491). Then, with sin and cos of j pi/32, j = k mod 64,
 // from the table (sincos_table.hpp):
 //   sin x = S + (S (cos r - 1) + C sin r),  cos x = C + (C (cos r - 1) - S sin r),
-// the table's value plus a small correction. sin r and cos r - 1 by their
-// Taylor series to the first term below a quarter ulp at r = 0.05 (float:
-// r^5 and r^4, remainder 3e-12 and 2e-11 relative; double: r^9 and r^8,
-// remainder 2.4e-21 and 2.7e-20), Horner form. Why the table: the series
-// over pi/64 are half as long as over pi/4 (the previous reduction by
-// pi/2), and a table entry replaces the quadrant's selects; it costs
-// 512 bytes (float) or 1 KiB (double) of read-only data. Within 2 ulp of
+// the table's value plus a small correction. sin r and cos r - 1 by short
+// polynomials in r^2, Horner form (below: float sin r to r^3, cos r - 1 to
+// r^4; double to r^7 and r^8), each within a quarter ulp on |r| <= pi/64.
+// Why the table: the polynomials over pi/64 are half as long as over pi/4
+// (the previous reduction by pi/2), and a table entry replaces the
+// quadrant's selects; it costs
+// 512 bytes (float) or 1 KiB (double) of read-only data. Within 2.2 ulp of
 // the exact value for |x| <= pi/4 and within one epsilon absolute beyond,
 // over the direct range (tests/trig_test.cpp).
 template <typename Scalar>
@@ -122,18 +122,26 @@ inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   // k part1 and k part2 are exact, and so are the first two differences.
   const Scalar r = mul_add(-k, part3, (x - k * part1) - k * part2);
   const Scalar r2 = r * r;
-  // 1/n! with alternating signs.
-  constexpr Scalar s3 = Scalar(-1.0 / 6), s5 = Scalar(1.0 / 120), s7 = Scalar(-1.0 / 5040),
-                   s9 = Scalar(1.0 / 362880);
-  constexpr Scalar c2 = Scalar(-0.5), c4 = Scalar(1.0 / 24), c6 = Scalar(-1.0 / 720),
-                   c8 = Scalar(1.0 / 40320);
-  Scalar sp, cm;  // sin r's series without its leading term, in r^2; cos r - 1
+  Scalar sp, cm;  // sin r = r + r^3 sp(r^2); cm = cos r - 1
   if constexpr (is_float) {
-    sp = mul_add(r2, s5, s3);
-    cm = r2 * mul_add(r2, c4, c2);
+    // sp: one coefficient, fitted for the least largest relative error of
+    // sin r on |r| <= 0.04912 (8.3e-9, 0.14 ulp); cos r - 1: Taylor's
+    // -r^2/2 + r^4/24 (remainder 2e-11).
+    sp = Scalar(-0.16665001213550568);
+    cm = r2 * mul_add(r2, Scalar(1.0 / 24), Scalar(-0.5));
   } else {
-    sp = mul_add(r2, mul_add(r2, mul_add(r2, s9, s7), s5), s3);
-    cm = r2 * mul_add(r2, mul_add(r2, mul_add(r2, c8, c6), c4), c2);
+    // sp: a Chebyshev fit in r^2 on |r| <= 0.04912 (mpmath chebyfit), sin r
+    // within 2.9e-18 relative (0.03 ulp), a term shorter than Taylor's;
+    // cos r - 1: Taylor's to r^8 (remainder 2.7e-20; the fit a term
+    // shorter, 2.6e-17, made sincos 2.26 ulp off near zero).
+    sp = mul_add(
+        r2,
+        mul_add(r2, Scalar(-0.0001984027252196466967344571), Scalar(0.00833333332430974722980623)),
+        Scalar(-0.166666666666665457119388));
+    cm = r2 * mul_add(r2,
+                      mul_add(r2, mul_add(r2, Scalar(1.0 / 40320), Scalar(-1.0 / 720)),
+                              Scalar(1.0 / 24)),
+                      Scalar(-0.5));
   }
   const Scalar sin_r = mul_add(r * r2, sp, r);
   // k fits the conversion (|k| < 2^17); its two's complement modulo 64 is

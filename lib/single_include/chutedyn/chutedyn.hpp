@@ -128,6 +128,113 @@ inline Scalar mul_add(Scalar a, Scalar b, Scalar c) {
 
 #endif  // CHUTEDYN_FUSED_HPP
 
+// ---- chutedyn/numerics.hpp ----
+// Numerical policy that depends on the scalar type, in one place.
+#ifndef CHUTEDYN_NUMERICS_HPP
+#define CHUTEDYN_NUMERICS_HPP
+
+#include <Eigen/Core>
+#include <cmath>
+#include <type_traits>
+
+namespace chutedyn {
+
+// Whether the FPU computes with subnormal numbers in hardware at the cost
+// of normal ones: the Arm M-profile FPUs do for the precisions they
+// implement (__ARM_FP bit 2: single, bit 3: double). In their default
+// full-compliance mode subnormal operands and results are handled in
+// hardware, and every VFP data-processing instruction has a fixed cycle
+// count (Cortex-M4 and M7 technical reference manuals); there is no
+// microcode assist as on x86.
+#if defined(__ARM_ARCH_PROFILE) && defined(__ARM_FP)
+#if __ARM_ARCH_PROFILE == 'M'
+#define CHUTEDYN_DETAIL_M_FPU_BITS (__ARM_FP)
+#endif
+#endif
+#ifndef CHUTEDYN_DETAIL_M_FPU_BITS
+#define CHUTEDYN_DETAIL_M_FPU_BITS 0
+#endif
+
+template <typename Scalar>
+struct Numerics {
+  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+                "chutedyn supports float and double");
+
+  // |cos theta| below this is the Euler-angle singularity (MODEL.md section 1).
+  static constexpr Scalar euler_cos_limit =
+      std::is_same_v<Scalar, float> ? Scalar(1e-4) : Scalar(1e-6);
+
+  // State components whose magnitude is below this are read by the
+  // right-hand side as exactly zero.
+  //
+  // Why: a long symmetric descent decays the lateral states geometrically;
+  // once their squares and products reach subnormal numbers every operation
+  // on them costs extra cycles on x86 (measured here: a 2x slower step;
+  // reported up to 30x on other machines; lib/docs/implementation.md).
+  // Reading tiny inputs as zero makes their derivatives exactly zero, so a
+  // decaying component stops where it is (below the limit) instead of
+  // creeping on into subnormals, and every intermediate stays normal: a
+  // product of four inputs at the limit, times the step factors (~1e-4), is
+  // float 1e-32 * 1e-4 = 1e-36 > 1.2e-38 and double 1e-120 * 1e-4 > 2.2e-308.
+  // The state itself is never altered. The limits are far below anything
+  // physical (1e-8 m/s, rad or m) and, for float, below the resolution of the
+  // O(1) states next to them; motion slower than the limit per second is
+  // ignored, which bounds the loss to limit * time.
+  // The air-relative velocities need no flush of their own: they are the
+  // (flushed) body velocities minus the wind in body axes, and a difference
+  // of two normal numbers is either exactly zero or at least an ulp of the
+  // larger, so a velocity converging on the wind's never becomes subnormal.
+  static constexpr Scalar input_flush_limit =
+      std::is_same_v<Scalar, float> ? Scalar(1e-8) : Scalar(1e-30);
+
+  // Whether the flush is done. Where the FPU handles subnormals at full
+  // speed (an Arm M-profile core with this precision in hardware) it would
+  // only cost instructions (about 60 per evaluation on the Cortex-M4F), so
+  // it is off there; everywhere else on. CHUTEDYN_FLUSH_TINY_INPUTS=0 or 1
+  // overrides. The only visible difference: with the flush off, a decaying
+  // component goes on decaying below the limit instead of stopping there.
+#ifdef CHUTEDYN_FLUSH_TINY_INPUTS
+  static constexpr bool flush_inputs = CHUTEDYN_FLUSH_TINY_INPUTS != 0;
+#else
+  static constexpr bool flush_inputs =
+      (CHUTEDYN_DETAIL_M_FPU_BITS & (std::is_same_v<Scalar, float> ? 4 : 8)) == 0;
+#endif
+
+  // An input of the right-hand side as the model reads it.
+  static Scalar input(Scalar x) {
+    if constexpr (flush_inputs) {
+      return std::abs(x) < input_flush_limit ? Scalar(0) : x;
+    } else {
+      return x;
+    }
+  }
+
+  // The larger of two numbers that are not NaN. Where the FPU has VMAXNM
+  // for this precision (FPv5: the Cortex-M7's, __ARM_FP bit 3 on an
+  // ARMv7E-M core, or an ARMv8 FPU) std::fmax is that one instruction;
+  // elsewhere std::max (a compare and a select, or x86's maxss / maxsd)
+  // is cheaper than fmax's NaN handling.
+  static Scalar larger(Scalar a, Scalar b) {
+    if constexpr (kVmaxnm) {
+      return std::fmax(a, b);
+    } else {
+      return a < b ? b : a;
+    }
+  }
+
+ private:
+#if defined(__ARM_FEATURE_NUMERIC_MAXMIN) || \
+    (defined(__ARM_ARCH_7EM__) && ((CHUTEDYN_DETAIL_M_FPU_BITS & 8) != 0))
+  static constexpr bool kVmaxnm = true;
+#else
+  static constexpr bool kVmaxnm = false;
+#endif
+};
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_NUMERICS_HPP
+
 // ---- chutedyn/status.hpp ----
 // Status codes and per-step flags.
 //
@@ -556,6 +663,7 @@ class Abm4Stepper {
     const bool startup = count_ < 4;
     Vector k4, startup_f_next;  // start-up only
     Scalar state_sum = 0;       // of y_next: finite if and only if every component is
+    Scalar max_error = 0;       // the largest component of error_estimate
     if (startup) {
       // Start-up: classic RK4. Its estimate compares it with the embedded
       // third-order solution y + h/6 (k1 + 2 k2 + 2 k3 + f(y_next)), which
@@ -581,37 +689,52 @@ class Abm4Stepper {
       const Scalar p0 = Scalar(55) * h24, p1 = Scalar(-59) * h24, p2 = Scalar(37) * h24,
                    p3 = Scalar(-9) * h24;
       const Scalar c_pred = Scalar(9) * h24, c0 = Scalar(19) * h24, c1 = Scalar(-5) * h24;
-      // Plain loops over the components, not whole-vector Eigen
-      // expressions: on the Cortex-M (no SIMD) those store every temporary
-      // and cost 70 instructions per step more (M4F float; measured), on the
-      // host they save instructions but no time.
-      Vector y_pred, predictor_increment, corrector_rest;
-#pragma GCC unroll 16
-      for (int i = 0; i < N; ++i) {
-        const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
-        const Scalar increment = mul_add(p3, d, mul_add(p2, c, mul_add(p1, b, p0 * a)));
-        predictor_increment(i) = increment;
-        y_pred(i) = y(i) + increment;
-        corrector_rest(i) = mul_add(h24, c, mul_add(c1, b, c0 * a));
-      }
-      // Evaluate at the prediction.
-      Vector f_pred;
-      flags |= sys(t + h, y_pred, f_pred);
-      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-      // Correct (compensated sum, see compensated_sum.hpp) and estimate.
       // Milne: E = 19/270 |y_corr - y_pred|, taken as the difference of the
       // two increments, (3h/8) times the fourth difference of f (both are
       // small numbers: the estimate is free of the rounding of a large state).
       const Scalar milne = Scalar(19) / Scalar(270);
-#pragma GCC unroll 16
-      for (int i = 0; i < N; ++i) {
-        const Scalar corrector_increment = mul_add(c_pred, f_pred(i), corrector_rest(i));
-        const Scalar corrected = corrector_increment - compensation(i);
-        const Scalar next = y(i) + corrected;
-        comp_next(i) = (next - y(i)) - corrected;
-        y_next(i) = next;
-        state_sum += next;
-        error_estimate(i) = std::abs(milne * (corrector_increment - predictor_increment(i)));
+      Vector y_pred, predictor_increment, corrector_rest, f_pred;
+      if constexpr (kWholeVectors) {
+        // The same operations in the same order as the loops below (unfused),
+        // as whole-vector Eigen expressions: SIMD on the host (3 packets of
+        // float, 6 of double).
+        predictor_increment = ((p0 * f0 + p1 * f1) + p2 * f2) + p3 * f3;
+        y_pred = y + predictor_increment;
+        corrector_rest = (c0 * f0 + c1 * f1) + h24 * f2;
+        flags |= sys(t + h, y_pred, f_pred);
+        if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+        const Vector corrector_increment = c_pred * f_pred + corrector_rest;
+        const Vector corrected = corrector_increment - compensation;
+        y_next = y + corrected;
+        comp_next = (y_next - y) - corrected;
+        state_sum = y_next.sum();
+        error_estimate = (milne * (corrector_increment - predictor_increment)).cwiseAbs();
+        max_error = error_estimate.maxCoeff();
+      } else {
+        // Plain loops over the components: on the Cortex-M (no SIMD) the
+        // whole-vector expressions store every temporary and cost 70
+        // instructions per step more (M4F float; measured).
+        for (int i = 0; i < N; ++i) {
+          const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
+          const Scalar increment = mul_add(p3, d, mul_add(p2, c, mul_add(p1, b, p0 * a)));
+          predictor_increment(i) = increment;
+          y_pred(i) = y(i) + increment;
+          corrector_rest(i) = mul_add(h24, c, mul_add(c1, b, c0 * a));
+        }
+        flags |= sys(t + h, y_pred, f_pred);
+        if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+        // Correct (compensated sum, see compensated_sum.hpp) and estimate.
+        for (int i = 0; i < N; ++i) {
+          const Scalar corrector_increment = mul_add(c_pred, f_pred(i), corrector_rest(i));
+          const Scalar corrected = corrector_increment - compensation(i);
+          const Scalar next = y(i) + corrected;
+          comp_next(i) = (next - y(i)) - corrected;
+          y_next(i) = next;
+          state_sum += next;
+          const Scalar error = std::abs(milne * (corrector_increment - predictor_increment(i)));
+          error_estimate(i) = error;
+          max_error = Numerics<Scalar>::larger(max_error, error);
+        }
       }
     }
     // The derivatives were finite, but a state can still overflow (or hold
@@ -631,8 +754,10 @@ class Abm4Stepper {
     if (!std::isfinite(f_next.sum())) return fail(flags | step_flag::state_not_finite);
     if (startup) {
       error_estimate = ((h / Scalar(6)) * (k4 - f_next)).cwiseAbs();
+      max_error = error_estimate.maxCoeff();
       slot(1) = f_next;
     }
+    max_error_ = max_error;
     advance();
     return flags;
   }
@@ -691,13 +816,22 @@ class Abm4Stepper {
     }
   }
 
+  // The largest component of the last successful step's error estimate
+  // (found while it is written: no second pass over it).
+  Scalar max_error_estimate() const { return max_error_; }
+
   // Newest derivative, f(t_n, y_n); valid when history_size() > 0.
-  const Vector& newest_derivative() const {
-    return f(0);
-  }
+  const Vector& newest_derivative() const { return f(0); }
 
  private:
   static constexpr int kSlots = MaxHistory + 1;  // one spare for the step in progress
+  // Whole-vector expressions where Eigen has SIMD and nothing is fused
+  // (fused.hpp: they would not fuse like the loops).
+#ifdef EIGEN_VECTORIZE
+  static constexpr bool kWholeVectors = !kFusedMultiplyAdd<Scalar>;
+#else
+  static constexpr bool kWholeVectors = false;
+#endif
 
   // back = 0 is the newest entry; back = -1 (slot(1)) the spare.
   int index(int back) const {
@@ -723,6 +857,7 @@ class Abm4Stepper {
   std::array<Vector, kSlots> f_{};
   int head_ = 0;
   int count_ = 0;
+  Scalar max_error_ = 0;
 };
 
 }  // namespace chutedyn
@@ -1169,13 +1304,13 @@ template <typename Scalar>
 // |r| <= pi/64 (0.0491). Then, with sin and cos of j pi/32, j = k mod 64,
 // from the table (sincos_table.hpp):
 //   sin x = S + (S (cos r - 1) + C sin r),  cos x = C + (C (cos r - 1) - S sin r),
-// the table's value plus a small correction. sin r and cos r - 1 by their
-// Taylor series to the first term below a quarter ulp at r = 0.05 (float:
-// r^5 and r^4, remainder 3e-12 and 2e-11 relative; double: r^9 and r^8,
-// remainder 2.4e-21 and 2.7e-20), Horner form. Why the table: the series
-// over pi/64 are half as long as over pi/4 (the previous reduction by
-// pi/2), and a table entry replaces the quadrant's selects; it costs
-// 512 bytes (float) or 1 KiB (double) of read-only data. Within 2 ulp of
+// the table's value plus a small correction. sin r and cos r - 1 by short
+// polynomials in r^2, Horner form (below: float sin r to r^3, cos r - 1 to
+// r^4; double to r^7 and r^8), each within a quarter ulp on |r| <= pi/64.
+// Why the table: the polynomials over pi/64 are half as long as over pi/4
+// (the previous reduction by pi/2), and a table entry replaces the
+// quadrant's selects; it costs
+// 512 bytes (float) or 1 KiB (double) of read-only data. Within 2.2 ulp of
 // the exact value for |x| <= pi/4 and within one epsilon absolute beyond,
 // over the direct range (tests/trig_test.cpp).
 template <typename Scalar>
@@ -1197,18 +1332,26 @@ inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   // k part1 and k part2 are exact, and so are the first two differences.
   const Scalar r = mul_add(-k, part3, (x - k * part1) - k * part2);
   const Scalar r2 = r * r;
-  // 1/n! with alternating signs.
-  constexpr Scalar s3 = Scalar(-1.0 / 6), s5 = Scalar(1.0 / 120), s7 = Scalar(-1.0 / 5040),
-                   s9 = Scalar(1.0 / 362880);
-  constexpr Scalar c2 = Scalar(-0.5), c4 = Scalar(1.0 / 24), c6 = Scalar(-1.0 / 720),
-                   c8 = Scalar(1.0 / 40320);
-  Scalar sp, cm;  // sin r's series without its leading term, in r^2; cos r - 1
+  Scalar sp, cm;  // sin r = r + r^3 sp(r^2); cm = cos r - 1
   if constexpr (is_float) {
-    sp = mul_add(r2, s5, s3);
-    cm = r2 * mul_add(r2, c4, c2);
+    // sp: one coefficient, fitted for the least largest relative error of
+    // sin r on |r| <= 0.04912 (8.3e-9, 0.14 ulp); cos r - 1: Taylor's
+    // -r^2/2 + r^4/24 (remainder 2e-11).
+    sp = Scalar(-0.16665001213550568);
+    cm = r2 * mul_add(r2, Scalar(1.0 / 24), Scalar(-0.5));
   } else {
-    sp = mul_add(r2, mul_add(r2, mul_add(r2, s9, s7), s5), s3);
-    cm = r2 * mul_add(r2, mul_add(r2, mul_add(r2, c8, c6), c4), c2);
+    // sp: a Chebyshev fit in r^2 on |r| <= 0.04912 (mpmath chebyfit), sin r
+    // within 2.9e-18 relative (0.03 ulp), a term shorter than Taylor's;
+    // cos r - 1: Taylor's to r^8 (remainder 2.7e-20; the fit a term
+    // shorter, 2.6e-17, made sincos 2.26 ulp off near zero).
+    sp = mul_add(
+        r2,
+        mul_add(r2, Scalar(-0.0001984027252196466967344571), Scalar(0.00833333332430974722980623)),
+        Scalar(-0.166666666666665457119388));
+    cm = r2 * mul_add(r2,
+                      mul_add(r2, mul_add(r2, Scalar(1.0 / 40320), Scalar(-1.0 / 720)),
+                              Scalar(1.0 / 24)),
+                      Scalar(-0.5));
   }
   const Scalar sin_r = mul_add(r * r2, sp, r);
   // k fits the conversion (|k| < 2^17); its two's complement modulo 64 is
@@ -2848,8 +2991,10 @@ struct MassProperties {
   Scalar included_mass_kg = 0;           // m_e, the spheroid of air
   Scalar M1 = 0, M2 = 0, M3 = 0;         // effective masses, kg
   Scalar I1 = 0, I2 = 0, I3 = 0;         // effective inertias about C, kg m^2
-  Scalar A3 = 0;                         // first moment m_p l, kg m
-  Scalar body_mass_kg = 0;               // m_c + m_p: the mass that has weight
+  // The differences of the rotational velocity products (eq. 1), once.
+  Scalar I2_minus_I3 = 0, I1_minus_I3 = 0, I2_minus_I1 = 0;
+  Scalar A3 = 0;            // first moment m_p l, kg m
+  Scalar body_mass_kg = 0;  // m_c + m_p: the mass that has weight
   // The air's part of M1, M2, M3: (1 + k_i) m_e, included plus apparent
   // (Kirchhoff's equations give it the air-relative velocity).
   Scalar air_mass1_kg = 0, air_mass2_kg = 0, air_mass3_kg = 0;
@@ -2947,6 +3092,9 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
       !(M2 * I1 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
     return Status::pitch_coupling_singular;
   if (!(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
+  I2_minus_I3 = I2 - I3;
+  I1_minus_I3 = I1 - I3;
+  I2_minus_I1 = I2 - I1;
 
   mass_matrix.setZero();
   mass_matrix(0, 0) = M1;
@@ -2987,92 +3135,6 @@ Status Parameters<Scalar>::validate() const {
 }  // namespace chutedyn
 
 #endif  // CHUTEDYN_MASS_PROPERTIES_HPP
-
-// ---- chutedyn/numerics.hpp ----
-// Numerical policy that depends on the scalar type, in one place.
-#ifndef CHUTEDYN_NUMERICS_HPP
-#define CHUTEDYN_NUMERICS_HPP
-
-#include <Eigen/Core>
-#include <cmath>
-#include <type_traits>
-
-namespace chutedyn {
-
-// Whether the FPU computes with subnormal numbers in hardware at the cost
-// of normal ones: the Arm M-profile FPUs do for the precisions they
-// implement (__ARM_FP bit 2: single, bit 3: double). In their default
-// full-compliance mode subnormal operands and results are handled in
-// hardware, and every VFP data-processing instruction has a fixed cycle
-// count (Cortex-M4 and M7 technical reference manuals); there is no
-// microcode assist as on x86.
-#if defined(__ARM_ARCH_PROFILE) && defined(__ARM_FP)
-#if __ARM_ARCH_PROFILE == 'M'
-#define CHUTEDYN_DETAIL_M_FPU_BITS (__ARM_FP)
-#endif
-#endif
-#ifndef CHUTEDYN_DETAIL_M_FPU_BITS
-#define CHUTEDYN_DETAIL_M_FPU_BITS 0
-#endif
-
-template <typename Scalar>
-struct Numerics {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
-                "chutedyn supports float and double");
-
-  // |cos theta| below this is the Euler-angle singularity (MODEL.md section 1).
-  static constexpr Scalar euler_cos_limit =
-      std::is_same_v<Scalar, float> ? Scalar(1e-4) : Scalar(1e-6);
-
-  // State components whose magnitude is below this are read by the
-  // right-hand side as exactly zero.
-  //
-  // Why: a long symmetric descent decays the lateral states geometrically;
-  // once their squares and products reach subnormal numbers every operation
-  // on them costs extra cycles on x86 (measured here: a 2x slower step;
-  // reported up to 30x on other machines; lib/docs/implementation.md).
-  // Reading tiny inputs as zero makes their derivatives exactly zero, so a
-  // decaying component stops where it is (below the limit) instead of
-  // creeping on into subnormals, and every intermediate stays normal: a
-  // product of four inputs at the limit, times the step factors (~1e-4), is
-  // float 1e-32 * 1e-4 = 1e-36 > 1.2e-38 and double 1e-120 * 1e-4 > 2.2e-308.
-  // The state itself is never altered. The limits are far below anything
-  // physical (1e-8 m/s, rad or m) and, for float, below the resolution of the
-  // O(1) states next to them; motion slower than the limit per second is
-  // ignored, which bounds the loss to limit * time.
-  // The air-relative velocities need no flush of their own: they are the
-  // (flushed) body velocities minus the wind in body axes, and a difference
-  // of two normal numbers is either exactly zero or at least an ulp of the
-  // larger, so a velocity converging on the wind's never becomes subnormal.
-  static constexpr Scalar input_flush_limit =
-      std::is_same_v<Scalar, float> ? Scalar(1e-8) : Scalar(1e-30);
-
-  // Whether the flush is done. Where the FPU handles subnormals at full
-  // speed (an Arm M-profile core with this precision in hardware) it would
-  // only cost instructions (about 60 per evaluation on the Cortex-M4F), so
-  // it is off there; everywhere else on. CHUTEDYN_FLUSH_TINY_INPUTS=0 or 1
-  // overrides. The only visible difference: with the flush off, a decaying
-  // component goes on decaying below the limit instead of stopping there.
-#ifdef CHUTEDYN_FLUSH_TINY_INPUTS
-  static constexpr bool flush_inputs = CHUTEDYN_FLUSH_TINY_INPUTS != 0;
-#else
-  static constexpr bool flush_inputs =
-      (CHUTEDYN_DETAIL_M_FPU_BITS & (std::is_same_v<Scalar, float> ? 4 : 8)) == 0;
-#endif
-
-  // An input of the right-hand side as the model reads it.
-  static Scalar input(Scalar x) {
-    if constexpr (flush_inputs) {
-      return std::abs(x) < input_flush_limit ? Scalar(0) : x;
-    } else {
-      return x;
-    }
-  }
-};
-
-}  // namespace chutedyn
-
-#endif  // CHUTEDYN_NUMERICS_HPP
 
 // ---- chutedyn/quaternion.hpp ----
 // Quaternion attitude (lib/docs/quaternion.md): the unit quaternion of the
@@ -3528,19 +3590,15 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
   }
 
   // Payload: drag only, at (0, 0, l).
-  const Scalar speed_p = rel_p.norm();
+  const Scalar speed_p = std::sqrt(
+      mul_add(rel_p.z(), rel_p.z(), mul_add(rel_p.y(), rel_p.y(), rel_p.x() * rel_p.x())));
   const Vector3<Scalar> f_payload = (-half_rho_cdp_sp * speed_p) * rel_p;
   const Vector3<Scalar> m_payload(-l_ * f_payload.y(), l_ * f_payload.x(), zero);
 
   // Weight at the mass centre of canopy and payload.
   const Scalar m = mass_.body_mass_kg, a3 = mass_.A3;
-  const Vector3<Scalar> g_b = [&] {
-    if constexpr (quaternion) {
-      return Vector3<Scalar>(g_ * c20, g_ * c21, g_ * c22);
-    } else {
-      return Vector3<Scalar>(-g_ * e.st, g_ * e.sf * e.ct, g_ * e.cf * e.ct);
-    }
-  }();
+  // g C_eb^T (0, 0, 1): C_eb's last row, in either attitude form.
+  const Vector3<Scalar> g_b(g_ * c20, g_ * c21, g_ * c22);
   const Vector3<Scalar> m_weight(-a3 * g_b.y(), a3 * g_b.x(), zero);
 
   const Vector3<Scalar> force(mul_add(m, g_b.x(), f_canopy.x()) + f_payload.x(),
@@ -3550,7 +3608,7 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
 
   // Eq. (1): force = mass_matrix * acceleration + velocity products.
   const Scalar M1 = mass_.M1, M2 = mass_.M2, M3 = mass_.M3;
-  const Scalar I1 = mass_.I1, I2 = mass_.I2, I3 = mass_.I3;
+  const Scalar i2_i3 = mass_.I2_minus_I3, i1_i3 = mass_.I1_minus_I3, i2_i1 = mass_.I2_minus_I1;
   const Scalar cross_u = mul_add(Q, W, -R * V);  // (dU - R V + Q W) without dU
   const Scalar cross_v = mul_add(R, U, -P * W);
   const Scalar cross_w = mul_add(P, V, -Q * U);
@@ -3560,9 +3618,9 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
     rx = force.x() - mul_add(M1, cross_u, R * P * a3);
     ry = force.y() - mul_add(M2, cross_v, R * Q * a3);
     rz = force.z() - mul_add(M3, cross_w, -(mul_add(P, P, Q * Q) * a3));
-    rl = moment.x() - mul_add(-cross_v, a3, -((I2 - I3) * Q * R));
-    rm = moment.y() - mul_add(cross_u, a3, (I1 - I3) * R * P);
-    rn = moment.z() - ((I2 - I1) * P * Q);
+    rl = moment.x() - mul_add(-cross_v, a3, -(i2_i3 * Q * R));
+    rm = moment.y() - mul_add(cross_u, a3, i1_i3 * R * P);
+    rn = moment.z() - (i2_i1 * P * Q);
   } else {
     // Kirchhoff (lib/docs/kirchhoff.md): the solid mass m with inertial
     // velocities; the air's (1 + k_i) m_e with the air-relative velocity
@@ -3576,9 +3634,9 @@ std::uint32_t Model<Scalar>::derivatives(Scalar t_s, const Eigen::Matrix<Scalar,
     ry = force.y() - (m * cross_v + R * Q * a3 + ((R * pu - P * pw) - ma2 * wind_rate_body.y()));
     rz = force.z() -
          (m * cross_w - (P * P + Q * Q) * a3 + ((P * pv - Q * pu) - ma3 * wind_rate_body.z()));
-    rl = moment.x() - (-cross_v * a3 - (I2 - I3) * Q * R);
-    rm = moment.y() - (cross_u * a3 + (I1 - I3) * R * P);
-    rn = moment.z() - ((I2 - I1) * P * Q);
+    rl = moment.x() - (-cross_v * a3 - i2_i3 * Q * R);
+    rm = moment.y() - (cross_u * a3 + i1_i3 * R * P);
+    rn = moment.z() - (i2_i1 * P * Q);
     if (munk_in_equations_) {
       rl -= vr * pw - wr * pv;
       rm -= wr * pu - ur * pw;
@@ -4697,7 +4755,7 @@ class Simulator {
     ++steps_;
     result.flags = flags;
     result.status = Status::ok;
-    result.max_error_estimate = now().error.maxCoeff();
+    result.max_error_estimate = stepper_.max_error_estimate();
     last_ = result;
     return result;
   }
