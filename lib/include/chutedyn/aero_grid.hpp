@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "chutedyn/aero_table.hpp"
+#include "chutedyn/fused.hpp"
 #include "chutedyn/segment_search.hpp"
 #include "chutedyn/status.hpp"
 #include "chutedyn/trig.hpp"
@@ -252,13 +253,14 @@ class AeroGridLookup {
                  w10 = s * (Scalar(1) - t), w11 = s * t;
     const AeroGridPoint<Scalar>&p00 = grid_.at(i, j), &p01 = grid_.at(i, j + 1),
           &p10 = grid_.at(i + 1, j), &p11 = grid_.at(i + 1, j + 1);
+    // Sums of products by mul_add (fused where the target fuses, fused.hpp).
     const auto mix = [&](Scalar AeroGridPoint<Scalar>::*c) {
-      return (w00 * p00.*c + w01 * p01.*c) + (w10 * p10.*c + w11 * p11.*c);
+      return mul_add(w01, p01.*c, w00 * p00.*c) + mul_add(w11, p11.*c, w10 * p10.*c);
     };
     const Scalar cx = mix(&AeroGridPoint<Scalar>::cx), cy = mix(&AeroGridPoint<Scalar>::cy);
     // Moment about C = moment about the apex + (0, 0, -d) x F.
-    const Scalar cl = mix(&AeroGridPoint<Scalar>::cl_apex) + d_over_d0_ * cy;
-    const Scalar cm = mix(&AeroGridPoint<Scalar>::cm_apex) - d_over_d0_ * cx;
+    const Scalar cl = mul_add(d_over_d0_, cy, mix(&AeroGridPoint<Scalar>::cl_apex));
+    const Scalar cm = mul_add(-d_over_d0_, cx, mix(&AeroGridPoint<Scalar>::cm_apex));
     AeroGridSample<Scalar> out;
     out.force = Vector3<Scalar>(cx, y_sign * cy, z_sign * mix(&AeroGridPoint<Scalar>::cz));
     out.moment = Vector3<Scalar>(z_sign * y_sign * cl, z_sign * cm,

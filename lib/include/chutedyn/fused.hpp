@@ -35,41 +35,47 @@
 #include <type_traits>
 
 #ifndef CHUTEDYN_FUSED_MULTIPLY_ADD
-#define CHUTEDYN_FUSED_MULTIPLY_ADD -1
+#define CHUTEDYN_FUSED_MULTIPLY_ADD (-1)
+#endif
+#if CHUTEDYN_FUSED_MULTIPLY_ADD != -1 && CHUTEDYN_FUSED_MULTIPLY_ADD != 0 && \
+    CHUTEDYN_FUSED_MULTIPLY_ADD != 1
+#error "CHUTEDYN_FUSED_MULTIPLY_ADD must be -1 (automatic), 0 or 1"
 #endif
 
 namespace chutedyn {
 
+namespace detail {
+// Per scalar, from the setting and from what the compiler says about the
+// FPU (GCC and clang predefine __FP_FAST_FMAF / __FP_FAST_FMA).
+#if CHUTEDYN_FUSED_MULTIPLY_ADD == 1
+inline constexpr bool kFuseFloat = true;
+inline constexpr bool kFuseDouble = true;
+#elif CHUTEDYN_FUSED_MULTIPLY_ADD == 0
+inline constexpr bool kFuseFloat = false;
+inline constexpr bool kFuseDouble = false;
+#else
+#ifdef __FP_FAST_FMAF
+inline constexpr bool kFuseFloat = true;
+#else
+inline constexpr bool kFuseFloat = false;
+#endif
+#ifdef __FP_FAST_FMA
+inline constexpr bool kFuseDouble = true;
+#else
+inline constexpr bool kFuseDouble = false;
+#endif
+#endif
+}  // namespace detail
+
 // Whether mul_add<Scalar> fuses (fixed at compile time).
 template <typename Scalar>
-inline constexpr bool kFusedMultiplyAdd = [] {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
-#if CHUTEDYN_FUSED_MULTIPLY_ADD == 1
-  return true;
-#elif CHUTEDYN_FUSED_MULTIPLY_ADD == 0
-  return false;
-#elif CHUTEDYN_FUSED_MULTIPLY_ADD == -1
-  if constexpr (std::is_same_v<Scalar, float>) {
-#ifdef __FP_FAST_FMAF
-    return true;
-#else
-    return false;
-#endif
-  } else {
-#ifdef __FP_FAST_FMA
-    return true;
-#else
-    return false;
-#endif
-  }
-#else
-#error "CHUTEDYN_FUSED_MULTIPLY_ADD must be -1 (automatic), 0 or 1"
-#endif
-}();
+inline constexpr bool kFusedMultiplyAdd =
+    std::is_same_v<Scalar, float> ? detail::kFuseFloat : detail::kFuseDouble;
 
 // a * b + c, fused as kFusedMultiplyAdd<Scalar> says.
 template <typename Scalar>
 inline Scalar mul_add(Scalar a, Scalar b, Scalar c) {
+  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
   if constexpr (kFusedMultiplyAdd<Scalar>) {
     return std::fma(a, b, c);
   } else {

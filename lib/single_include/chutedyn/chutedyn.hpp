@@ -82,41 +82,47 @@ inline void compensated_add(Eigen::MatrixBase<DerivedSum>& sum,
 #include <type_traits>
 
 #ifndef CHUTEDYN_FUSED_MULTIPLY_ADD
-#define CHUTEDYN_FUSED_MULTIPLY_ADD -1
+#define CHUTEDYN_FUSED_MULTIPLY_ADD (-1)
+#endif
+#if CHUTEDYN_FUSED_MULTIPLY_ADD != -1 && CHUTEDYN_FUSED_MULTIPLY_ADD != 0 && \
+    CHUTEDYN_FUSED_MULTIPLY_ADD != 1
+#error "CHUTEDYN_FUSED_MULTIPLY_ADD must be -1 (automatic), 0 or 1"
 #endif
 
 namespace chutedyn {
 
+namespace detail {
+// Per scalar, from the setting and from what the compiler says about the
+// FPU (GCC and clang predefine __FP_FAST_FMAF / __FP_FAST_FMA).
+#if CHUTEDYN_FUSED_MULTIPLY_ADD == 1
+inline constexpr bool kFuseFloat = true;
+inline constexpr bool kFuseDouble = true;
+#elif CHUTEDYN_FUSED_MULTIPLY_ADD == 0
+inline constexpr bool kFuseFloat = false;
+inline constexpr bool kFuseDouble = false;
+#else
+#ifdef __FP_FAST_FMAF
+inline constexpr bool kFuseFloat = true;
+#else
+inline constexpr bool kFuseFloat = false;
+#endif
+#ifdef __FP_FAST_FMA
+inline constexpr bool kFuseDouble = true;
+#else
+inline constexpr bool kFuseDouble = false;
+#endif
+#endif
+}  // namespace detail
+
 // Whether mul_add<Scalar> fuses (fixed at compile time).
 template <typename Scalar>
-inline constexpr bool kFusedMultiplyAdd = [] {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
-#if CHUTEDYN_FUSED_MULTIPLY_ADD == 1
-  return true;
-#elif CHUTEDYN_FUSED_MULTIPLY_ADD == 0
-  return false;
-#elif CHUTEDYN_FUSED_MULTIPLY_ADD == -1
-  if constexpr (std::is_same_v<Scalar, float>) {
-#ifdef __FP_FAST_FMAF
-    return true;
-#else
-    return false;
-#endif
-  } else {
-#ifdef __FP_FAST_FMA
-    return true;
-#else
-    return false;
-#endif
-  }
-#else
-#error "CHUTEDYN_FUSED_MULTIPLY_ADD must be -1 (automatic), 0 or 1"
-#endif
-}();
+inline constexpr bool kFusedMultiplyAdd =
+    std::is_same_v<Scalar, float> ? detail::kFuseFloat : detail::kFuseDouble;
 
 // a * b + c, fused as kFusedMultiplyAdd<Scalar> says.
 template <typename Scalar>
 inline Scalar mul_add(Scalar a, Scalar b, Scalar c) {
+  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
   if constexpr (kFusedMultiplyAdd<Scalar>) {
     return std::fma(a, b, c);
   } else {
@@ -1794,13 +1800,14 @@ class AeroGridLookup {
                  w10 = s * (Scalar(1) - t), w11 = s * t;
     const AeroGridPoint<Scalar>&p00 = grid_.at(i, j), &p01 = grid_.at(i, j + 1),
           &p10 = grid_.at(i + 1, j), &p11 = grid_.at(i + 1, j + 1);
+    // Sums of products by mul_add (fused where the target fuses, fused.hpp).
     const auto mix = [&](Scalar AeroGridPoint<Scalar>::*c) {
-      return (w00 * p00.*c + w01 * p01.*c) + (w10 * p10.*c + w11 * p11.*c);
+      return mul_add(w01, p01.*c, w00 * p00.*c) + mul_add(w11, p11.*c, w10 * p10.*c);
     };
     const Scalar cx = mix(&AeroGridPoint<Scalar>::cx), cy = mix(&AeroGridPoint<Scalar>::cy);
     // Moment about C = moment about the apex + (0, 0, -d) x F.
-    const Scalar cl = mix(&AeroGridPoint<Scalar>::cl_apex) + d_over_d0_ * cy;
-    const Scalar cm = mix(&AeroGridPoint<Scalar>::cm_apex) - d_over_d0_ * cx;
+    const Scalar cl = mul_add(d_over_d0_, cy, mix(&AeroGridPoint<Scalar>::cl_apex));
+    const Scalar cm = mul_add(-d_over_d0_, cx, mix(&AeroGridPoint<Scalar>::cm_apex));
     AeroGridSample<Scalar> out;
     out.force = Vector3<Scalar>(cx, y_sign * cy, z_sign * mix(&AeroGridPoint<Scalar>::cz));
     out.moment = Vector3<Scalar>(z_sign * y_sign * cl, z_sign * cm,
