@@ -823,7 +823,8 @@ class Abm4Stepper {
   }
 
   // The largest component of the last successful step's error estimate
-  // (found while it is written: no second pass over it).
+  // (kept by the step, found while the loops write it, so that the caller
+  // need not search the vector again).
   Scalar max_error_estimate() const { return max_error_; }
 
   // Newest derivative, f(t_n, y_n); valid when history_size() > 0.
