@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -107,28 +109,116 @@ TYPED_TEST(StepperTest, FirstThreeStepsAreRk4ThenAdams) {
       EXPECT_EQ(flags & step_flag::startup, 0u) << i;
       EXPECT_EQ(used, 2) << "PECE: two evaluations per step";
     }
-    EXPECT_EQ(stepper.history_size(), std::min(i + 2, 4));
-    // The maximum is found while the estimate is written, in start-up and
-    // after: it must be the estimate's largest component.
-    EXPECT_EQ(stepper.max_error_estimate(), err.maxCoeff()) << i;
-    EXPECT_GT(stepper.max_error_estimate(), S(0)) << i;
+    EXPECT_EQ(stepper.history_size(), std::min(i + 2, 5));
+    EXPECT_GT(err.maxCoeff(), S(0)) << i;
   }
 }
 
-// A step of the full model reports its largest error component, in
-// start-up and after (the simulator's stepper takes the whole-vector path
-// where Eigen has SIMD, the loops elsewhere).
-TYPED_TEST(StepperTest, StepResultCarriesTheLargestErrorComponent) {
+// The estimate on request is Milne's, written out independently: for the
+// linear oscillator f(y) = A y, E = 19/270 |y_corr - y_pred| = 19/270 (3h/8)
+// |f_pred - 4 f0 + 6 f1 - 4 f2 + f3| (the corrector's increment minus the
+// predictor's), with f_pred = A y_pred; and the largest component returned
+// is the vector's.
+TYPED_TEST(StepperTest, EstimateOnRequestIsMilnesFromTheFourthDifference) {
+  using S = TypeParam;
+  using V = Eigen::Matrix<S, 2, 1>;
+  Oscillator<S> sys;
+  Abm4Stepper<S, 2, 5> stepper;
+  V y(S(1), S(0.5)), comp = V::Zero(), y_next = V::Zero(), comp_next = V::Zero(), basis = V::Zero(),
+                     estimate = V::Zero();
+  const S h = S(0.1);
+  std::vector<Eigen::Vector2d> derivatives;  // f at each accepted state, newest last
+  const auto f_of = [&](const Eigen::Vector2d& x) {
+    const double w = static_cast<double>(sys.omega);
+    return Eigen::Vector2d(x(1), -w * w * x(0));
+  };
+  EXPECT_EQ(stepper.error_estimate(basis, estimate), S(0)) << "no step yet";
+  EXPECT_EQ(estimate, V::Zero());
+  derivatives.push_back(f_of(y.template cast<double>()));
+  for (int i = 0; i < 12; ++i) {
+    const std::uint32_t flags =
+        stepper.do_step(sys, S(i) * h, h, y, comp, y_next, comp_next, basis);
+    ASSERT_EQ(flags & step_flag::error_mask, 0u) << i;
+    EXPECT_EQ((flags & step_flag::startup) != 0u, i < 3) << i;
+    const S largest = stepper.error_estimate(basis, estimate);
+    EXPECT_EQ(largest, estimate.maxCoeff()) << i;
+    if (i >= 3) {
+      const std::size_t n = derivatives.size();
+      const Eigen::Vector2d f0 = derivatives[n - 1], f1 = derivatives[n - 2],
+                            f2 = derivatives[n - 3], f3 = derivatives[n - 4];
+      const double hd = static_cast<double>(h);
+      const Eigen::Vector2d y_pred =
+          y.template cast<double>() + hd / 24 * (55 * f0 - 59 * f1 + 37 * f2 - 9 * f3);
+      const Eigen::Vector2d fourth = f_of(y_pred) - 4 * f0 + 6 * f1 - 4 * f2 + f3;
+      const Eigen::Vector2d milne = (19.0 / 270.0 * 3.0 * hd / 8.0 * fourth).cwiseAbs();
+      // The estimate is a difference of two increments of size about h |f|
+      // (|f| <= 1.5 here), each rounded to a few ulps; and the fourth
+      // difference of the stepper's f (16 roundings of f, weighted 1 4 6 4 1)
+      // times 3h/8 19/270.
+      const double tolerance = 16 * hd * d(std::numeric_limits<S>::epsilon());
+      for (int c = 0; c < 2; ++c)
+        EXPECT_NEAR(d(estimate(c)), milne(c), tolerance) << i << " " << c;
+    }
+    y = y_next;
+    comp = comp_next;
+    derivatives.push_back(f_of(y.template cast<double>()));
+  }
+}
+
+// The estimate is of the last successful step: a failed step, which writes
+// the ring's spare and its own basis, changes neither what the kept basis
+// and history give.
+TEST(IntegratorTest, AFailedStepKeepsTheLastEstimate) {
+  using V = Eigen::Vector2d;
+  struct FailingAt {
+    Oscillator<double> inner;
+    int fail_at = -1;
+    int calls = 0;
+    std::uint32_t operator()(double t, const V& y, V& dydt) {
+      inner(t, y, dydt);
+      return calls++ == fail_at ? step_flag::state_not_finite : 0u;
+    }
+  };
+  const double h = 0.05;
+  for (int fail_at : {0, 1}) {  // at the predicted state, at f(y_next)
+    FailingAt sys;
+    Abm4Stepper<double, 2, 5> stepper;
+    V y(1, 0.5), comp = V::Zero(), y_next = V::Zero(), comp_next = V::Zero(), basis = V::Zero(),
+                 scratch = V::Zero(), before = V::Zero(), after = V::Zero();
+    for (int i = 0; i < 10; ++i) {
+      ASSERT_EQ(
+          stepper.do_step(sys, i * h, h, y, comp, y_next, comp_next, basis) & step_flag::error_mask,
+          0u);
+      y = y_next;
+      comp = comp_next;
+    }
+    stepper.error_estimate(basis, before);
+    ASSERT_GT(before.maxCoeff(), 0.0);
+    sys.calls = 0;
+    sys.fail_at = fail_at;
+    EXPECT_NE(stepper.do_step(sys, 10 * h, h, y, comp, y_next, comp_next, scratch) &
+                  step_flag::state_not_finite,
+              0u);
+    stepper.error_estimate(basis, after);
+    EXPECT_EQ(after, before) << "fail at " << fail_at;
+  }
+}
+
+// The simulator's estimate on request: the largest component is the
+// vector's, in start-up and after, and the full model's is positive.
+TYPED_TEST(StepperTest, SimulatorEstimateOnRequestHasItsLargestComponent) {
   using S = TypeParam;
   const ReferenceCase<S> ref = load_reference<S>("flat-circular-still-air.json");
   Simulator<S> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01)), Status::ok);
+  EXPECT_EQ(sim.max_error_estimate(), S(0)) << "no step yet";
   for (int n = 0; n < 50; ++n) {
-    const StepResult<S> r = sim.step();
-    ASSERT_TRUE(r.ok()) << n;
-    EXPECT_EQ(r.max_error_estimate, sim.error_estimate().maxCoeff()) << n;
-    EXPECT_GT(r.max_error_estimate, S(0)) << n;
+    ASSERT_TRUE(sim.step().ok()) << n;
+    EXPECT_EQ(sim.max_error_estimate(), sim.error_estimate().maxCoeff()) << n;
+    EXPECT_GT(sim.max_error_estimate(), S(0)) << n;
   }
+  ASSERT_EQ(sim.reset(), Status::ok);
+  EXPECT_EQ(sim.max_error_estimate(), S(0)) << "after reset";
 }
 
 TYPED_TEST(StepperTest, OverflowIsAnErrorAndNothingIsCommitted) {
@@ -181,7 +271,7 @@ TEST(IntegratorTest, AFailedRestartedStepKeepsTheHistory) {
     const std::uint32_t flags = sa.do_step(a, 10 * h, h, ya, ca, ea, true);
     EXPECT_NE(flags & step_flag::state_not_finite, 0u);
     EXPECT_EQ(ya, before);
-    EXPECT_EQ(sa.history_size(), 4) << "fail at " << fail_at;
+    EXPECT_EQ(sa.history_size(), 5) << "fail at " << fail_at;
     a.fail_at = -1;
     for (int i = 10; i < 20; ++i) {
       EXPECT_EQ(sa.do_step(a, i * h, h, ya, ca, ea) & step_flag::startup, 0u);

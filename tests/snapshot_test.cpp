@@ -59,11 +59,15 @@ TYPED_TEST(SnapshotTest, RestoreAndStepRepeatsATurbulentRunBitForBit) {
   std::size_t written = 0;
   ASSERT_EQ(sim.snapshot(buffer.data(), buffer.size(), &written), Status::ok);
   EXPECT_EQ(written, sim.snapshot_size());
+  const StateVector<S> estimate_then = sim.error_estimate();
+  ASSERT_GT(estimate_then.maxCoeff(), S(0));
   const auto first = run(sim, 700);  // through the gust at 6 s
   const Telemetry<S> first_frame = sim.telemetry();
 
   ASSERT_EQ(sim.restore(buffer.data(), written), Status::ok);
   EXPECT_EQ(sim.step_count(), 500u);
+  // The estimate is computed on request from what the snapshot carries.
+  EXPECT_TRUE(same_bits<S>(sim.error_estimate(), estimate_then));
   const auto again = run(sim, 700);
   for (std::size_t i = 0; i < first.size(); ++i)
     ASSERT_TRUE(same_bits<S>(first[i], again[i])) << "step " << 500 + i;
@@ -160,7 +164,8 @@ TYPED_TEST(SnapshotTest, EveryRefusalLeavesTheSimulatorUnchanged) {
   using Buf = std::array<unsigned char, 2048>;
   refused([](Buf& b, std::size_t&) { b[1] ^= 1u; }, Status::snapshot_not_a_snapshot);
   refused([](Buf&, std::size_t& n) { n = 31; }, Status::snapshot_not_a_snapshot);
-  refused([](Buf& b, std::size_t&) { b[4] = 2; }, Status::snapshot_version_unsupported);
+  refused([](Buf& b, std::size_t&) { b[4] = snapshot_format::kVersion + 1; },
+          Status::snapshot_version_unsupported);
   refused([](Buf& b, std::size_t&) { b[6] = sizeof(S) == 4 ? 8 : 4; },
           Status::snapshot_platform_mismatch);
   refused([](Buf& b, std::size_t&) { b[7] = snapshot_format::kBigEndian + 1; },
@@ -183,11 +188,22 @@ TYPED_TEST(SnapshotTest, EveryRefusalLeavesTheSimulatorUnchanged) {
       Status::snapshot_value_invalid);
   refused(
       [&](Buf& b, std::size_t& n) {
-        // steps, sign, y, compensation, error (3 x 12), diagnostics (2 + 12),
-        // status, flags (2 x u32), max error: then the history count.
-        const std::size_t at = 32 + 8 + sizeof(S) * (1 + 36 + 14) + 8 + sizeof(S);
+        // steps, sign, y, compensation, estimate basis (3 x 12),
+        // diagnostics (2 + 12), status, flags (2 x u32): then the history
+        // count.
+        const std::size_t at = 32 + 8 + sizeof(S) * (1 + 36 + 14) + 8;
         const int nine = 9;
         std::memcpy(b.data() + at, &nine, sizeof nine);
+        recrc(b, n);
+      },
+      Status::snapshot_value_invalid);
+  refused(
+      [&](Buf& b, std::size_t& n) {
+        // After the count, five derivatives, then the last step's kind
+        // (0, 1 or 2).
+        const std::size_t at = 32 + 8 + sizeof(S) * (1 + 36 + 14) + 8 + 4 + 5 * 12 * sizeof(S);
+        const int three = 3;
+        std::memcpy(b.data() + at, &three, sizeof three);
         recrc(b, n);
       },
       Status::snapshot_value_invalid);

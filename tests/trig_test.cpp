@@ -6,6 +6,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "chutedyn/trig.hpp"
@@ -118,6 +119,34 @@ TYPED_TEST(TrigTest, SincosWithinTwoAndAFifthUlpOfTheCLibrary) {
   EXPECT_EQ(c, std::cos(big));
   trig::sincos(std::numeric_limits<S>::quiet_NaN(), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+// sincos3 (the model's three Euler angles) gives each angle sincos()'s
+// bits, in the direct range and with any of the three beyond it or NaN
+// (then each goes its own way, as in sincos()).
+TYPED_TEST(TrigTest, SincosOfThreeAnglesIsSincosOfEach) {
+  using S = TypeParam;
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const S big = trig::sincos_direct_limit<S> * S(3);
+  const auto same = [](S a, S b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  int checked = 0;
+  for (int i = -300; i <= 300; ++i) {
+    const S a = static_cast<S>(i * 0.0137), b = static_cast<S>(i * -0.271),
+            c = static_cast<S>(i * 3.9);
+    const S beyond = i % 3 == 0 ? nan : big;
+    for (int odd = -1; odd < 3; ++odd) {  // -1: none beyond the direct range
+      const S x[3] = {odd == 0 ? beyond : a, odd == 1 ? beyond : b, odd == 2 ? beyond : c};
+      S s[3] = {}, co[3] = {};
+      trig::sincos3(x[0], x[1], x[2], s[0], co[0], s[1], co[1], s[2], co[2]);
+      for (int k = 0; k < 3; ++k) {
+        S s1 = 0, c1 = 0;
+        trig::sincos(x[k], s1, c1);
+        EXPECT_TRUE(same(s[k], s1) && same(co[k], c1)) << i << " " << odd << " " << k;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 601 * 4 * 3);
 }
 
 // Every entry of the table sincos() reduces to (sincos_table.hpp) is the

@@ -350,7 +350,6 @@ chutedyn_status chutedyn_step(chutedyn_sim* sim, const chutedyn_real wind_earth_
   if (result != nullptr) {
     result->status = to_c(r.status);
     result->flags = r.flags;
-    result->max_error_estimate = r.max_error_estimate;
   }
   return to_c(r.status);
 }
@@ -369,6 +368,20 @@ chutedyn_status chutedyn_get_state(const chutedyn_sim* sim,
   if (h == nullptr) return CHUTEDYN_STATUS_NOT_INITIALISED;
   for (int i = 0; i < chutedyn::kStateSize; ++i)
     state[i] = h->sim.state()(i);
+  return CHUTEDYN_STATUS_OK;
+}
+
+chutedyn_status chutedyn_get_error_estimate(const chutedyn_sim* sim,
+                                            chutedyn_real estimate[CHUTEDYN_STATE_SIZE],
+                                            chutedyn_real* largest) {
+  if (sim == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
+  const Handle* h = live(sim);
+  if (h == nullptr) return CHUTEDYN_STATUS_NOT_INITIALISED;
+  const chutedyn::StateVector<Scalar> e = h->sim.error_estimate();
+  if (estimate != nullptr)
+    for (int i = 0; i < chutedyn::kStateSize; ++i)
+      estimate[i] = e(i);
+  if (largest != nullptr) *largest = e.maxCoeff();
   return CHUTEDYN_STATUS_OK;
 }
 

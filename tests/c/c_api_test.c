@@ -268,7 +268,18 @@ static void test_steady_wind_drift(void) {
     }
   }
   CHECK(failed == 0);
-  CHECK((double)r.max_error_estimate >= 0 && (double)r.max_error_estimate < 1e-3);
+  /* The error estimate on request: its largest component is the array's. */
+  {
+    chutedyn_real estimate[CHUTEDYN_STATE_SIZE], largest = -1, top = 0;
+    CHECK_STATUS(chutedyn_get_error_estimate(&sim, estimate, &largest), CHUTEDYN_STATUS_OK);
+    for (i = 0; i < CHUTEDYN_STATE_SIZE; ++i)
+      if (estimate[i] > top) top = estimate[i];
+    CHECK(largest == top);
+    CHECK((double)largest > 0 && (double)largest < 1e-3);
+    CHECK_STATUS(chutedyn_get_error_estimate(&sim, NULL, NULL), CHUTEDYN_STATUS_OK);
+    CHECK_STATUS(chutedyn_get_error_estimate(NULL, estimate, &largest),
+                 CHUTEDYN_STATUS_NULL_ARGUMENT);
+  }
   chutedyn_get_state(&sim, a);
   chutedyn_get_state(&other, b);
   CHECK(memcmp(a, b, sizeof a) == 0);

@@ -10,7 +10,7 @@
 namespace chutedyn {
 
 // Sines and cosines of the three Euler angles, computed once per evaluation
-// and shared by every use, by trig::sincos (one reduction per angle, no
+// and shared by every use, by trig::sincos3 (one reduction per angle, no
 // C library call; why in trig.hpp).
 template <typename Scalar>
 struct EulerTrig {
@@ -18,9 +18,7 @@ struct EulerTrig {
 
   static EulerTrig from_angles(Scalar theta, Scalar phi, Scalar psi) {
     EulerTrig e;
-    trig::sincos(theta, e.st, e.ct);
-    trig::sincos(phi, e.sf, e.cf);
-    trig::sincos(psi, e.sp, e.cp);
+    trig::sincos3(theta, phi, psi, e.st, e.ct, e.sf, e.cf, e.sp, e.cp);
     return e;
   }
 };

@@ -27,8 +27,10 @@ extern "C" {
 /* 2: chutedyn_params gained atmosphere and origin_altitude_msl_m.
  * 3: chutedyn_params gained equations_of_motion, table_includes_munk_moment
  *    and the plane-symmetry fields.
- * 4: the two-angle aerodynamic grid (chutedyn_init_grid) and its statuses. */
-#define CHUTEDYN_C_API_VERSION 4
+ * 4: the two-angle aerodynamic grid (chutedyn_init_grid) and its statuses.
+ * 5: the error estimate on request (chutedyn_get_error_estimate) in place of
+ *    chutedyn_step_result.max_error_estimate. */
+#define CHUTEDYN_C_API_VERSION 5
 
 #ifndef CHUTEDYN_C_REAL_DOUBLE
 #define CHUTEDYN_C_REAL_DOUBLE 1
@@ -253,10 +255,11 @@ typedef struct chutedyn_config {
   chutedyn_real initial_wind_earth_m_s[3]; /* the wind at t0 (its first derivative evaluation) */
 } chutedyn_config;
 
+/* The step's error estimate is not part of its result: it is computed on
+ * request (chutedyn_get_error_estimate), so a step costs nothing for it. */
 typedef struct chutedyn_step_result {
   chutedyn_status status;
-  uint32_t flags;                   /* step flag bits (see status.hpp step_flag, wind_flag) */
-  chutedyn_real max_error_estimate; /* largest component of the local error estimate */
+  uint32_t flags; /* step flag bits (see status.hpp step_flag, wind_flag) */
 } chutedyn_step_result;
 
 /* Same layout as chutedyn::Telemetry<Scalar> (telemetry.hpp). */
@@ -330,6 +333,13 @@ chutedyn_status chutedyn_get_state(const chutedyn_sim* sim,
 chutedyn_status chutedyn_set_state(chutedyn_sim* sim,
                                    const chutedyn_real state[CHUTEDYN_STATE_SIZE]);
 chutedyn_status chutedyn_get_telemetry(const chutedyn_sim* sim, chutedyn_telemetry* telemetry);
+/* The local error estimate of the last successful step, per state, and its
+ * largest component (either pointer may be NULL); zero after init, reset,
+ * set_state and a restart of the history. Computed when called, from what
+ * the step kept (the same value whenever it is asked). */
+chutedyn_status chutedyn_get_error_estimate(const chutedyn_sim* sim,
+                                            chutedyn_real estimate[CHUTEDYN_STATE_SIZE],
+                                            chutedyn_real* largest);
 
 /* Snapshots of the complete simulator state, history included. */
 chutedyn_status chutedyn_snapshot_size(const chutedyn_sim* sim, size_t* bytes);

@@ -26,8 +26,7 @@ namespace chutedyn {
 template <typename Scalar>
 struct StepResult {
   Status status = Status::not_initialised;
-  std::uint32_t flags = 0;        // step_flag bits of the step (all evaluations)
-  Scalar max_error_estimate = 0;  // largest component of error_estimate()
+  std::uint32_t flags = 0;  // step_flag bits of the step (all evaluations)
 
   bool ok() const { return status == Status::ok; }
   // The wind source reported a sensor fault in this step (wind_flag bits).
@@ -60,13 +59,17 @@ struct ModelSystem {
   const Wind* wind;
   Diagnostics<Scalar>* diag;
   Scalar cos_theta_sign;  // +1 or -1: sign of cos theta at the (re)start
-  // false: the model leaves out its test of the derivatives for non-finite
-  // values, for Abm4Stepper::do_step, which tests the states made from them
-  // and the derivatives it keeps (one sum less per step).
+  // Whether the three-argument call has the model test its derivatives for
+  // non-finite values. false: for Abm4Stepper::do_step, which tests the
+  // states made from them and asks (the four-argument call) for the test of
+  // the derivative it keeps.
   bool check_finite = true;
   using Vector = Eigen::Matrix<Scalar, N, 1>;
   std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt) {
-    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite);
+    return (*this)(t, y, dydt, check_finite);
+  }
+  std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt, bool check_finite_now) {
+    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now);
     if constexpr (N == kStateSize)
       flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
     return flags;
@@ -176,6 +179,9 @@ class Simulator {
   // The vector the stepper integrates: State, or QuaternionStateVector.
   using Integrated = std::conditional_t<kQuaternion, QuaternionStateVector<Scalar>, State>;
   static constexpr int kIntegratedSize = kQuaternion ? kQuaternionStateSize : kStateSize;
+  // Five derivatives kept, one more than the method needs: the fifth is the
+  // oldest the last step's error estimate reads (error_estimate()).
+  using Stepper = Abm4Stepper<Scalar, kIntegratedSize, 5>;
 
   // Validates everything, computes the model and evaluates the derivatives
   // at the initial state (which gives the outputs at t0). step_s > 0 is the
@@ -239,7 +245,7 @@ class Simulator {
   Status set_state(const State& y) {
     if (!initialised_) return Status::not_initialised;
     const Status s = restart_at(time_s(), y);
-    if (s == Status::ok) last_ = StepResult<Scalar>{Status::ok, 0u, Scalar(0)};
+    if (s == Status::ok) last_ = StepResult<Scalar>{Status::ok, 0u};
     return s;
   }
 
@@ -264,14 +270,13 @@ class Simulator {
     // failed step keeps the old one.
     const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
     flags |= stepper_.do_step(sys, t, h_, from.y, from.compensation, to.y, to.compensation,
-                              to.error, restart);
-    if (status_from_flags(flags) != Status::ok) return fail(result, flags);
+                              to.estimate_basis, restart);
+    if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
     if constexpr (kQuaternion) finish_quaternion_step(from, to);
     active_ ^= 1u;
     ++steps_;
     result.flags = flags;
     result.status = Status::ok;
-    result.max_error_estimate = stepper_.max_error_estimate();
     last_ = result;
     return result;
   }
@@ -294,7 +299,7 @@ class Simulator {
       f.force_body_n[i] = c.diag.force_body_n(i);
       f.moment_body_n_m[i] = c.diag.moment_body_n_m(i);
     }
-    f.max_error_estimate = last_.max_error_estimate;
+    f.max_error_estimate = max_error_estimate();
     f.flags = last_.flags;
     f.status = static_cast<std::uint32_t>(last_.status);
     return f;
@@ -376,8 +381,22 @@ class Simulator {
   Scalar step_s() const { return h_; }
   std::uint64_t step_count() const { return steps_; }
   // Per-component local error estimate of the last successful step (of
-  // the integrated vector: the quaternion's four components in that form).
-  const Integrated& error_estimate() const { return now().error; }
+  // the integrated vector: the quaternion's four components in that form),
+  // zero after init, reset, set_state and a restart of the history. Computed
+  // here, when asked, from what the step kept (Abm4Stepper::error_estimate:
+  // the same arithmetic as in the step, so the same bits), so that a step
+  // costs nothing for it; about what one step's estimate used to add to the
+  // step (111 instructions on the Cortex-M4F, 76 on the M7).
+  Integrated error_estimate() const {
+    Integrated e;
+    stepper_.error_estimate(now().estimate_basis, e);
+    return e;
+  }
+  // Its largest component.
+  Scalar max_error_estimate() const {
+    Integrated e;
+    return stepper_.error_estimate(now().estimate_basis, e);
+  }
   bool in_startup() const { return stepper_.in_startup(); }
   const Diagnostics<Scalar>& diagnostics() const { return now().diag; }
   Outputs<Scalar> outputs() const {
@@ -408,7 +427,7 @@ class Simulator {
     a(c.y);
     if constexpr (kQuaternion) a(c.euler);
     a(c.compensation);
-    a(c.error);
+    a(c.estimate_basis);
     a(c.diag.alpha_c_rad);
     a(c.diag.cos_theta);
     a(c.diag.air_velocity_c_body_m_s);
@@ -419,7 +438,6 @@ class Simulator {
     a.bounded(status, static_cast<std::uint32_t>(kStatusCount));
     if constexpr (Archive::loading) last_.status = static_cast<Status>(status);
     a(last_.flags);
-    a(last_.max_error_estimate);
     stepper_.serialize_state(a);
     wind_serialize_state(wind_, a);
   }
@@ -438,7 +456,7 @@ class Simulator {
     } else {
       integrated = y;
     }
-    Abm4Stepper<Scalar, kIntegratedSize> fresh;
+    Stepper fresh;
     const std::uint32_t flags = fresh.start(sys, t, integrated);
     const Status s = status_from_flags(flags);
     if (s != Status::ok) return s;
@@ -447,7 +465,7 @@ class Simulator {
     c.y = integrated;
     if constexpr (kQuaternion) c.euler = y;
     c.compensation.setZero();
-    c.error.setZero();
+    c.estimate_basis.setZero();
     c.diag = diag;
     cos_sign_ = sign;
     return Status::ok;
@@ -460,8 +478,9 @@ class Simulator {
   struct Current : detail::EulerView<Scalar, kQuaternion> {
     Integrated y = Integrated::Zero();
     Integrated compensation = Integrated::Zero();  // compensated_sum.hpp
-    Integrated error = Integrated::Zero();         // error estimate of the last step
-    Diagnostics<Scalar> diag{};                    // of the last evaluation, at y
+    // What the step wrote for its error estimate (Abm4Stepper::do_step).
+    Integrated estimate_basis = Integrated::Zero();
+    Diagnostics<Scalar> diag{};  // of the last evaluation, at y
   };
 
   // The quaternion form after a successful step: back to unit norm (the
@@ -491,7 +510,7 @@ class Simulator {
   // reach of one load's offset from the object's address.
   Current current_[2]{};
   unsigned active_ = 0;
-  Abm4Stepper<Scalar, kIntegratedSize> stepper_{};
+  Stepper stepper_{};
   Scalar h_ = 0;
   Scalar t0_ = 0;
   Scalar cos_sign_ = 1;

@@ -33,7 +33,9 @@ namespace chutedyn {
 
 namespace snapshot_format {
 inline constexpr std::uint32_t kMagic = 0x4E534443u;  // "CDSN" in little-endian bytes
-inline constexpr std::uint16_t kVersion = 1;
+// 2: the error estimate's basis and the last step's kind and size in
+// place of the estimate, five derivatives of history (fixed step).
+inline constexpr std::uint16_t kVersion = 2;
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr std::uint8_t kLittleEndian = 1, kBigEndian = 2;
 

@@ -103,13 +103,11 @@ template <typename Scalar>
 // 512 bytes (float) or 1 KiB (double) of read-only data. Within 2.2 ulp of
 // the exact value for |x| <= pi/4 and within one epsilon absolute beyond,
 // over the direct range (tests/trig_test.cpp).
+namespace detail {
+// sincos() within the direct range, |x| <= sincos_direct_limit.
 template <typename Scalar>
-inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
+inline void sincos_direct(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
-  if (!(std::abs(x) <= sincos_direct_limit<Scalar>)) {  // also NaN
-    detail::sincos_library(x, sin_x, cos_x);
-    return;
-  }
   constexpr bool is_float = std::is_same_v<Scalar, float>;
   constexpr Scalar thirty_two_over_pi = static_cast<Scalar>(10.18591635788130148920856);
   constexpr Scalar round_magic = is_float ? Scalar(12582912.0) : Scalar(6755399441055744.0);
@@ -151,6 +149,44 @@ inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   const Scalar table_sin = entry[0], table_cos = entry[1];
   sin_x = table_sin + mul_add(table_sin, cm, table_cos * sin_r);
   cos_x = table_cos + mul_add(table_cos, cm, -(table_sin * sin_r));
+}
+
+template <typename Scalar>
+bool in_sincos_direct_range(Scalar x) {
+  return std::abs(x) <= sincos_direct_limit<Scalar>;  // false for NaN
+}
+}  // namespace detail
+
+template <typename Scalar>
+inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
+  if (detail::in_sincos_direct_range(x)) {
+    detail::sincos_direct(x, sin_x, cos_x);
+  } else {
+    detail::sincos_library(x, sin_x, cos_x);
+  }
+}
+
+// Three angles at once, each result bit for bit sincos()'s: one test of the
+// range for the three, without a branch between the tests (the model's
+// Euler angles: 24 instructions fewer per Cortex-M4F step than three
+// sincos(), 16 on the M7, measured; interleaving the three through arrays
+// measured 24 more instead).
+template <typename Scalar>
+inline void sincos3(Scalar x0, Scalar x1, Scalar x2, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1,
+                    Scalar& s2, Scalar& c2) {
+  // As integers, so that all three are tested (no branch after each).
+  const unsigned direct = static_cast<unsigned>(detail::in_sincos_direct_range(x0)) &
+                          static_cast<unsigned>(detail::in_sincos_direct_range(x1)) &
+                          static_cast<unsigned>(detail::in_sincos_direct_range(x2));
+  if (direct != 0u) {
+    detail::sincos_direct(x0, s0, c0);
+    detail::sincos_direct(x1, s1, c1);
+    detail::sincos_direct(x2, s2, c2);
+  } else {
+    sincos(x0, s0, c0);
+    sincos(x1, s1, c1);
+    sincos(x2, s2, c2);
+  }
 }
 
 }  // namespace chutedyn::trig

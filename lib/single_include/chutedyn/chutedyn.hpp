@@ -601,17 +601,21 @@ std::uint32_t rk4_step(System& sys, Scalar t, Scalar h, Vector& y) {
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
 
 namespace chutedyn {
 
-// MaxHistory: 4 for fixed steps; 7 lets the variable-step mode double the
-// step by taking every other point.
-template <typename Scalar, int N, int MaxHistory = 4>
+// MaxHistory: 5 for fixed steps (the method reads four derivatives, the
+// last step's error estimate a fifth); 7 lets the variable-step mode double
+// the step by taking every other point.
+template <typename Scalar, int N, int MaxHistory = 5>
 class Abm4Stepper {
-  static_assert(MaxHistory >= 4, "ABM4 needs four derivatives");
+  static_assert(MaxHistory >= 5, "ABM4 needs four derivatives, its error estimate a fifth");
+  static_assert(MaxHistory <= 15, "history too long for the ring");
 
  public:
   using Vector = Eigen::Matrix<Scalar, N, 1>;
@@ -624,7 +628,10 @@ class Abm4Stepper {
   }
 
   // Forgets the history: the next step starts again with RK4.
-  void restart() { count_ = 0; }
+  void restart() {
+    count_ = 0;
+    last_kind_ = kEstimateNone;
+  }
   int history_size() const { return count_; }
   bool in_startup() const { return count_ < 4; }
 
@@ -639,19 +646,26 @@ class Abm4Stepper {
     return flags;
   }
 
-  // One step of size h from (t, y), written to y_next, its compensation
-  // (see compensated_sum.hpp) to comp_next and the per-component local
-  // error estimate to error_estimate; the inputs are not changed, so the
-  // caller commits the step by switching to the outputs (Simulator keeps
-  // two buffers and flips between them: no copy per step). The history
-  // advances only on success. If any evaluation reports an error bit its
-  // flags return, the history is as before (and the outputs are scratch).
-  // restart_history starts the step with a new history (RK4), as restart()
-  // would, but only once the step succeeds.
+  // One step of size h from (t, y), written to y_next and its compensation
+  // (see compensated_sum.hpp) to comp_next; the inputs are not changed, so
+  // the caller commits the step by switching to the outputs (Simulator
+  // keeps two buffers and flips between them: no copy per step). The
+  // history advances only on success. If any evaluation reports an error
+  // bit its flags return, the history is as before (and the outputs are
+  // scratch). restart_history starts the step with a new history (RK4), as
+  // restart() would, but only once the step succeeds.
+  //
+  // The step does not compute its error estimate: it writes to
+  // estimate_basis the one derivative the estimate needs besides the
+  // history (the predicted derivative of a PECE step, RK4's k4 in
+  // start-up), which the caller keeps with the other outputs, and
+  // error_estimate() computes the estimate from it when asked. A step then
+  // costs nothing for an estimate nobody reads (111 instructions of a
+  // Cortex-M4F step, measured).
   template <class System>
   std::uint32_t do_step(System& sys, Scalar t, Scalar h, const Vector& y,
                         const Vector& compensation, Vector& y_next, Vector& comp_next,
-                        Vector& error_estimate, bool restart_history = false) {
+                        Vector& estimate_basis, bool restart_history = false) {
     std::uint32_t flags = 0;
     // Until the step commits, the ring is written only in its spare slot
     // (start() puts f(t, y) there); a failure puts head and count back.
@@ -667,9 +681,8 @@ class Abm4Stepper {
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
     }
     const bool startup = count_ < 4;
-    Vector k4, startup_f_next;  // start-up only
-    Scalar state_sum = 0;       // of y_next: finite if and only if every component is
-    Scalar max_error = 0;       // the largest component of error_estimate
+    Vector startup_f_next;  // start-up only
+    Scalar state_sum = 0;   // of y_next: finite if and only if every component is
     if (startup) {
       // Start-up: classic RK4. Its estimate compares it with the embedded
       // third-order solution y + h/6 (k1 + 2 k2 + 2 k3 + f(y_next)), which
@@ -677,7 +690,7 @@ class Abm4Stepper {
       // third-order error, so it over-states RK4's own (it is conservative).
       flags |= step_flag::startup;
       Vector increment;
-      flags |= rk4_increment(sys, t, y, f(0), h, increment, k4);
+      flags |= rk4_increment(sys, t, y, f(0), h, increment, estimate_basis);  // k4
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
       y_next = y;
       comp_next = compensation;
@@ -691,55 +704,42 @@ class Abm4Stepper {
       // The coefficients scaled by h once per step. Before the evaluation:
       // the predictor's increment and the part of the corrector's that does
       // not depend on the predicted derivative.
-      const Scalar h24 = h / Scalar(24);
-      const Scalar p0 = Scalar(55) * h24, p1 = Scalar(-59) * h24, p2 = Scalar(37) * h24,
-                   p3 = Scalar(-9) * h24;
-      const Scalar c_pred = Scalar(9) * h24, c0 = Scalar(19) * h24, c1 = Scalar(-5) * h24;
-      // Milne: E = 19/270 |y_corr - y_pred|, taken as the difference of the
-      // two increments, (3h/8) times the fourth difference of f (both are
-      // small numbers: the estimate is free of the rounding of a large state).
-      const Scalar milne = Scalar(19) / Scalar(270);
-      Vector y_pred, predictor_increment, corrector_rest, f_pred;
+      const Coefficients k(h);
+      Vector y_pred, corrector_rest;
+      Vector& f_pred = estimate_basis;
       if constexpr (kWholeVectors) {
         // The same operations in the same order as the loops below (unfused),
         // as whole-vector Eigen expressions: SIMD on the host (3 packets of
         // float, 6 of double).
-        predictor_increment = ((p0 * f0 + p1 * f1) + p2 * f2) + p3 * f3;
-        y_pred = y + predictor_increment;
-        corrector_rest = (c0 * f0 + c1 * f1) + h24 * f2;
+        y_pred = y + (((k.p0 * f0 + k.p1 * f1) + k.p2 * f2) + k.p3 * f3);
+        corrector_rest = (k.c0 * f0 + k.c1 * f1) + k.h24 * f2;
         flags |= sys(t + h, y_pred, f_pred);
         if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-        const Vector corrector_increment = c_pred * f_pred + corrector_rest;
-        const Vector corrected = corrector_increment - compensation;
+        const Vector corrected = (k.c_pred * f_pred + corrector_rest) - compensation;
         y_next = y + corrected;
         comp_next = (y_next - y) - corrected;
         state_sum = y_next.sum();
-        error_estimate = (milne * (corrector_increment - predictor_increment)).cwiseAbs();
-        max_error = error_estimate.maxCoeff();
       } else {
         // Plain loops over the components: on the Cortex-M (no SIMD) the
         // whole-vector expressions store every temporary and cost 70
         // instructions per step more (M4F float; measured).
+#pragma GCC unroll 12
         for (int i = 0; i < N; ++i) {
           const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
-          const Scalar increment = mul_add(p3, d, mul_add(p2, c, mul_add(p1, b, p0 * a)));
-          predictor_increment(i) = increment;
-          y_pred(i) = y(i) + increment;
-          corrector_rest(i) = mul_add(h24, c, mul_add(c1, b, c0 * a));
+          y_pred(i) = y(i) + predictor_increment(k, a, b, c, d);
+          corrector_rest(i) = corrector_part(k, a, b, c);
         }
         flags |= sys(t + h, y_pred, f_pred);
         if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-        // Correct (compensated sum, see compensated_sum.hpp) and estimate.
+          // Correct (compensated sum, see compensated_sum.hpp).
+#pragma GCC unroll 12
         for (int i = 0; i < N; ++i) {
-          const Scalar corrector_increment = mul_add(c_pred, f_pred(i), corrector_rest(i));
-          const Scalar corrected = corrector_increment - compensation(i);
+          const Scalar corrected =
+              mul_add(k.c_pred, f_pred(i), corrector_rest(i)) - compensation(i);
           const Scalar next = y(i) + corrected;
           comp_next(i) = (next - y(i)) - corrected;
           y_next(i) = next;
           state_sum += next;
-          const Scalar error = std::abs(milne * (corrector_increment - predictor_increment(i)));
-          error_estimate(i) = error;
-          max_error = Numerics<Scalar>::larger(max_error, error);
         }
       }
     }
@@ -750,22 +750,68 @@ class Abm4Stepper {
     // into the ring's spare slot, except in start-up: after a restart within
     // this step start() has advanced the ring, and the spare is then the old
     // history's oldest entry, which a failure must keep.
-    Vector& f_next = startup ? startup_f_next : slot(1);
-    flags |= sys(t + h, y_next, f_next);
-    if ((flags & step_flag::error_mask) != 0u) return fail(flags);
     // The newest derivative is kept for the steps to come, so it is tested
-    // here (the system may leave that out: ModelSystem::check_finite). The
-    // step's other derivatives need no test of their own: one that is not
-    // finite makes y_next not finite, tested above.
-    if (!std::isfinite(f_next.sum())) return fail(flags | step_flag::state_not_finite);
-    if (startup) {
-      error_estimate = ((h / Scalar(6)) * (k4 - f_next)).cwiseAbs();
-      max_error = error_estimate.maxCoeff();
-      slot(1) = f_next;
+    // for non-finite values: by the system, if it takes the request (its
+    // values are still in registers there: 14 instructions fewer per
+    // Cortex-M4F step, measured), or here. The step's other derivatives
+    // need no test of their own: one that is not finite makes y_next not
+    // finite, tested above.
+    Vector& f_next = startup ? startup_f_next : slot(1);
+    if constexpr (kSystemChecks<System>) {
+      flags |= sys(t + h, y_next, f_next, true);
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+    } else {
+      flags |= sys(t + h, y_next, f_next);
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+      if (!std::isfinite(f_next.sum())) return fail(flags | step_flag::state_not_finite);
     }
-    max_error_ = max_error;
+    if (startup) slot(1) = f_next;
     advance();
+    last_h_ = h;
+    last_kind_ = startup ? kEstimateStartup : kEstimateAdams;
     return flags;
+  }
+
+  // The per-component local error estimate of the last successful step,
+  // written to out; returns its largest component. estimate_basis is what
+  // that step wrote there; the rest comes from the history, so the
+  // estimate is valid until the history changes (the next successful step,
+  // a restart, halve_history, double_history) and a failed step does not
+  // change it (it writes only the ring's spare). Zero before the first
+  // step of a history.
+  //
+  // PECE (Milne): E = 19/270 |y_corr - y_pred|, taken as the difference of
+  // the corrector's and the predictor's increments (both small numbers: the
+  // estimate is free of the rounding of a large state), the operations of
+  // the step's own sums. Start-up: RK4 against the embedded third-order
+  // solution y + h/6 (k1 + 2 k2 + 2 k3 + f(y_next)), E = h/6 |k4 -
+  // f(y_next)|; it estimates the third-order error, so it over-states RK4's
+  // own (it is conservative).
+  Scalar error_estimate(const Vector& estimate_basis, Vector& out) const {
+    Scalar largest = 0;
+    if (last_kind_ == kEstimateStartup) {
+      out = ((last_h_ / Scalar(6)) * (estimate_basis - f(0))).cwiseAbs();
+      return out.maxCoeff();
+    }
+    if (last_kind_ != kEstimateAdams || count_ < 5) {
+      out.setZero();
+      return largest;
+    }
+    // The step's f0..f3 are now one further back.
+    const Coefficients k(last_h_);
+    const Scalar milne = Scalar(19) / Scalar(270);
+    const Vector& f0 = f(1);
+    const Vector& f1 = f(2);
+    const Vector& f2 = f(3);
+    const Vector& f3 = f(4);
+    for (int i = 0; i < N; ++i) {
+      const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
+      const Scalar corrector = mul_add(k.c_pred, estimate_basis(i), corrector_part(k, a, b, c));
+      const Scalar error = std::abs(milne * (corrector - predictor_increment(k, a, b, c, d)));
+      out(i) = error;
+      largest = Numerics<Scalar>::larger(largest, error);
+    }
+    return largest;
   }
 
   // The same step in place: y, compensation and error_estimate change only
@@ -774,14 +820,14 @@ class Abm4Stepper {
   template <class System>
   std::uint32_t do_step(System& sys, Scalar t, Scalar h, Vector& y, Vector& compensation,
                         Vector& error_estimate, bool restart_history = false) {
-    Vector y_next = Vector::Zero(), comp_next = Vector::Zero(), err = Vector::Zero();
+    Vector y_next = Vector::Zero(), comp_next = Vector::Zero(), basis = Vector::Zero();
     const std::uint32_t flags =
         do_step(sys, t, h, static_cast<const Vector&>(y), static_cast<const Vector&>(compensation),
-                y_next, comp_next, err, restart_history);
+                y_next, comp_next, basis, restart_history);
     if ((flags & step_flag::error_mask) != 0u) return flags;
     y = y_next;
     compensation = comp_next;
-    error_estimate = err;
+    this->error_estimate(basis, error_estimate);
     return flags;
   }
 
@@ -794,6 +840,7 @@ class Abm4Stepper {
     f(2) = f1;                                                                     // t - h
     f(3) = (-f0 + Scalar(9) * f1 + Scalar(9) * f2 - f3) / Scalar(16);              // t - 3h/2
     count_ = 4;
+    last_kind_ = kEstimateNone;
     return true;
   }
 
@@ -805,12 +852,15 @@ class Abm4Stepper {
     f(2) = f(4);
     f(3) = f(6);
     count_ = 4;
+    last_kind_ = kEstimateNone;
     return true;
   }
 
   // The history for snapshots (snapshot.hpp), newest first, in a canonical
   // form: the count, then MaxHistory derivatives with zeros beyond the
   // count (the ring's position and its spare slot are not state).
+  // Then what error_estimate() needs besides the caller's basis: the kind
+  // of the last step and its size.
   template <class Archive>
   void serialize_state(Archive& a) {
     a.bounded(count_, MaxHistory + 1);
@@ -820,18 +870,59 @@ class Abm4Stepper {
       a(v);
       if constexpr (Archive::loading) f(back) = v;
     }
+    a.bounded(last_kind_, kEstimateKinds);
+    a(last_h_);
   }
 
-  // The largest component of the last successful step's error estimate
-  // (kept by the step, found while the loops write it, so that the caller
-  // need not search the vector again).
-  Scalar max_error_estimate() const { return max_error_; }
-
   // Newest derivative, f(t_n, y_n); valid when history_size() > 0.
-  const Vector& newest_derivative() const { return f(0); }
+  const Vector& newest_derivative() const {
+    return f(0);
+  }
 
  private:
-  static constexpr int kSlots = MaxHistory + 1;  // one spare for the step in progress
+  // One spare for the step in progress, rounded up to a power of two so
+  // that the ring's index is a mask (7 instructions fewer per Cortex-M4F
+  // step than the wrap by compares).
+  static constexpr int kSlots = MaxHistory + 1 <= 8 ? 8 : 16;
+  // What the last successful step was, for error_estimate().
+  static constexpr int kEstimateNone = 0, kEstimateStartup = 1, kEstimateAdams = 2,
+                       kEstimateKinds = 3;
+
+  // The method's coefficients scaled by h. The predictor: h/24 (55 f0 - 59
+  // f1 + 37 f2 - 9 f3); the corrector: h/24 (9 f_pred + 19 f0 - 5 f1 + f2).
+  struct Coefficients {
+    explicit Coefficients(Scalar h)
+        : h24(h / Scalar(24)),
+          p0(Scalar(55) * h24),
+          p1(Scalar(-59) * h24),
+          p2(Scalar(37) * h24),
+          p3(Scalar(-9) * h24),
+          c_pred(Scalar(9) * h24),
+          c0(Scalar(19) * h24),
+          c1(Scalar(-5) * h24) {}
+    Scalar h24, p0, p1, p2, p3, c_pred, c0, c1;
+  };
+  // One component of the predictor's increment, and of the corrector's
+  // without its predicted-derivative term (the step and the estimate share
+  // these, so the estimate repeats the step's arithmetic exactly).
+  static Scalar predictor_increment(const Coefficients& k, Scalar a, Scalar b, Scalar c, Scalar d) {
+    return mul_add(k.p3, d, mul_add(k.p2, c, mul_add(k.p1, b, k.p0 * a)));
+  }
+  static Scalar corrector_part(const Coefficients& k, Scalar a, Scalar b, Scalar c) {
+    return mul_add(k.h24, c, mul_add(k.c1, b, k.c0 * a));
+  }
+  // Whether the system takes a fourth argument, check_finite: true asks it
+  // to flag step_flag::state_not_finite when its derivative is not finite.
+  template <class System, class = void>
+  struct SystemChecks : std::false_type {};
+  template <class System>
+  struct SystemChecks<
+      System, std::void_t<decltype(std::declval<System&>()(Scalar(0), std::declval<const Vector&>(),
+                                                           std::declval<Vector&>(), true))>>
+      : std::true_type {};
+  template <class System>
+  static constexpr bool kSystemChecks = SystemChecks<System>::value;
+
   // Whole-vector expressions where Eigen has SIMD and nothing is fused
   // (fused.hpp: they would not fuse like the loops).
 #ifdef EIGEN_VECTORIZE
@@ -842,10 +933,7 @@ class Abm4Stepper {
 
   // back = 0 is the newest entry; back = -1 (slot(1)) the spare.
   int index(int back) const {
-    int i = head_ - back;
-    i += (i < 0) ? kSlots : 0;
-    i -= (i >= kSlots) ? kSlots : 0;
-    return i;
+    return (head_ - back) & (kSlots - 1);
   }
   const Vector& f(int back) const {
     return f_[static_cast<std::size_t>(index(back))];
@@ -864,7 +952,8 @@ class Abm4Stepper {
   std::array<Vector, kSlots> f_{};
   int head_ = 0;
   int count_ = 0;
-  Scalar max_error_ = 0;
+  int last_kind_ = kEstimateNone;
+  Scalar last_h_ = 0;
 };
 
 }  // namespace chutedyn
@@ -1320,13 +1409,11 @@ template <typename Scalar>
 // 512 bytes (float) or 1 KiB (double) of read-only data. Within 2.2 ulp of
 // the exact value for |x| <= pi/4 and within one epsilon absolute beyond,
 // over the direct range (tests/trig_test.cpp).
+namespace detail {
+// sincos() within the direct range, |x| <= sincos_direct_limit.
 template <typename Scalar>
-inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
+inline void sincos_direct(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
-  if (!(std::abs(x) <= sincos_direct_limit<Scalar>)) {  // also NaN
-    detail::sincos_library(x, sin_x, cos_x);
-    return;
-  }
   constexpr bool is_float = std::is_same_v<Scalar, float>;
   constexpr Scalar thirty_two_over_pi = static_cast<Scalar>(10.18591635788130148920856);
   constexpr Scalar round_magic = is_float ? Scalar(12582912.0) : Scalar(6755399441055744.0);
@@ -1368,6 +1455,44 @@ inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   const Scalar table_sin = entry[0], table_cos = entry[1];
   sin_x = table_sin + mul_add(table_sin, cm, table_cos * sin_r);
   cos_x = table_cos + mul_add(table_cos, cm, -(table_sin * sin_r));
+}
+
+template <typename Scalar>
+bool in_sincos_direct_range(Scalar x) {
+  return std::abs(x) <= sincos_direct_limit<Scalar>;  // false for NaN
+}
+}  // namespace detail
+
+template <typename Scalar>
+inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
+  if (detail::in_sincos_direct_range(x)) {
+    detail::sincos_direct(x, sin_x, cos_x);
+  } else {
+    detail::sincos_library(x, sin_x, cos_x);
+  }
+}
+
+// Three angles at once, each result bit for bit sincos()'s: one test of the
+// range for the three, without a branch between the tests (the model's
+// Euler angles: 24 instructions fewer per Cortex-M4F step than three
+// sincos(), 16 on the M7, measured; interleaving the three through arrays
+// measured 24 more instead).
+template <typename Scalar>
+inline void sincos3(Scalar x0, Scalar x1, Scalar x2, Scalar& s0, Scalar& c0, Scalar& s1, Scalar& c1,
+                    Scalar& s2, Scalar& c2) {
+  // As integers, so that all three are tested (no branch after each).
+  const unsigned direct = static_cast<unsigned>(detail::in_sincos_direct_range(x0)) &
+                          static_cast<unsigned>(detail::in_sincos_direct_range(x1)) &
+                          static_cast<unsigned>(detail::in_sincos_direct_range(x2));
+  if (direct != 0u) {
+    detail::sincos_direct(x0, s0, c0);
+    detail::sincos_direct(x1, s1, c1);
+    detail::sincos_direct(x2, s2, c2);
+  } else {
+    sincos(x0, s0, c0);
+    sincos(x1, s1, c1);
+    sincos(x2, s2, c2);
+  }
 }
 
 }  // namespace chutedyn::trig
@@ -2202,7 +2327,7 @@ struct Us1976Atmosphere {
 namespace chutedyn {
 
 // Sines and cosines of the three Euler angles, computed once per evaluation
-// and shared by every use, by trig::sincos (one reduction per angle, no
+// and shared by every use, by trig::sincos3 (one reduction per angle, no
 // C library call; why in trig.hpp).
 template <typename Scalar>
 struct EulerTrig {
@@ -2210,9 +2335,7 @@ struct EulerTrig {
 
   static EulerTrig from_angles(Scalar theta, Scalar phi, Scalar psi) {
     EulerTrig e;
-    trig::sincos(theta, e.st, e.ct);
-    trig::sincos(phi, e.sf, e.cf);
-    trig::sincos(psi, e.sp, e.cp);
+    trig::sincos3(theta, phi, psi, e.st, e.ct, e.sf, e.cf, e.sp, e.cp);
     return e;
   }
 };
@@ -4217,7 +4340,9 @@ namespace chutedyn {
 
 namespace snapshot_format {
 inline constexpr std::uint32_t kMagic = 0x4E534443u;  // "CDSN" in little-endian bytes
-inline constexpr std::uint16_t kVersion = 1;
+// 2: the error estimate's basis and the last step's kind and size in
+// place of the estimate, five derivatives of history (fixed step).
+inline constexpr std::uint16_t kVersion = 2;
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr std::uint8_t kLittleEndian = 1, kBigEndian = 2;
 
@@ -4518,8 +4643,7 @@ namespace chutedyn {
 template <typename Scalar>
 struct StepResult {
   Status status = Status::not_initialised;
-  std::uint32_t flags = 0;        // step_flag bits of the step (all evaluations)
-  Scalar max_error_estimate = 0;  // largest component of error_estimate()
+  std::uint32_t flags = 0;  // step_flag bits of the step (all evaluations)
 
   bool ok() const { return status == Status::ok; }
   // The wind source reported a sensor fault in this step (wind_flag bits).
@@ -4552,13 +4676,17 @@ struct ModelSystem {
   const Wind* wind;
   Diagnostics<Scalar>* diag;
   Scalar cos_theta_sign;  // +1 or -1: sign of cos theta at the (re)start
-  // false: the model leaves out its test of the derivatives for non-finite
-  // values, for Abm4Stepper::do_step, which tests the states made from them
-  // and the derivatives it keeps (one sum less per step).
+  // Whether the three-argument call has the model test its derivatives for
+  // non-finite values. false: for Abm4Stepper::do_step, which tests the
+  // states made from them and asks (the four-argument call) for the test of
+  // the derivative it keeps.
   bool check_finite = true;
   using Vector = Eigen::Matrix<Scalar, N, 1>;
   std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt) {
-    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite);
+    return (*this)(t, y, dydt, check_finite);
+  }
+  std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt, bool check_finite_now) {
+    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now);
     if constexpr (N == kStateSize)
       flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
     return flags;
@@ -4668,6 +4796,9 @@ class Simulator {
   // The vector the stepper integrates: State, or QuaternionStateVector.
   using Integrated = std::conditional_t<kQuaternion, QuaternionStateVector<Scalar>, State>;
   static constexpr int kIntegratedSize = kQuaternion ? kQuaternionStateSize : kStateSize;
+  // Five derivatives kept, one more than the method needs: the fifth is the
+  // oldest the last step's error estimate reads (error_estimate()).
+  using Stepper = Abm4Stepper<Scalar, kIntegratedSize, 5>;
 
   // Validates everything, computes the model and evaluates the derivatives
   // at the initial state (which gives the outputs at t0). step_s > 0 is the
@@ -4731,7 +4862,7 @@ class Simulator {
   Status set_state(const State& y) {
     if (!initialised_) return Status::not_initialised;
     const Status s = restart_at(time_s(), y);
-    if (s == Status::ok) last_ = StepResult<Scalar>{Status::ok, 0u, Scalar(0)};
+    if (s == Status::ok) last_ = StepResult<Scalar>{Status::ok, 0u};
     return s;
   }
 
@@ -4756,14 +4887,13 @@ class Simulator {
     // failed step keeps the old one.
     const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
     flags |= stepper_.do_step(sys, t, h_, from.y, from.compensation, to.y, to.compensation,
-                              to.error, restart);
-    if (status_from_flags(flags) != Status::ok) return fail(result, flags);
+                              to.estimate_basis, restart);
+    if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
     if constexpr (kQuaternion) finish_quaternion_step(from, to);
     active_ ^= 1u;
     ++steps_;
     result.flags = flags;
     result.status = Status::ok;
-    result.max_error_estimate = stepper_.max_error_estimate();
     last_ = result;
     return result;
   }
@@ -4786,7 +4916,7 @@ class Simulator {
       f.force_body_n[i] = c.diag.force_body_n(i);
       f.moment_body_n_m[i] = c.diag.moment_body_n_m(i);
     }
-    f.max_error_estimate = last_.max_error_estimate;
+    f.max_error_estimate = max_error_estimate();
     f.flags = last_.flags;
     f.status = static_cast<std::uint32_t>(last_.status);
     return f;
@@ -4868,8 +4998,22 @@ class Simulator {
   Scalar step_s() const { return h_; }
   std::uint64_t step_count() const { return steps_; }
   // Per-component local error estimate of the last successful step (of
-  // the integrated vector: the quaternion's four components in that form).
-  const Integrated& error_estimate() const { return now().error; }
+  // the integrated vector: the quaternion's four components in that form),
+  // zero after init, reset, set_state and a restart of the history. Computed
+  // here, when asked, from what the step kept (Abm4Stepper::error_estimate:
+  // the same arithmetic as in the step, so the same bits), so that a step
+  // costs nothing for it; about what one step's estimate used to add to the
+  // step (111 instructions on the Cortex-M4F, 76 on the M7).
+  Integrated error_estimate() const {
+    Integrated e;
+    stepper_.error_estimate(now().estimate_basis, e);
+    return e;
+  }
+  // Its largest component.
+  Scalar max_error_estimate() const {
+    Integrated e;
+    return stepper_.error_estimate(now().estimate_basis, e);
+  }
   bool in_startup() const { return stepper_.in_startup(); }
   const Diagnostics<Scalar>& diagnostics() const { return now().diag; }
   Outputs<Scalar> outputs() const {
@@ -4900,7 +5044,7 @@ class Simulator {
     a(c.y);
     if constexpr (kQuaternion) a(c.euler);
     a(c.compensation);
-    a(c.error);
+    a(c.estimate_basis);
     a(c.diag.alpha_c_rad);
     a(c.diag.cos_theta);
     a(c.diag.air_velocity_c_body_m_s);
@@ -4911,7 +5055,6 @@ class Simulator {
     a.bounded(status, static_cast<std::uint32_t>(kStatusCount));
     if constexpr (Archive::loading) last_.status = static_cast<Status>(status);
     a(last_.flags);
-    a(last_.max_error_estimate);
     stepper_.serialize_state(a);
     wind_serialize_state(wind_, a);
   }
@@ -4930,7 +5073,7 @@ class Simulator {
     } else {
       integrated = y;
     }
-    Abm4Stepper<Scalar, kIntegratedSize> fresh;
+    Stepper fresh;
     const std::uint32_t flags = fresh.start(sys, t, integrated);
     const Status s = status_from_flags(flags);
     if (s != Status::ok) return s;
@@ -4939,7 +5082,7 @@ class Simulator {
     c.y = integrated;
     if constexpr (kQuaternion) c.euler = y;
     c.compensation.setZero();
-    c.error.setZero();
+    c.estimate_basis.setZero();
     c.diag = diag;
     cos_sign_ = sign;
     return Status::ok;
@@ -4952,8 +5095,9 @@ class Simulator {
   struct Current : detail::EulerView<Scalar, kQuaternion> {
     Integrated y = Integrated::Zero();
     Integrated compensation = Integrated::Zero();  // compensated_sum.hpp
-    Integrated error = Integrated::Zero();         // error estimate of the last step
-    Diagnostics<Scalar> diag{};                    // of the last evaluation, at y
+    // What the step wrote for its error estimate (Abm4Stepper::do_step).
+    Integrated estimate_basis = Integrated::Zero();
+    Diagnostics<Scalar> diag{};  // of the last evaluation, at y
   };
 
   // The quaternion form after a successful step: back to unit norm (the
@@ -4983,7 +5127,7 @@ class Simulator {
   // reach of one load's offset from the object's address.
   Current current_[2]{};
   unsigned active_ = 0;
-  Abm4Stepper<Scalar, kIntegratedSize> stepper_{};
+  Stepper stepper_{};
   Scalar h_ = 0;
   Scalar t0_ = 0;
   Scalar cos_sign_ = 1;
