@@ -46,7 +46,7 @@ void benchmarks(const char* name) {
   Simulator<S> restarted = b.settled;
   BENCHMARK(std::string("RK4 start-up step ") + name) {
     restarted = b.settled;
-    restarted.set_state(restarted.state());  // restarts the history
+    REQUIRE(restarted.set_state(restarted.state()) == Status::ok);  // restarts the history
     return restarted.step().flags;
   };
 }

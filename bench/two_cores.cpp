@@ -65,9 +65,9 @@ void timed_run(const Setup<S>& s, int cpu, long steps, std::vector<double>& out,
   if (sim.init(s.params, s.table, s.initial, S(0.01)) != Status::ok) return;
   out.assign(static_cast<std::size_t>(steps), 0.0);
   for (long i = 0; i < steps; ++i) {
-    if (i % 4000 == 0) sim.reset();
+    if (i % 4000 == 0 && sim.reset() != Status::ok) return;
     const auto t0 = Clock::now();
-    sim.step();
+    if (!sim.step().ok()) return;
     const auto t1 = Clock::now();
     out[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::nano>(t1 - t0).count();
   }

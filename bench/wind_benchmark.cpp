@@ -35,7 +35,8 @@ void wind_benchmarks(const char* name) {
   };
   WindProfile<S> profile;
   for (int i = 0; i < 40; ++i)
-    profile.add_point(S(25) * static_cast<S>(i), Vector3<S>(S(0.1) * static_cast<S>(i), S(2), 0));
+    REQUIRE(profile.add_point(S(25) * static_cast<S>(i),
+                              Vector3<S>(S(0.1) * static_cast<S>(i), S(2), 0)) == Status::ok);
   S z = 0;
   std::uint32_t flags = 0;
   BENCHMARK(std::string("profile evaluation (40 points) ") + name) {
@@ -46,7 +47,7 @@ void wind_benchmarks(const char* name) {
   chutedyn_nmea_wind_sensor_init(&nmea, 0.0f);
   const char* line = "$WIMWV,270.0,T,4.0,M,A*27\r\n";
   chutedyn_nmea_wind_sensor_feed(&nmea, reinterpret_cast<const std::uint8_t*>(line), 27, 0);
-  SensorWind<S> sensor(chutedyn_nmea_wind_sensor_hook(&nmea), SensorWindConfig<S>());
+  port::SensorWind<S> sensor(chutedyn_nmea_wind_sensor_hook(&nmea), port::SensorWindConfig<S>());
   sensor.reset();
   std::uint64_t k = 0;
   BENCHMARK(std::string("sensor adapter begin_step (new sample every 10th) ") + name) {

@@ -6,22 +6,25 @@ add_library(chutedyn::chutedyn ALIAS chutedyn)
 option(CHUTEDYN_SINGLE_HEADER
        "Build everything against the amalgamation lib/single_include/chutedyn/chutedyn.hpp" OFF)
 if(CHUTEDYN_SINGLE_HEADER)
-  # Every core header name then forwards to the single header, so code that
-  # includes chutedyn/dryden.hpp (the tests, port/) builds against it too.
-  file(GLOB core_headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include/chutedyn
+  # Every flight header name then forwards to the single header, so code
+  # that includes chutedyn/wind/dryden.hpp (the tests, port/) builds against
+  # it too. The offline analysis (analysis.hpp, analysis/) and the C lists
+  # and API (*.h) are not in it: they come from lib/include, and what they
+  # include of the flight headers comes from the single header.
+  file(GLOB_RECURSE core_headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include/chutedyn
        ${CMAKE_CURRENT_SOURCE_DIR}/include/chutedyn/*.hpp)
   set(forwarders ${CMAKE_CURRENT_BINARY_DIR}/single_header_forwarders)
   foreach(header IN LISTS core_headers)
-    if(NOT header STREQUAL "chutedyn.hpp")
+    if(NOT header STREQUAL "chutedyn.hpp" AND NOT header STREQUAL "analysis.hpp"
+       AND NOT header MATCHES "^analysis/")
       file(CONFIGURE OUTPUT ${forwarders}/chutedyn/${header} CONTENT
-           "// Single-header build: every core header is the amalgamation.\n#include \"chutedyn/chutedyn.hpp\"\n")
+           "// Single-header build: every flight header is the amalgamation.\n#include \"chutedyn/chutedyn.hpp\"\n")
     endif()
   endforeach()
-  # The C API's header is C, not part of the amalgamation: used as it is.
-  configure_file(include/chutedyn/chutedyn.h ${forwarders}/chutedyn/chutedyn.h COPYONLY)
   target_include_directories(chutedyn INTERFACE
     $<BUILD_INTERFACE:${forwarders}>
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/single_include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   message(STATUS "chutedyn: building against the single header")
 else()
@@ -48,7 +51,7 @@ target_compile_definitions(chutedyn INTERFACE CHUTEDYN_DEFAULT_SCALAR=${CHUTEDYN
 target_compile_options(chutedyn INTERFACE
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-ffp-contract=off>)
 set(CHUTEDYN_FUSED_MULTIPLY_ADD "AUTO" CACHE STRING
-    "Fused multiply-add in the core: AUTO (where the FPU has it), ON or OFF (lib/include/chutedyn/fused.hpp)")
+    "Fused multiply-add in the core: AUTO (where the FPU has it), ON or OFF (lib/include/chutedyn/detail/fused.hpp)")
 set_property(CACHE CHUTEDYN_FUSED_MULTIPLY_ADD PROPERTY STRINGS AUTO ON OFF)
 if(CHUTEDYN_FUSED_MULTIPLY_ADD STREQUAL "ON")
   target_compile_definitions(chutedyn INTERFACE CHUTEDYN_FUSED_MULTIPLY_ADD=1)
@@ -65,7 +68,7 @@ target_compile_options(chutedyn_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion
   $<$<BOOL:${CHUTEDYN_WERROR}>:-Werror>)
 
-# chutedyn::c: the C API (include/chutedyn/chutedyn.h) and its small
+# chutedyn::c: the C API (include/chutedyn/c_api.h) and its small
 # compiled part, for the build's scalar. Flight-software flags: no
 # exceptions, no RTTI; its object is checked for heap and exception symbols.
 add_library(chutedyn_c STATIC src/chutedyn_c.cpp)

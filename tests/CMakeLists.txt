@@ -36,6 +36,7 @@ add_executable(chutedyn_tests
   mass_matrix_test.cpp
   nmea_test.cpp
   numerics_test.cpp
+  parameter_fields_test.cpp
   parameters_test.cpp
   quaternion_test.cpp
   plane_symmetry_test.cpp
@@ -50,8 +51,8 @@ add_executable(chutedyn_tests
   wind_cases_test.cpp
   wind_models_test.cpp)
 target_link_libraries(chutedyn_tests PRIVATE
-  chutedyn_case chutedyn_port_host chutedyn_realtime nlohmann_json::nlohmann_json GTest::gtest_main
-  chutedyn_warnings)
+  chutedyn_case chutedyn_port_host chutedyn_realtime chutedyn::c nlohmann_json::nlohmann_json
+  GTest::gtest_main chutedyn_warnings)
 target_compile_definitions(chutedyn_tests PRIVATE
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHUTEDYN_CLI="$<TARGET_FILE:chutedyn_cli>"
@@ -93,7 +94,7 @@ add_test(NAME RestrictedBuild.ObjectHasNoHeapOrExceptionSymbols
 
 # One translation unit per public header, including only that header
 # (twice, for the include guard): every header stands on its own.
-file(GLOB public_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib/include
+file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib/include
      ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.hpp ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.h)
 file(GLOB_RECURSE port_headers RELATIVE ${PROJECT_SOURCE_DIR}/port/include
      ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.h ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.hpp)

@@ -14,7 +14,7 @@
 #include <limits>
 #include <vector>
 
-#include "chutedyn/stability.hpp"
+#include "chutedyn/analysis/stability.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {

@@ -22,7 +22,8 @@ double ulps(double n) {
 TYPED_TEST(AeroTest, ConversionFollowsTheFormulas) {
   using S = TypeParam;
   const auto ref = load_reference<S>("flat-circular-still-air.json");
-  const double d_over_d0 = ref.spec.apex_to_centroid / ref.spec.nominal_diameter;
+  const double d_over_d0 =
+      ref.spec.params.canopy.apex_to_centroid_m / ref.spec.params.canopy.nominal_diameter_m;
   AeroCoefficients<S> aero;
   ASSERT_EQ(aero.build(ref.table, static_cast<S>(d_over_d0)), Status::ok);
   ASSERT_EQ(aero.size(), 19u);
@@ -71,8 +72,9 @@ TYPED_TEST(AeroTest, NonUniformGridIsSearchedCorrectly) {
   const double deg[] = {0, 2, 5, 11, 20, 33, 47, 60, 75, 90, 120};
   for (double a : deg) {
     const double r = a * kPi<double> / 180;
-    t.add_point(static_cast<S>(r), static_cast<S>(std::sin(r)), static_cast<S>(1 + r * r),
-                static_cast<S>(r));
+    ASSERT_EQ(t.add_point(static_cast<S>(r), static_cast<S>(std::sin(r)), static_cast<S>(1 + r * r),
+                          static_cast<S>(r)),
+              Status::ok);
   }
   AeroCoefficients<S> aero;
   ASSERT_EQ(aero.build(t, S(0)), Status::ok);
@@ -111,9 +113,9 @@ TYPED_TEST(AeroTest, BeyondTheLastAngleTheTableIsMirroredAndFlagged) {
 TYPED_TEST(AeroTest, ATableToOneEightyIsNeverMirrored) {
   using S = TypeParam;
   AeroTableData<S> t;
-  t.add_point(S(0), S(0), S(1), S(0));
-  t.add_point(kPi<S> / 2, S(0.5), S(0.5), S(0.1));
-  t.add_point(kPi<S>, S(0), S(-1), S(0));
+  EXPECT_EQ(t.add_point(S(0), S(0), S(1), S(0)), Status::ok);
+  EXPECT_EQ(t.add_point(kPi<S> / 2, S(0.5), S(0.5), S(0.1)), Status::ok);
+  EXPECT_EQ(t.add_point(kPi<S>, S(0), S(-1), S(0)), Status::ok);
   AeroCoefficients<S> aero;
   ASSERT_EQ(aero.build(t, S(0)), Status::ok);
   EXPECT_FALSE(aero.lookup(kPi<S>).beyond_table);

@@ -59,9 +59,9 @@ TEST(CaseFileTest, DocumentedDefaultsApplyAndNothingElse) {
   host::Case c;
   std::string error;
   ASSERT_TRUE(host::load_case(write_case(dir, j), c, error)) << error;
-  EXPECT_DOUBLE_EQ(c.rho, 1.225);
-  EXPECT_DOUBLE_EQ(c.g, 9.80665);
-  EXPECT_DOUBLE_EQ(c.ellipsoid_axis_ratio, 0.5);
+  EXPECT_DOUBLE_EQ(c.params.environment.air_density_kg_m3, 1.225);
+  EXPECT_DOUBLE_EQ(c.params.environment.gravity_m_s2, 9.80665);
+  EXPECT_DOUBLE_EQ(c.params.canopy.ellipsoid_axis_ratio, 0.5);
   for (double x : c.initial)
     EXPECT_EQ(x, 0.0);
 }

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <cstring>
 
-#include "chutedyn/dryden.hpp"
-#include "chutedyn/random.hpp"
+#include "chutedyn/math/random.hpp"
+#include "chutedyn/wind/dryden.hpp"
 
 namespace chutedyn::golden {
 

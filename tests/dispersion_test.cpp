@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "chutedyn/stability.hpp"
+#include "chutedyn/analysis/stability.hpp"
 #include "cli_support.hpp"
 #include "dispersion.hpp"
 #include "test_support.hpp"
@@ -49,16 +49,19 @@ TEST(Sensitivity, DescentRateFollowsTheTerminalVelocity) {
   host::SensitivityResult r;
   std::string error;
   ASSERT_TRUE(host::sensitivity(c, f, r, error)) << error;
-  const double m = c.canopy_mass + c.payload_mass;
-  const double s0 = M_PI * c.nominal_diameter * c.nominal_diameter / 4;
-  const double canopy = c.table[0].cd * s0, payload = c.payload_cd * c.payload_area;
+  const double m = c.params.canopy.mass_kg + c.params.payload.mass_kg;
+  const double s0 =
+      M_PI * c.params.canopy.nominal_diameter_m * c.params.canopy.nominal_diameter_m / 4;
+  const double canopy = c.table[0].cd * s0,
+               payload = c.params.payload.drag_coefficient * c.params.payload.reference_area_m2;
   // share: the fraction of the weight (+1) or of the drag area (-1) varied.
   const auto expected = [f](double share, int power_sign) {
     const auto v = [&](double x) { return std::pow(1 + share * x, 0.5 * power_sign); };
     return (v(f) - v(-f)) / (2 * f);
   };
-  EXPECT_NEAR(descent_elasticity(r, "payload.mass"), expected(c.payload_mass / m, 1), 1e-3);
-  EXPECT_NEAR(descent_elasticity(r, "canopy.mass"), expected(c.canopy_mass / m, 1), 1e-3);
+  EXPECT_NEAR(descent_elasticity(r, "payload.mass"), expected(c.params.payload.mass_kg / m, 1),
+              1e-3);
+  EXPECT_NEAR(descent_elasticity(r, "canopy.mass"), expected(c.params.canopy.mass_kg / m, 1), 1e-3);
   EXPECT_NEAR(descent_elasticity(r, "table.cd_scale"), expected(canopy / (canopy + payload), -1),
               1e-3);
   EXPECT_NEAR(descent_elasticity(r, "payload.drag_coefficient"),

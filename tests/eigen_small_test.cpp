@@ -9,8 +9,8 @@
 #include <complex>
 #include <vector>
 
-#include "chutedyn/eigen_small.hpp"
-#include "chutedyn/random.hpp"
+#include "chutedyn/analysis/eigen_small.hpp"
+#include "chutedyn/math/random.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {

@@ -25,7 +25,9 @@ Coefficients by_hand(const host::Case& c, double alpha_rad) {
     const double a = r.alpha_deg * kPi<double> / 180;
     const double cn = r.cl * std::cos(a) + r.cd * std::sin(a);
     const double ct = r.cd * std::cos(a) - r.cl * std::sin(a);
-    return Coefficients{cn, ct, r.cm_apex - c.apex_to_centroid / c.nominal_diameter * cn};
+    return Coefficients{
+        cn, ct,
+        r.cm_apex - c.params.canopy.apex_to_centroid_m / c.params.canopy.nominal_diameter_m * cn};
   };
   const double deg = alpha_rad * 180 / kPi<double>;
   size_t i = 0;
@@ -62,9 +64,11 @@ TYPED_TEST(ForcesTest, ForcesMomentsAndKinematicsAreMODELsFormulas) {
       -st, sf * ct, cf * ct;
   const Vector3<double> w_e(2.5, -1.5, 0.8);
   const Vector3<double> w_b = ceb.transpose() * w_e;
-  const double rho = c.rho, l = c.payload_distance, g = c.g;
-  const double s0 = kPi<double> * c.nominal_diameter * c.nominal_diameter / 4,
-               d0 = c.nominal_diameter;
+  const double rho = c.params.environment.air_density_kg_m3, l = c.params.payload.distance_m,
+               g = c.params.environment.gravity_m_s2;
+  const double s0 = kPi<double> * c.params.canopy.nominal_diameter_m *
+                    c.params.canopy.nominal_diameter_m / 4,
+               d0 = c.params.canopy.nominal_diameter_m;
   // Canopy.
   const Vector3<double> vc = Vector3<double>(U, V, W) - w_b;
   const double sc = std::hypot(vc.x(), vc.y());
@@ -76,11 +80,13 @@ TYPED_TEST(ForcesTest, ForcesMomentsAndKinematicsAreMODELsFormulas) {
   const Vector3<double> Mc = qc * s0 * d0 * k.cm * e_lat.cross(e_z);
   // Payload.
   const Vector3<double> vp = Vector3<double>(U + Q * l, V - P * l, W) - w_b;  // steady wind: same
-  const Vector3<double> Fp = -(rho / 2) * vp.norm() * vp * c.payload_cd * c.payload_area;
+  const Vector3<double> Fp = -(rho / 2) * vp.norm() * vp * c.params.payload.drag_coefficient *
+                             c.params.payload.reference_area_m2;
   const Vector3<double> Mp(-l * Fp.y(), l * Fp.x(), 0);
   // Weight.
   const Vector3<double> gb = g * Vector3<double>(-st, sf * ct, cf * ct);
-  const double m = c.canopy_mass + c.payload_mass, a3 = c.payload_mass * l;
+  const double m = c.params.canopy.mass_kg + c.params.payload.mass_kg,
+               a3 = c.params.payload.mass_kg * l;
   const Vector3<double> Fg = m * gb, Mg(-a3 * gb.y(), a3 * gb.x(), 0);
 
   const Vector3<double> F = Fg + Fc + Fp, M = Mg + Mc + Mp;
@@ -141,8 +147,8 @@ TYPED_TEST(ForcesTest, PositivePitchingMomentIncreasesIncidence) {
     p.environment.gravity_m_s2 = 0;
     p.payload.drag_coefficient = 0;
     AeroTableData<S> t;
-    t.add_point(S(0), S(0), S(0), static_cast<S>(cm));
-    t.add_point(kPi<S> / 2, S(0), S(0), static_cast<S>(cm));
+    EXPECT_EQ(t.add_point(S(0), S(0), S(0), static_cast<S>(cm)), Status::ok);
+    EXPECT_EQ(t.add_point(kPi<S> / 2, S(0), S(0), static_cast<S>(cm)), Status::ok);
     p.canopy.apex_to_centroid_m = 0;  // CM about C = CM about the apex
     InitialState<S> x0;
     x0.w_m_s = S(10);

@@ -124,11 +124,14 @@ TYPED_TEST(FreeFallTest, AxialDescentReachesTheClosedFormTerminalVelocity) {
     // Weight = canopy tangential force + payload drag, both along z:
     // m g = rho/2 W^2 (CT(0) S0 + CDp Sp), CT(0) = CD(0) since CL(0) = 0.
     const auto& c = ref.spec;
-    const double s0 = kPi<double> * c.nominal_diameter * c.nominal_diameter / 4;
+    const double s0 =
+        kPi<double> * c.params.canopy.nominal_diameter_m * c.params.canopy.nominal_diameter_m / 4;
     const double ct0 = c.table[0].cd;
-    const double m = c.canopy_mass + c.payload_mass;
-    const double w_terminal =
-        std::sqrt(2 * m * c.g / (c.rho * (ct0 * s0 + c.payload_cd * c.payload_area)));
+    const double m = c.params.canopy.mass_kg + c.params.payload.mass_kg;
+    const double w_terminal = std::sqrt(
+        2 * m * c.params.environment.gravity_m_s2 /
+        (c.params.environment.air_density_kg_m3 *
+         (ct0 * s0 + c.params.payload.drag_coefficient * c.params.payload.reference_area_m2)));
     const auto& y = sim.state();
     // Converged (time constant ~0.7 s, 60 s run): what remains is rounding.
     EXPECT_NEAR(d(y(state::w)), w_terminal, (is_float<S> ? 2e-6 : 1e-12) * w_terminal) << file;

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "chutedyn/fused.hpp"
+#include "chutedyn/detail/fused.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {

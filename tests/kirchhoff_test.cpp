@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <random>
 
-#include "chutedyn/simulator.hpp"
+#include "chutedyn/sim/simulator.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {
@@ -27,9 +27,9 @@ TYPED_TEST_SUITE(KirchhoffTest, Scalars, );
 template <typename S>
 AeroTableData<S> zero_table() {
   AeroTableData<S> t;
-  t.add_point(S(0), S(0), S(0), S(0));
-  t.add_point(kPi<S> / S(2), S(0), S(0), S(0));
-  t.add_point(kPi<S>, S(0), S(0), S(0));
+  EXPECT_EQ(t.add_point(S(0), S(0), S(0), S(0)), Status::ok);
+  EXPECT_EQ(t.add_point(kPi<S> / S(2), S(0), S(0), S(0)), Status::ok);
+  EXPECT_EQ(t.add_point(kPi<S>, S(0), S(0), S(0)), Status::ok);
   return t;
 }
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "chutedyn/apparent_mass.hpp"
+#include "chutedyn/model/apparent_mass.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {

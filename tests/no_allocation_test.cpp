@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "chutedyn/chutedyn.h"
+#include "chutedyn/analysis/stability.hpp"
+#include "chutedyn/c_api.h"
 #include "chutedyn/port/nmea_mwv.h"
 #include "chutedyn/port/sensor_wind.hpp"
 #include "chutedyn/port/wind_log_replay.hpp"
-#include "chutedyn/stability.hpp"
 #include "test_support.hpp"
 
 extern "C" {
@@ -304,8 +304,9 @@ TYPED_TEST(NoAllocationTest, WindModelsSensorAdapterAndNmeaStream) {
     WindMix<S> mix;
     WindProfile<S> profile;
     profile.set_origin_altitude_m(S(320));
-    profile.add_point(S(0), Vector3<S>(0, 0, 0));
-    profile.add_point(S(400), Vector3<S>(2, 8, 0));
+    if (profile.add_point(S(0), Vector3<S>(0, 0, 0)) != Status::ok ||
+        profile.add_point(S(400), Vector3<S>(2, 8, 0)) != Status::ok)
+      ++failures;
     DrydenConfig<S> dc;
     dc.w20_m_s = dryden_w20_m_s<S>(TurbulenceLevel::moderate);
     dc.origin_altitude_m = S(320);
@@ -322,11 +323,11 @@ TYPED_TEST(NoAllocationTest, WindModelsSensorAdapterAndNmeaStream) {
                     : 1;
     chutedyn_nmea_wind_sensor nmea;
     chutedyn_nmea_wind_sensor_init(&nmea, 0.0f);
-    using Wind = SensorWind<S, WindMix<S>>;
+    using Wind = port::SensorWind<S, WindMix<S>>;
     Simulator<S, Wind> sim;
     failures += sim.init(ref.params, ref.table, ref.initial, S(0.01),
-                         Wind(chutedyn_nmea_wind_sensor_hook(&nmea), SensorWindConfig<S>(), mix)) ==
-                        Status::ok
+                         Wind(chutedyn_nmea_wind_sensor_hook(&nmea), port::SensorWindConfig<S>(),
+                              mix)) == Status::ok
                     ? 0
                     : 1;
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(stream.data());
@@ -342,12 +343,13 @@ TYPED_TEST(NoAllocationTest, WindModelsSensorAdapterAndNmeaStream) {
       failures += sim.step().ok() ? 0 : 1;
     }
     failures += sim.reset() == Status::ok ? 0 : 1;
-    WindLogReplay replay(log.data(), log.size());
-    Simulator<S, SensorWind<S>> replayed;
-    failures += replayed.init(ref.params, ref.table, ref.initial, S(0.01),
-                              SensorWind<S>(replay.hook(), SensorWindConfig<S>())) == Status::ok
-                    ? 0
-                    : 1;
+    port::WindLogReplay replay(log.data(), log.size());
+    Simulator<S, port::SensorWind<S>> replayed;
+    failures +=
+        replayed.init(ref.params, ref.table, ref.initial, S(0.01),
+                      port::SensorWind<S>(replay.hook(), port::SensorWindConfig<S>())) == Status::ok
+            ? 0
+            : 1;
     for (int i = 0; i < 2000; ++i)
       failures += replayed.step().ok() ? 0 : 1;
     allocations = window.count();
@@ -395,7 +397,7 @@ TEST(NoAllocationTest, CApi) {
   const auto ref = load_reference<chutedyn_real>("flat-circular-still-air.json");
   // The C structs from the reference case, outside the window.
   chutedyn_params p;
-  chutedyn_params_defaults(&p);
+  ASSERT_EQ(chutedyn_params_defaults(&p), CHUTEDYN_STATUS_OK);
   p.nominal_diameter_m = ref.params.canopy.nominal_diameter_m;
   p.inflated_diameter_m = ref.params.canopy.inflated_diameter_m;
   p.apex_to_centroid_m = ref.params.canopy.apex_to_centroid_m;

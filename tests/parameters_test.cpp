@@ -124,7 +124,8 @@ template <typename Scalar>
 AeroTableData<Scalar> table_from_degrees(std::initializer_list<double> alphas) {
   AeroTableData<Scalar> t;
   for (double a : alphas)
-    t.add_point(deg_to_rad(static_cast<Scalar>(a)), Scalar(0), Scalar(0.5), Scalar(0));
+    EXPECT_EQ(t.add_point(deg_to_rad(static_cast<Scalar>(a)), Scalar(0), Scalar(0.5), Scalar(0)),
+              Status::ok);
   return t;
 }
 

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <vector>
 
-#include "chutedyn/stability.hpp"
+#include "chutedyn/analysis/stability.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {
@@ -151,9 +151,9 @@ TEST(PlaneSymmetry, InvalidValuesAreNamed) {
   p = c.plane;
   p.canopy.plane_symmetry.k2p = -0.1;
   EXPECT_EQ(p.validate(), Status::plane_symmetry_invalid);
-  // Off, the fields are not read.
+  // Off, the fields are still checked: every input is checked, used or not.
   p.canopy.plane_symmetry.enabled = false;
-  EXPECT_EQ(p.validate(), Status::ok);
+  EXPECT_EQ(p.validate(), Status::plane_symmetry_invalid);
   EXPECT_NE(std::string(status_name(Status::plane_symmetry_invalid)).find("plane_symmetry"),
             std::string::npos);
 }

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <random>
 
-#include "chutedyn/simulator.hpp"
+#include "chutedyn/sim/simulator.hpp"
 #include "test_support.hpp"
 
 // Every member of both forms compiles (the firmware instantiates the
@@ -122,8 +122,8 @@ TYPED_TEST(QuaternionTest, TumblesThroughNinetyDegreesWhereTheEulerFormStops) {
   p.payload.drag_coefficient = S(0);
   p.environment.gravity_m_s2 = S(0);
   AeroTableData<S> zero;
-  zero.add_point(S(0), S(0), S(0), S(0));
-  zero.add_point(kPi<S>, S(0), S(0), S(0));
+  EXPECT_EQ(zero.add_point(S(0), S(0), S(0), S(0)), Status::ok);
+  EXPECT_EQ(zero.add_point(kPi<S>, S(0), S(0), S(0)), Status::ok);
   InitialState<S> x0;
   x0.theta_rad = deg_to_rad(S(80));
   x0.q_rad_s = S(1);

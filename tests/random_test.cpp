@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "chutedyn/random.hpp"
+#include "chutedyn/math/random.hpp"
 #include "determinism_golden.hpp"
 #include "test_support.hpp"
 

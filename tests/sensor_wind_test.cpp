@@ -57,11 +57,12 @@ TYPED_TEST(SensorWindTest, ZeroOrderHoldHoldsThroughTheStepAndRestartsOnAJump) {
   const auto ref = load_reference<S>("flat-circular-still-air.json");
   // 10 Hz sensor, 100 Hz steps; the wind changes by 1 m/s every sample.
   ScriptedSensor sensor = periodic(100000, [](std::uint64_t k) { return static_cast<float>(k); });
-  SensorWindConfig<S> c;
-  c.mode = SampleHold::zero_order_hold;
-  Simulator<S, SensorWind<S>> sim;
-  ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), SensorWind<S>(sensor.hook(), c)),
-            Status::ok);
+  port::SensorWindConfig<S> c;
+  c.mode = port::SampleHold::zero_order_hold;
+  Simulator<S, port::SensorWind<S>> sim;
+  ASSERT_EQ(
+      sim.init(ref.params, ref.table, ref.initial, S(0.01), port::SensorWind<S>(sensor.hook(), c)),
+      Status::ok);
   EXPECT_EQ(sensor.resets, 1);  // init() resets the sensor
   int restarts = 0;
   for (int i = 0; i < 100; ++i) {
@@ -82,8 +83,9 @@ TYPED_TEST(SensorWindTest, ZeroOrderHoldHoldsThroughTheStepAndRestartsOnAJump) {
   EXPECT_EQ(sim.wind().health().samples_accepted, 10u);
   // Changes below restart_jump_m_s do not restart.
   c.restart_jump_m_s = S(1.5);
-  ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), SensorWind<S>(sensor.hook(), c)),
-            Status::ok);
+  ASSERT_EQ(
+      sim.init(ref.params, ref.table, ref.initial, S(0.01), port::SensorWind<S>(sensor.hook(), c)),
+      Status::ok);
   for (int i = 0; i < 100; ++i)
     EXPECT_EQ(sim.step().flags & step_flag::wind_discontinuity, 0u);
 }
@@ -101,12 +103,13 @@ TYPED_TEST(SensorWindTest, RestartAtAJumpKeepsTheIntegrationAccurate) {
     return CHUTEDYN_WIND_READ_OK;
   };
   const auto run = [&](S h, S threshold) {
-    SensorWindConfig<S> c;
-    c.mode = SampleHold::zero_order_hold;
+    port::SensorWindConfig<S> c;
+    c.mode = port::SampleHold::zero_order_hold;
     c.restart_jump_m_s = threshold;
-    Simulator<S, SensorWind<S>> sim;
-    EXPECT_EQ(sim.init(ref.params, ref.table, ref.initial, h, SensorWind<S>(sensor.hook(), c)),
-              Status::ok);
+    Simulator<S, port::SensorWind<S>> sim;
+    EXPECT_EQ(
+        sim.init(ref.params, ref.table, ref.initial, h, port::SensorWind<S>(sensor.hook(), c)),
+        Status::ok);
     const int n = static_cast<int>(std::lround(3.0 / d(h)));
     for (int i = 0; i < n; ++i)
       EXPECT_TRUE(sim.step().ok());
@@ -128,16 +131,16 @@ TYPED_TEST(SensorWindTest, InterpolationIsContinuousAndNeverRestarts) {
   using S = TypeParam;
   const auto ref = load_reference<S>("flat-circular-still-air.json");
   ScriptedSensor sensor = periodic(100000, [](std::uint64_t k) { return static_cast<float>(k); });
-  Simulator<S, SensorWind<S>> sim;
+  Simulator<S, port::SensorWind<S>> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
-                     SensorWind<S>(sensor.hook(), SensorWindConfig<S>())),
+                     port::SensorWind<S>(sensor.hook(), port::SensorWindConfig<S>())),
             Status::ok);
   double last = 0;
   for (int i = 0; i < 200; ++i) {
     const StepResult<S> r = sim.step();
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r.flags & step_flag::wind_discontinuity, 0u);
-    EXPECT_EQ(r.flags & wind_flag::sensor_fault_mask, 0u);
+    EXPECT_EQ(r.flags & port::sensor_flag::fault_mask, 0u);
     const S t0 = static_cast<S>(i) * S(0.01);
     const double here = d(sim.wind()(t0, Vector3<S>::Zero()).y());
     EXPECT_NEAR(here, last, 1e-4) << "continuous at the step boundary, step " << i;
@@ -169,25 +172,26 @@ TYPED_TEST(SensorWindTest, BadSamplesAreCaughtAndTheLastGoodValueHeld) {
     if (k == 70) return CHUTEDYN_WIND_READ_ERROR;
     return CHUTEDYN_WIND_READ_OK;
   };
-  Simulator<S, SensorWind<S>> sim;
+  Simulator<S, port::SensorWind<S>> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
-                     SensorWind<S>(sensor.hook(), SensorWindConfig<S>())),
+                     port::SensorWind<S>(sensor.hook(), port::SensorWindConfig<S>())),
             Status::ok);
-  const std::uint32_t expected[] = {wind_flag::sensor_not_finite, wind_flag::sensor_not_finite,
-                                    wind_flag::sensor_too_large,  wind_flag::sensor_rate_exceeded,
-                                    wind_flag::sensor_invalid,    wind_flag::sensor_time_regressed,
-                                    wind_flag::sensor_no_sample};
+  const std::uint32_t expected[] = {
+      port::sensor_flag::not_finite, port::sensor_flag::not_finite,
+      port::sensor_flag::too_large,  port::sensor_flag::rate_exceeded,
+      port::sensor_flag::invalid,    port::sensor_flag::time_regressed,
+      port::sensor_flag::no_sample};
   for (int i = 0; i < 100; ++i) {
     const StepResult<S> r = sim.step();
     ASSERT_TRUE(r.ok()) << "step " << i;
-    const std::uint32_t faults = r.flags & wind_flag::sensor_fault_mask;
+    const std::uint32_t faults = r.flags & port::sensor_flag::fault_mask;
     if (i % 10 == 0 && i >= 10 && i <= 70) {
       EXPECT_EQ(faults, expected[i / 10 - 1]) << "step " << i;
-      EXPECT_TRUE(r.wind_sensor_fault());
-      EXPECT_NE(r.flags & wind_flag::sensor_holding_last_good, 0u) << "step " << i;
+      EXPECT_TRUE(port::wind_sensor_fault(r.flags));
+      EXPECT_NE(r.flags & port::sensor_flag::holding_last_good, 0u) << "step " << i;
     } else if (i > 0) {
       EXPECT_EQ(faults, 0u) << "step " << i;
-      EXPECT_FALSE(r.wind_degraded()) << "step " << i;
+      EXPECT_FALSE(port::wind_degraded(r.flags)) << "step " << i;
     }
     const Vector3<S> w = sim.wind()(static_cast<S>(i + 1) * S(0.01), Vector3<S>::Zero());
     ASSERT_TRUE(std::isfinite(d(w.sum())));
@@ -195,7 +199,7 @@ TYPED_TEST(SensorWindTest, BadSamplesAreCaughtAndTheLastGoodValueHeld) {
       EXPECT_NEAR(d(w.y()), 2.0, 1e-6) << "step " << i;
     }
   }
-  const SensorWindHealth& h = sim.wind().health();
+  const port::SensorWindHealth& h = sim.wind().health();
   EXPECT_EQ(h.not_finite, 2u);
   EXPECT_EQ(h.too_large, 1u);
   EXPECT_EQ(h.rate_exceeded, 1u);
@@ -218,10 +222,10 @@ TYPED_TEST(SensorWindTest, StaleSensorHoldsThenFallsBackThenRecovers) {
     out = sample(t, 0, 3);
     return CHUTEDYN_WIND_READ_OK;
   };
-  SensorWindConfig<S> c;
+  port::SensorWindConfig<S> c;
   c.stale_timeout_s = S(0.5);
   c.hold_time_s = S(1.5);
-  using Wind = SensorWind<S, SteadyWind<S>>;
+  using Wind = port::SensorWind<S, SteadyWind<S>>;
   Simulator<S, Wind> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
                      Wind(sensor.hook(), c, SteadyWind<S>{Vector3<S>(0, -1, 0)})),
@@ -230,9 +234,9 @@ TYPED_TEST(SensorWindTest, StaleSensorHoldsThenFallsBackThenRecovers) {
   for (int i = 0; i < 700; ++i) {
     const StepResult<S> r = sim.step();
     ASSERT_TRUE(r.ok());
-    const bool stale = (r.flags & wind_flag::sensor_stale) != 0u;
-    const bool fallback = (r.flags & wind_flag::sensor_using_fallback) != 0u;
-    const bool holding = (r.flags & wind_flag::sensor_holding_last_good) != 0u;
+    const bool stale = (r.flags & port::sensor_flag::stale) != 0u;
+    const bool fallback = (r.flags & port::sensor_flag::using_fallback) != 0u;
+    const bool holding = (r.flags & port::sensor_flag::holding_last_good) != 0u;
     if (stale && first_stale < 0) first_stale = i;
     if (fallback && first_fallback < 0 && i > 10) first_fallback = i;
     if (first_fallback > 0 && !fallback && first_recovered < 0) first_recovered = i;
@@ -251,7 +255,7 @@ TYPED_TEST(SensorWindTest, StaleSensorHoldsThenFallsBackThenRecovers) {
   EXPECT_NEAR(d(sim.wind()(S(7.0), Vector3<S>::Zero()).y()), 3.0, 1e-5);
   ASSERT_EQ(sim.reset(), Status::ok);
   for (int i = 0; i < 300; ++i)
-    sim.step();
+    ASSERT_TRUE(sim.step().ok());
   EXPECT_NEAR(d(sim.wind()(S(3.0), Vector3<S>::Zero()).y()), -1.0, 1e-5);  // the fallback's
 }
 
@@ -260,34 +264,34 @@ TYPED_TEST(SensorWindTest, NoSampleYetUsesTheFallback) {
   const auto ref = load_reference<S>("flat-circular-still-air.json");
   ScriptedSensor sensor;
   sensor.script = [](std::uint64_t, chutedyn_wind_sample&) { return CHUTEDYN_WIND_READ_NO_DATA; };
-  Simulator<S, SensorWind<S>> sim;
+  Simulator<S, port::SensorWind<S>> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
-                     SensorWind<S>(sensor.hook(), SensorWindConfig<S>())),
+                     port::SensorWind<S>(sensor.hook(), port::SensorWindConfig<S>())),
             Status::ok);
   const StepResult<S> r = sim.step();
   ASSERT_TRUE(r.ok());
-  EXPECT_EQ(r.flags & (wind_flag::sensor_no_sample | wind_flag::sensor_using_fallback),
-            wind_flag::sensor_no_sample | wind_flag::sensor_using_fallback);
+  EXPECT_EQ(r.flags & (port::sensor_flag::no_sample | port::sensor_flag::using_fallback),
+            port::sensor_flag::no_sample | port::sensor_flag::using_fallback);
 }
 
 TYPED_TEST(SensorWindTest, BadConfigurationIsRefusedAtInit) {
   using S = TypeParam;
   const auto ref = load_reference<S>("flat-circular-still-air.json");
-  Simulator<S, SensorWind<S>> sim;
+  Simulator<S, port::SensorWind<S>> sim;
   chutedyn_wind_sensor none{nullptr, nullptr, nullptr};
   EXPECT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
-                     SensorWind<S>(none, SensorWindConfig<S>())),
+                     port::SensorWind<S>(none, port::SensorWindConfig<S>())),
             Status::sensor_missing_read);
   ScriptedSensor sensor = periodic(10000, [](std::uint64_t) { return 1.0f; });
   for (int k = 0; k < 4; ++k) {
-    SensorWindConfig<S> c;
+    port::SensorWindConfig<S> c;
     if (k == 0) c.max_speed_m_s = 0;
     if (k == 1) c.stale_timeout_s = std::numeric_limits<S>::quiet_NaN();
     if (k == 2) c.hold_time_s = S(-1);
     if (k == 3) c.max_rate_m_s2 = -S(1);
-    EXPECT_EQ(
-        sim.init(ref.params, ref.table, ref.initial, S(0.01), SensorWind<S>(sensor.hook(), c)),
-        Status::sensor_config_invalid)
+    EXPECT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
+                       port::SensorWind<S>(sensor.hook(), c)),
+              Status::sensor_config_invalid)
         << k;
   }
   EXPECT_NE(std::string(status_name(Status::sensor_config_invalid)).find("stale_timeout"),
@@ -307,8 +311,8 @@ TEST(WindLogTest, ParsesAndReportsBadLinesByNumber) {
       "0.2,1,2,0,1\n"
       "0.4,1,2,0,2\n"
       "0.5,1,2,0,0\n";
-  host::WindLog log;
-  ASSERT_TRUE(host::parse_wind_log(text, log));
+  port::host::WindLog log;
+  ASSERT_TRUE(port::host::parse_wind_log(text, log));
   ASSERT_EQ(log.samples.size(), 4u);
   EXPECT_EQ(log.samples[1].timestamp_us, 100000u);
   EXPECT_TRUE(std::isnan(log.samples[2].velocity_earth_m_s[0]));  // recorded NaN kept
@@ -320,16 +324,16 @@ TEST(WindLogTest, ParsesAndReportsBadLinesByNumber) {
   EXPECT_EQ(log.problems[2].line, 9u);
   EXPECT_EQ(log.problems[2].message, "time must increase from line to line");
   EXPECT_EQ(log.problems[3].line, 10u);
-  EXPECT_FALSE(host::parse_wind_log("time,u,v,w\n0,1,2,3\n", log));
+  EXPECT_FALSE(port::host::parse_wind_log("time,u,v,w\n0,1,2,3\n", log));
   EXPECT_EQ(log.problems.back().line, 1u);
   std::string error;
-  EXPECT_FALSE(host::load_wind_log("/nonexistent/wind.csv", log, error));
+  EXPECT_FALSE(port::host::load_wind_log("/nonexistent/wind.csv", log, error));
   EXPECT_NE(error.find("cannot open"), std::string::npos);
 }
 
 TEST(WindLogTest, ReplayReturnsTheLatestSampleAtOrBeforeNow) {
   const chutedyn_wind_sample samples[] = {sample(100000, 1), sample(200000, 2), sample(500000, 5)};
-  WindLogReplay replay(samples, 3);
+  port::WindLogReplay replay(samples, 3);
   chutedyn_wind_sensor hook = replay.hook();
   chutedyn_wind_sample s{};
   EXPECT_EQ(hook.read(hook.context, 50000, &s), CHUTEDYN_WIND_READ_NO_DATA);

@@ -26,10 +26,11 @@ WindMix<S> turbulent_mix(std::uint64_t seed) {
   dc.seed = seed;
   dc.w20_m_s = dryden_w20_m_s<S>(TurbulenceLevel::severe);
   dc.origin_altitude_m = S(300);
-  mix.set_dryden(DrydenTurbulence<S>(dc));
+  EXPECT_EQ(mix.set_dryden(DrydenTurbulence<S>(dc)), Status::ok);
   mix.add_steady(Vector3<S>(3, 1, 0));
-  mix.add_one_minus_cosine_gust(
-      OneMinusCosineGust<S>::make(S(4), S(1), S(6), Vector3<S>(0, 1, 0), GustShape::pulse));
+  EXPECT_EQ(mix.add_one_minus_cosine_gust(OneMinusCosineGust<S>::make(
+                S(4), S(1), S(6), Vector3<S>(0, 1, 0), GustShape::pulse)),
+            Status::ok);
   return mix;
 }
 
@@ -74,10 +75,16 @@ TYPED_TEST(SnapshotTest, RestoreAndStepRepeatsATurbulentRunBitForBit) {
   const Telemetry<S> again_frame = sim.telemetry();
   EXPECT_EQ(std::memcmp(&first_frame, &again_frame, sizeof first_frame), 0);
 
-  // A second simulator set up the same way but with another seed: the
-  // snapshot carries the generator's state, so the run is the original one.
+  // A second simulator set up the same way: the snapshot carries the
+  // generator's state, so the run is the original one wherever the second
+  // simulator had got to. One with another seed is configured differently
+  // (its reset() would start another sequence): refused.
+  Sim reseeded;
+  ASSERT_EQ(reseeded.init(ref.params, ref.table, ref.initial, S(0.01), turbulent_mix<S>(99)),
+            Status::ok);
+  EXPECT_EQ(reseeded.restore(buffer.data(), written), Status::snapshot_config_mismatch);
   Sim other;
-  ASSERT_EQ(other.init(ref.params, ref.table, ref.initial, S(0.01), turbulent_mix<S>(99)),
+  ASSERT_EQ(other.init(ref.params, ref.table, ref.initial, S(0.01), turbulent_mix<S>(7)),
             Status::ok);
   run(other, 123);
   ASSERT_EQ(other.restore(buffer.data(), written), Status::ok);
@@ -114,17 +121,17 @@ TYPED_TEST(SnapshotTest, SensorAdapterStateIsPartOfTheSnapshot) {
     log[k].velocity_earth_m_s[0] = static_cast<float>(k % 13) * 0.5f;
     log[k].valid = (k % 37 == 5) ? 0 : 1;  // an invalid sample now and then
   }
-  WindLogReplay replay(log.data(), log.size());
-  using Wind = SensorWind<S>;
+  port::WindLogReplay replay(log.data(), log.size());
+  using Wind = port::SensorWind<S>;
   Simulator<S, Wind> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
-                     Wind(replay.hook(), SensorWindConfig<S>())),
+                     Wind(replay.hook(), port::SensorWindConfig<S>())),
             Status::ok);
   run(sim, 300);
   std::array<unsigned char, 4096> buffer{};
   std::size_t written = 0;
   ASSERT_EQ(sim.snapshot(buffer.data(), buffer.size(), &written), Status::ok);
-  const SensorWindHealth health = sim.wind().health();
+  const port::SensorWindHealth health = sim.wind().health();
   const auto first = run(sim, 500);
   ASSERT_EQ(sim.restore(buffer.data(), written), Status::ok);
   EXPECT_EQ(sim.wind().health().samples_accepted, health.samples_accepted);

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "chutedyn/stability.hpp"
+#include "chutedyn/analysis/stability.hpp"
 #include "cli_support.hpp"
 #include "modes.hpp"
 #include "test_support.hpp"

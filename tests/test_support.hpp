@@ -9,7 +9,7 @@
 #include <type_traits>
 
 #include "case_file.hpp"
-#include "chutedyn/chutedyn.hpp"
+#include "chutedyn/analysis.hpp"
 
 namespace chutedyn::test {
 
@@ -70,8 +70,8 @@ Parameters<Scalar> plain_parameters() {
 template <typename Scalar>
 AeroTableData<Scalar> plain_table() {
   AeroTableData<Scalar> t;
-  t.add_point(Scalar(0), Scalar(0), Scalar(0.8), Scalar(0));
-  t.add_point(kPi<Scalar> / Scalar(2), Scalar(0), Scalar(0.3), Scalar(0));
+  EXPECT_EQ(t.add_point(Scalar(0), Scalar(0), Scalar(0.8), Scalar(0)), Status::ok);
+  EXPECT_EQ(t.add_point(kPi<Scalar> / Scalar(2), Scalar(0), Scalar(0.3), Scalar(0)), Status::ok);
   return t;
 }
 

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <limits>
 
-#include "chutedyn/trig.hpp"
+#include "chutedyn/math/trig.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {

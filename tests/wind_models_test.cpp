@@ -50,10 +50,10 @@ WindProfile<S> sounding() {
   // A dropsonde-like profile: calm at the ground, veering and rising.
   WindProfile<S> p;
   p.set_origin_altitude_m(S(1000));
-  p.add_point(S(0), Vector3<S>(0, 0, 0));
-  p.add_point(S(100), Vector3<S>(2, 1, 0));
-  p.add_point(S(350), Vector3<S>(5, 4, S(0.5)));
-  p.add_point(S(1200), Vector3<S>(9, 3, 0));
+  EXPECT_EQ(p.add_point(S(0), Vector3<S>(0, 0, 0)), Status::ok);
+  EXPECT_EQ(p.add_point(S(100), Vector3<S>(2, 1, 0)), Status::ok);
+  EXPECT_EQ(p.add_point(S(350), Vector3<S>(5, 4, S(0.5))), Status::ok);
+  EXPECT_EQ(p.add_point(S(1200), Vector3<S>(9, 3, 0)), Status::ok);
   return p;
 }
 
@@ -108,16 +108,16 @@ TYPED_TEST(WindModelsTest, ProfileErrorsAreNamed) {
   using S = TypeParam;
   WindProfile<S> p;
   EXPECT_EQ(p.validate(), Status::wind_profile_too_short);
-  p.add_point(S(0), Vector3<S>::Zero());
-  p.add_point(S(0), Vector3<S>::Zero());
+  EXPECT_EQ(p.add_point(S(0), Vector3<S>::Zero()), Status::ok);
+  EXPECT_EQ(p.add_point(S(0), Vector3<S>::Zero()), Status::ok);
   EXPECT_EQ(p.validate(), Status::wind_profile_not_monotonic);
   p.clear();
-  p.add_point(S(0), Vector3<S>::Zero());
-  p.add_point(S(10), Vector3<S>(std::numeric_limits<S>::quiet_NaN(), 0, 0));
+  EXPECT_EQ(p.add_point(S(0), Vector3<S>::Zero()), Status::ok);
+  EXPECT_EQ(p.add_point(S(10), Vector3<S>(std::numeric_limits<S>::quiet_NaN(), 0, 0)), Status::ok);
   EXPECT_EQ(p.validate(), Status::wind_profile_value_not_finite);
   WindProfile<S, 2> small;
-  small.add_point(S(0), Vector3<S>::Zero());
-  small.add_point(S(1), Vector3<S>::Zero());
+  EXPECT_EQ(small.add_point(S(0), Vector3<S>::Zero()), Status::ok);
+  EXPECT_EQ(small.add_point(S(1), Vector3<S>::Zero()), Status::ok);
   EXPECT_EQ(small.add_point(S(2), Vector3<S>::Zero()), Status::wind_profile_too_long);
 }
 
@@ -128,8 +128,8 @@ TYPED_TEST(WindModelsTest, UniformProfileRunsExactlyLikeSteadyWind) {
   const auto ref = load_reference<S>("flat-circular-still-air.json");
   const Vector3<S> wind(S(3), S(-2), S(0.5));
   WindProfile<S> p;
-  p.add_point(S(-5000), wind);
-  p.add_point(S(5000), wind);
+  EXPECT_EQ(p.add_point(S(-5000), wind), Status::ok);
+  EXPECT_EQ(p.add_point(S(5000), wind), Status::ok);
   Simulator<S, WindProfile<S>> a;
   Simulator<S, SteadyWind<S>> b;
   ASSERT_EQ(a.init(ref.params, ref.table, ref.initial, S(0.01), p), Status::ok);
@@ -183,8 +183,8 @@ TYPED_TEST(WindModelsTest, LeavingTheProfileIsVisibleInTheStepFlags) {
   const auto ref = load_reference<S>("flat-circular-still-air.json");
   WindProfile<S> p;
   p.set_origin_altitude_m(S(30));  // the ground is 30 m below the start
-  p.add_point(S(0), Vector3<S>(1, 0, 0));
-  p.add_point(S(100), Vector3<S>(4, 0, 0));
+  EXPECT_EQ(p.add_point(S(0), Vector3<S>(1, 0, 0)), Status::ok);
+  EXPECT_EQ(p.add_point(S(100), Vector3<S>(4, 0, 0)), Status::ok);
   Simulator<S, WindProfile<S>> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), p), Status::ok);
   int first_flagged = -1;

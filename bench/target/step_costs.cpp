@@ -41,9 +41,11 @@ __attribute__((noinline)) void spin(std::uint32_t n) {
   __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
 }
 
+// The copies take the steps the checked simulator (g_sim) takes; their
+// results are its own, so they are not looked at inside the measured window.
 __attribute__((noinline)) void step_copies() {
   for (Sim& s : g_copies)
-    s.step();
+    (void)s.step();
 }
 
 // Instructions per call of f(i) over K calls, net of an empty loop's cost.

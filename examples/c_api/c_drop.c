@@ -1,4 +1,4 @@
-#include <chutedyn/chutedyn.h>
+#include <chutedyn/c_api.h>
 #include <stdio.h>
 
 int main(void) {
@@ -18,7 +18,7 @@ int main(void) {
   if (s == CHUTEDYN_STATUS_OK) s = chutedyn_init(&sim, &p, &table, y, &config);
   for (int i = 0; i < 4000 && s == CHUTEDYN_STATUS_OK; ++i)
     s = chutedyn_step(&sim, wind, NULL);
-  chutedyn_get_state(&sim, y);
+  if (s == CHUTEDYN_STATUS_OK) s = chutedyn_get_state(&sim, y);
   printf("%s: x1 %.1f m, z1 %.1f m\n", chutedyn_status_name(s), y[CHUTEDYN_X1], y[CHUTEDYN_Z1]);
   return s == CHUTEDYN_STATUS_OK ? 0 : 1;
 }

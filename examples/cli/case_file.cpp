@@ -9,6 +9,9 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -147,63 +150,155 @@ std::string folder_of(const std::string& path) {
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
-bool read_canopy(const json& j, Case& c, std::string& err) {
-  Reader r(j, "canopy", err);
-  if (!r.only({"nominal_diameter", "inflated_diameter", "apex_to_centroid", "ellipsoid_axis_ratio",
-               "mass", "inertia_equatorial", "inertia_axial", "aero_table", "aero_grid",
-               "apparent_mass_coefficients", "plane_symmetry"}))
+// The keys of the parameter list (model/parameter_list.h).
+std::vector<std::string> parameter_keys() {
+  std::vector<std::string> keys;
+  Parameters<double> p;
+  for_each_parameter([&](const ParameterField& f, const auto& /*value*/) { keys.push_back(f.key); },
+                     p);
+  return keys;
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.size() >= prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
+}
+
+// The members an object of the parameters may have: the next part of every
+// parameter key under it, and the given others.
+std::vector<std::string> members_of(const std::string& object,
+                                    std::initializer_list<const char*> others) {
+  std::vector<std::string> members(others.begin(), others.end());
+  for (const std::string& key : parameter_keys()) {
+    if (!starts_with(key, object + ".")) continue;
+    const std::string rest = key.substr(object.size() + 1);
+    const std::string member = rest.substr(0, rest.find('.'));
+    if (std::find(members.begin(), members.end(), member) == members.end())
+      members.push_back(member);
+  }
+  return members;
+}
+
+// A flag whose key names an object is that object's presence.
+bool names_an_object(const std::string& key) {
+  for (const std::string& k : parameter_keys())
+    if (starts_with(k, key + ".")) return true;
+  return false;
+}
+
+// Checks that the parameters' object at `path` (if the document has it)
+// holds only known members, and so the objects under it.
+bool check_members(const json& root, const std::string& path,
+                   std::initializer_list<const char*> others, std::string& err) {
+  const json* at = &root;
+  std::string rest = path;
+  while (!rest.empty()) {
+    const std::string part = rest.substr(0, rest.find('.'));
+    rest = rest.find('.') == std::string::npos ? "" : rest.substr(rest.find('.') + 1);
+    if (!at->is_object() || !at->contains(part)) return true;  // absent: nothing to check
+    at = &at->at(part);
+  }
+  if (!at->is_object()) {
+    err = path + ": expected an object, got " + type_name(*at);
     return false;
+  }
+  std::vector<std::string> allowed = members_of(path, others);
+  for (auto it = at->begin(); it != at->end(); ++it) {
+    if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
+      err = path + "." + it.key() + ": unknown key";
+      return false;
+    }
+    if (it.value().is_object() && names_an_object(path + "." + it.key()) &&
+        !check_members(root, path + "." + it.key(), {}, err))
+      return false;
+  }
+  return true;
+}
+
+// One parameter by its key: the object holding it is looked for along the
+// key's parts; a missing object (an optional one such as
+// canopy.apparent_mass_coefficients) leaves the field at its default.
+template <typename T>
+bool read_parameter(const json& root, const ParameterField& field, T& value, std::string& err) {
+  const std::string key = field.key;
+  const std::string parent = key.substr(0, key.rfind('.'));
+  const std::string leaf = key.substr(key.rfind('.') + 1);
+  const json* at = &root;
+  std::string rest = parent;
+  while (!rest.empty()) {
+    const std::string part = rest.substr(0, rest.find('.'));
+    rest = rest.find('.') == std::string::npos ? "" : rest.substr(rest.find('.') + 1);
+    if (!at->contains(part)) return true;
+    at = &at->at(part);
+    if (!at->is_object()) return true;  // check_members named it
+  }
+  Reader r(*at, parent, err);
+  const bool required = field.presence == ParameterPresence::REQUIRED;
+  if constexpr (std::is_same_v<T, bool>) {
+    if (names_an_object(key)) {
+      value = r.has(leaf.c_str());
+      return !value || r.object(leaf.c_str(), true) != nullptr;
+    }
+    return r.boolean(leaf.c_str(), value, required);
+  } else if constexpr (std::is_enum_v<T>) {
+    std::string text;
+    if (!r.has(leaf.c_str())) return !required || r.text(leaf.c_str(), text, true);
+    if (!r.text(leaf.c_str(), text, true)) return false;
+    const auto& names = EnumInfo<T>::names;
+    std::string choices;
+    for (std::size_t i = 0; i < EnumInfo<T>::count; ++i) {
+      if (text == names[i]) {
+        value = static_cast<T>(i);
+        return true;
+      }
+      choices += std::string(i == 0 ? "" : " or ") + names[i];
+    }
+    err = key + ": \"" + text + "\" is not " + choices;
+    return false;
+  } else {
+    return r.number(leaf.c_str(), value, required);
+  }
+}
+
+// Every parameter of the list, then the rules between keys.
+bool read_parameters(const json& root, Case& c, std::string& err) {
+  if (!(check_members(root, "canopy", {"aero_table", "aero_grid"}, err) &&
+        check_members(root, "payload", {}, err) &&
+        check_members(root, "environment", {"origin_altitude"}, err) &&
+        check_members(root, "model", {"attitude"}, err)))
+    return false;
+  bool ok = true;
+  for_each_parameter([&](const ParameterField& field,
+                         auto& value) { ok = ok && read_parameter(root, field, value, err); },
+                     c.params);
+  if (!ok) return false;
+  const Parameters<double>& p = c.params;
+  if (p.environment.atmosphere == AtmosphereModel::constant_density &&
+      root.contains("environment") && root.at("environment").contains("origin_altitude_msl")) {
+    err = "environment.origin_altitude_msl: only with \"atmosphere\": \"us1976\"";
+    return false;
+  }
+  if (p.table_includes_munk_moment && p.equations_of_motion != EquationsOfMotion::kirchhoff) {
+    err = "model.table_includes_munk_moment: only with \"equations_of_motion\": \"kirchhoff\"";
+    return false;
+  }
+  return true;
+}
+
+// The canopy's aerodynamic data: exactly one of the table and the grid.
+bool read_aero_paths(const json& j, Case& c, std::string& err) {
+  Reader r(j, "canopy", err);
   std::string table, grid;
-  // One of the two: the single-angle table or the two-angle grid.
   if (r.has("aero_table") == r.has("aero_grid")) {
     err = "canopy: give exactly one of aero_table and aero_grid";
     return false;
   }
-  if (!(r.number("nominal_diameter", c.nominal_diameter, true) &&
-        r.number("inflated_diameter", c.inflated_diameter, true) &&
-        r.number("apex_to_centroid", c.apex_to_centroid, true) &&
-        r.number("ellipsoid_axis_ratio", c.ellipsoid_axis_ratio, false) &&
-        r.number("mass", c.canopy_mass, true) &&
-        r.number("inertia_equatorial", c.canopy_inertia_equatorial, true) &&
-        r.number("inertia_axial", c.canopy_inertia_axial, true) &&
-        r.text("aero_table", table, false) && r.text("aero_grid", grid, false)))
-    return false;
-  if (r.has("apparent_mass_coefficients")) {
-    const json* k = r.object("apparent_mass_coefficients", false);
-    if (k == nullptr) return false;
-    Reader rk(*k, "canopy.apparent_mass_coefficients", err);
-    if (!(rk.only({"k1", "k3", "k1p", "k3p"}) && rk.number("k1", c.k1, true) &&
-          rk.number("k3", c.k3, true) && rk.number("k1p", c.k1p, true) &&
-          rk.number("k3p", c.k3p, true)))
-      return false;
-    c.has_apparent_mass = true;
-  }
-  if (r.has("plane_symmetry")) {
-    const json* k = r.object("plane_symmetry", false);
-    if (k == nullptr) return false;
-    Reader rk(*k, "canopy.plane_symmetry", err);
-    if (!(rk.only({"inertia_y", "k2", "k2p"}) && rk.number("inertia_y", c.inertia_y, true) &&
-          rk.number("k2", c.k2, true) && rk.number("k2p", c.k2p, true)))
-      return false;
-    c.plane_symmetric = true;
-  }
+  if (!(r.text("aero_table", table, false) && r.text("aero_grid", grid, false))) return false;
   const auto resolve = [&](const std::string& f) {
     return f.empty() ? f : (f[0] == '/' ? f : folder_of(c.path) + f);
   };
   c.aero_table_path = resolve(table);
   c.aero_grid_path = resolve(grid);
   return true;
-}
-
-bool read_payload(const json& j, Case& c, std::string& err) {
-  Reader r(j, "payload", err);
-  return r.only({"mass", "distance", "drag_coefficient", "reference_area", "inertia_equatorial",
-                 "inertia_axial"}) &&
-         r.number("mass", c.payload_mass, true) && r.number("distance", c.payload_distance, true) &&
-         r.number("drag_coefficient", c.payload_cd, true) &&
-         r.number("reference_area", c.payload_area, true) &&
-         r.number("inertia_equatorial", c.payload_inertia_equatorial, true) &&
-         r.number("inertia_axial", c.payload_inertia_axial, true);
 }
 
 bool read_initial(const json& j, Case& c, std::string& err) {
@@ -296,7 +391,9 @@ bool read_wind_source(const json& j, const std::string& where, WindSourceSpec& w
     }
     if (w.points.size() < 2) return fail("points", "needs at least 2 points");
     if (w.points.size() > kWindProfileCapacity)
-      return fail("points", "more points than CHUTEDYN_WIND_PROFILE_CAPACITY (64)");
+      return fail("points", ("more points than CHUTEDYN_WIND_PROFILE_CAPACITY (" +
+                             std::to_string(kWindProfileCapacity) + ")")
+                                .c_str());
     return true;
   }
   if (type == "dryden") {
@@ -381,7 +478,8 @@ bool read_wind(const json& j, Case& c, std::string& err) {
       return false;
     }
     if (half_sines > WindMix<double>::kMaxGusts || one_minus_cosines > WindMix<double>::kMaxGusts) {
-      err = where + ": a sum holds at most 4 gusts of each kind";
+      err = where + ": a sum holds at most " + std::to_string(WindMix<double>::kMaxGusts) +
+            " gusts of each kind";
       return false;
     }
     c.wind.sources.push_back(w);
@@ -425,48 +523,23 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
     const json* e = r.object("environment", false);
     if (e == nullptr) return false;
     Reader re(*e, "environment", err);
-    if (!(re.only({"rho", "g", "origin_altitude", "atmosphere", "origin_altitude_msl"}) &&
-          re.number("rho", c.rho, false) && re.number("g", c.g, false) &&
-          re.number("origin_altitude", c.origin_altitude, false) &&
-          re.text("atmosphere", c.atmosphere, false) &&
-          re.number("origin_altitude_msl", c.origin_altitude_msl, false)))
-      return false;
-    if (c.atmosphere != "constant" && c.atmosphere != "us1976") {
-      err = "environment.atmosphere: \"" + c.atmosphere + "\" is not constant or us1976";
-      return false;
-    }
-    if (c.atmosphere == "constant" && e->contains("origin_altitude_msl")) {
-      err = "environment.origin_altitude_msl: only with \"atmosphere\": \"us1976\"";
-      return false;
-    }
+    if (!re.number("origin_altitude", c.origin_altitude, false)) return false;
   }
   if (r.has("model")) {
     const json* m = r.object("model", false);
     if (m == nullptr) return false;
     Reader rm(*m, "model", err);
-    if (!(rm.only({"equations_of_motion", "table_includes_munk_moment", "attitude"}) &&
-          rm.text("attitude", c.attitude, false) &&
-          rm.text("equations_of_motion", c.equations_of_motion, false) &&
-          rm.boolean("table_includes_munk_moment", c.table_includes_munk_moment, false)))
-      return false;
-    if (c.equations_of_motion != "paper" && c.equations_of_motion != "kirchhoff") {
-      err =
-          "model.equations_of_motion: \"" + c.equations_of_motion + "\" is not paper or kirchhoff";
-      return false;
-    }
+    if (!rm.text("attitude", c.attitude, false)) return false;
     if (c.attitude != "euler" && c.attitude != "quaternion") {
       err = "model.attitude: \"" + c.attitude + "\" is not euler or quaternion";
       return false;
     }
-    if (c.table_includes_munk_moment && c.equations_of_motion != "kirchhoff") {
-      err = "model.table_includes_munk_moment: only with \"equations_of_motion\": \"kirchhoff\"";
-      return false;
-    }
   }
   const json* canopy = r.object("canopy", true);
-  if (canopy == nullptr || !read_canopy(*canopy, c, err)) return false;
+  if (canopy == nullptr) return false;
   const json* payload = r.object("payload", true);
-  if (payload == nullptr || !read_payload(*payload, c, err)) return false;
+  if (payload == nullptr || !read_parameters(root, c, err) || !read_aero_paths(*canopy, c, err))
+    return false;
   if (r.has("initial")) {
     const json* initial = r.object("initial", false);
     if (initial == nullptr || !read_initial(*initial, c, err)) return false;
@@ -646,7 +719,7 @@ bool load_case(const std::string& path, Case& out, std::string& error) {
   }
   // The physical checks of the core, in double, so they are reported here
   // with the file name before anything runs.
-  const Status s = make_parameters<double>(c).validate();
+  const Status s = c.params.validate();
   if (s != Status::ok) {
     error = path + ": " + status_name(s);
     return false;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "chutedyn/chutedyn.hpp"
@@ -47,26 +48,15 @@ struct CaseWindSpec {
 struct Case {
   std::string path;  // the case file as given
   std::string name, description;
-  double rho = 1.225, g = 9.80665;
-  double origin_altitude = 0;                 // altitude above ground of the Earth origin, m
-  std::string atmosphere = "constant";        // or "us1976" (lib/docs/atmosphere.md)
-  double origin_altitude_msl = 0;             // altitude above mean sea level of the origin, m
-  std::string equations_of_motion = "paper";  // or "kirchhoff" (lib/docs/kirchhoff.md)
-  bool table_includes_munk_moment = false;    // kirchhoff only
-  std::string attitude = "euler";             // or "quaternion" (lib/docs/quaternion.md)
-  double nominal_diameter = 0, inflated_diameter = 0, apex_to_centroid = 0;
-  double ellipsoid_axis_ratio = 0.5;
-  double canopy_mass = 0, canopy_inertia_equatorial = 0, canopy_inertia_axial = 0;
-  std::string aero_table_path;  // resolved against the case file's folder
-  std::vector<TableRow> table;  // empty when the grid is given
-  std::string aero_grid_path;   // canopy.aero_grid (lib/docs/plane_symmetry.md), or empty
+  // Every physical parameter, read by its key (model/parameter_list.h), in
+  // double; make_parameters<S>() gives them in another scalar.
+  Parameters<double> params{};
+  double origin_altitude = 0;      // altitude above ground of the Earth origin, m
+  std::string attitude = "euler";  // or "quaternion" (lib/docs/quaternion.md)
+  std::string aero_table_path;     // resolved against the case file's folder
+  std::vector<TableRow> table;     // empty when the grid is given
+  std::string aero_grid_path;      // canopy.aero_grid (lib/docs/plane_symmetry.md), or empty
   std::vector<GridRow> grid;
-  bool has_apparent_mass = false;
-  double k1 = 0, k3 = 0, k1p = 0, k3p = 0;
-  bool plane_symmetric = false;  // canopy.plane_symmetry (lib/docs/plane_symmetry.md)
-  double inertia_y = 0, k2 = 0, k2p = 0;
-  double payload_mass = 0, payload_distance = 0, payload_cd = 0, payload_area = 0;
-  double payload_inertia_equatorial = 0, payload_inertia_axial = 0;
   // Initial state, SI and radians (the file's _deg keys converted).
   std::array<double, 12> initial{};
   CaseWindSpec wind;
@@ -86,34 +76,16 @@ bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::
 // Reads a two-angle grid CSV (kAeroGridHeader), alpha-major.
 bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::string& error);
 
+// The case's parameters in Scalar, field by field.
 template <typename Scalar>
 Parameters<Scalar> make_parameters(const Case& c) {
-  const auto s = [](double x) { return static_cast<Scalar>(x); };
   Parameters<Scalar> p;
-  p.environment.air_density_kg_m3 = s(c.rho);
-  p.environment.gravity_m_s2 = s(c.g);
-  p.environment.atmosphere =
-      c.atmosphere == "us1976" ? AtmosphereModel::us1976 : AtmosphereModel::constant_density;
-  p.environment.origin_altitude_msl_m = s(c.origin_altitude_msl);
-  p.equations_of_motion = c.equations_of_motion == "kirchhoff" ? EquationsOfMotion::kirchhoff
-                                                               : EquationsOfMotion::paper;
-  p.table_includes_munk_moment = c.table_includes_munk_moment;
-  p.canopy.nominal_diameter_m = s(c.nominal_diameter);
-  p.canopy.inflated_diameter_m = s(c.inflated_diameter);
-  p.canopy.apex_to_centroid_m = s(c.apex_to_centroid);
-  p.canopy.ellipsoid_axis_ratio = s(c.ellipsoid_axis_ratio);
-  p.canopy.mass_kg = s(c.canopy_mass);
-  p.canopy.inertia_equatorial_kg_m2 = s(c.canopy_inertia_equatorial);
-  p.canopy.inertia_axial_kg_m2 = s(c.canopy_inertia_axial);
-  p.canopy.override_apparent_mass = c.has_apparent_mass;
-  p.canopy.apparent_mass = {s(c.k1), s(c.k3), s(c.k1p), s(c.k3p)};
-  p.canopy.plane_symmetry = {c.plane_symmetric, s(c.inertia_y), s(c.k2), s(c.k2p)};
-  p.payload.mass_kg = s(c.payload_mass);
-  p.payload.distance_m = s(c.payload_distance);
-  p.payload.drag_coefficient = s(c.payload_cd);
-  p.payload.reference_area_m2 = s(c.payload_area);
-  p.payload.inertia_equatorial_kg_m2 = s(c.payload_inertia_equatorial);
-  p.payload.inertia_axial_kg_m2 = s(c.payload_inertia_axial);
+  for_each_parameter(
+      [](const ParameterField& /*field*/, auto& to, const auto& from) {
+        using T = std::remove_reference_t<decltype(to)>;
+        to = static_cast<T>(from);
+      },
+      p, c.params);
   return p;
 }
 

@@ -28,33 +28,35 @@ std::vector<DropInput> drop_inputs(const Case& c) {
   std::vector<DropInput> in;
   // Lamb's coefficients as the core would compute them, made explicit so
   // that each can be varied alone.
-  ApparentMassCoefficients<double> k{c.k1, c.k3, c.k1p, c.k3p};
-  if (!c.has_apparent_mass) k = lamb_coefficients(c.ellipsoid_axis_ratio);
+  const CanopyParameters<double>& canopy = c.params.canopy;
+  ApparentMassCoefficients<double> k = canopy.apparent_mass;
+  if (!canopy.override_apparent_mass) k = lamb_coefficients(canopy.ellipsoid_axis_ratio);
   const auto apparent = [k](int which) {
     return [k, which](Case& x, double v) {
-      if (!x.has_apparent_mass) {  // the first one set: all four become explicit
-        x.has_apparent_mass = true;
-        x.k1 = k.k1;
-        x.k3 = k.k3;
-        x.k1p = k.k1p;
-        x.k3p = k.k3p;
+      CanopyParameters<double>& xc = x.params.canopy;
+      if (!xc.override_apparent_mass) {  // the first one set: all four become explicit
+        xc.override_apparent_mass = true;
+        xc.apparent_mass = k;
       }
-      (which == 0 ? x.k1 : which == 1 ? x.k3 : which == 2 ? x.k1p : x.k3p) = v;
+      ApparentMassCoefficients<double>& a = xc.apparent_mass;
+      (which == 0 ? a.k1 : which == 1 ? a.k3 : which == 2 ? a.k1p : a.k3p) = v;
     };
   };
   in.push_back({"canopy.apparent_mass.k1", k.k1, false, apparent(0)});
   in.push_back({"canopy.apparent_mass.k3", k.k3, false, apparent(1)});
   in.push_back({"canopy.apparent_mass.k1p", k.k1p, false, apparent(2)});
   in.push_back({"canopy.apparent_mass.k3p", k.k3p, false, apparent(3)});
-  in.push_back({"canopy.mass", c.canopy_mass, false, [](Case& x, double v) { x.canopy_mass = v; }});
-  in.push_back({"canopy.inertia_equatorial", c.canopy_inertia_equatorial, false,
-                [](Case& x, double v) { x.canopy_inertia_equatorial = v; }});
-  in.push_back(
-      {"payload.mass", c.payload_mass, false, [](Case& x, double v) { x.payload_mass = v; }});
-  in.push_back({"payload.distance", c.payload_distance, false,
-                [](Case& x, double v) { x.payload_distance = v; }});
-  in.push_back({"payload.drag_coefficient", c.payload_cd, false,
-                [](Case& x, double v) { x.payload_cd = v; }});
+  in.push_back({"canopy.mass", canopy.mass_kg, false,
+                [](Case& x, double v) { x.params.canopy.mass_kg = v; }});
+  in.push_back({"canopy.inertia_equatorial", canopy.inertia_equatorial_kg_m2, false,
+                [](Case& x, double v) { x.params.canopy.inertia_equatorial_kg_m2 = v; }});
+  const PayloadParameters<double>& payload = c.params.payload;
+  in.push_back({"payload.mass", payload.mass_kg, false,
+                [](Case& x, double v) { x.params.payload.mass_kg = v; }});
+  in.push_back({"payload.distance", payload.distance_m, false,
+                [](Case& x, double v) { x.params.payload.distance_m = v; }});
+  in.push_back({"payload.drag_coefficient", payload.drag_coefficient, false,
+                [](Case& x, double v) { x.params.payload.drag_coefficient = v; }});
   // The table's columns scaled by a factor (1 in the case as written).
   const std::vector<TableRow> table = c.table;
   const auto scale = [table](int column) {

@@ -78,8 +78,9 @@ std::string format_modes(const Case& c, const std::vector<TrimModes>& trims) {
   const double rad = 180.0 / M_PI;
   std::string r = "# chutedyn modes: " + c.name + "\n";
   r += "# steady descents in still air (the case's wind is not used)";
-  r += c.atmosphere == "us1976" ? ", density of the standard atmosphere at the origin\n"
-                                : ", constant density\n";
+  r += c.params.environment.atmosphere == AtmosphereModel::us1976
+           ? ", density of the standard atmosphere at the origin\n"
+           : ", constant density\n";
   r += c.grid.empty()
            ? "# theta >= 0 shown; each trim at an incidence has its mirror image at -theta\n"
            : "# two-angle grid: the trims in the x-z plane, theta of either sign (no mirror "

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "case_file.hpp"
-#include "chutedyn/stability.hpp"
+#include "chutedyn/analysis/stability.hpp"
 
 namespace chutedyn::host {
 

@@ -1,5 +1,7 @@
 #include "run_case.hpp"
 
+#include "chutedyn/analysis.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -80,7 +82,7 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
       return RunStatus::failed;
     }
     out.table_range_left = out.table_range_left || (r.flags & step_flag::table_range_left) != 0u;
-    out.wind_flags |= r.flags & ~(step_flag::wind_source_first - 1u);
+    out.wind_flags |= r.flags & (step_flag::wind_model_mask | step_flag::port_mask);
   }
   out.steps = sim.step_count();
   return RunStatus::ok;

@@ -6,8 +6,9 @@
 #include "chutedyn/chutedyn.hpp"
 #include "chutedyn/port/sensor_wind.hpp"
 
-using CoreSimulator = chutedyn::Simulator<chutedyn::Real, chutedyn::SensorWind<chutedyn::Real>>;
-template class chutedyn::Simulator<chutedyn::Real, chutedyn::SensorWind<chutedyn::Real>>;
+using CoreSimulator =
+    chutedyn::Simulator<chutedyn::Real, chutedyn::port::SensorWind<chutedyn::Real>>;
+template class chutedyn::Simulator<chutedyn::Real, chutedyn::port::SensorWind<chutedyn::Real>>;
 
 extern "C" __attribute__((noinline)) unsigned chutedyn_core_step(void* simulator) {
   return static_cast<CoreSimulator*>(simulator)->step().flags;

@@ -6,7 +6,7 @@
 // The wind comes the way flight software gets it: an anemometer (simulated)
 // sends NMEA 0183 MWV sentences over a 4800 baud UART (simulated, a FIFO),
 // the firmware drains the bytes every step into the NMEA sensor backend, and
-// the simulator reads it through the checked SensorWind adapter. The case is
+// the simulator reads it through the checked port::SensorWind adapter. The case is
 // still air, so the sensor reports calm, and the trajectory must be the host
 // CLI's still-air run (CI compares them).
 //
@@ -27,7 +27,7 @@
 namespace {
 
 using S = chutedyn::Real;
-using Wind = chutedyn::SensorWind<S>;
+using Wind = chutedyn::port::SensorWind<S>;
 
 // Static storage: the simulator is the firmware's largest object and does not
 // belong on the stack.
@@ -124,7 +124,7 @@ int main() {
   const S h = c(drop_case::step_s);
   const Status s =
       g_sim.init(drop_case::parameters<S>(), table, drop_case::initial_state<S>(), h,
-                 Wind(chutedyn_nmea_wind_sensor_hook(&g_anemometer), SensorWindConfig<S>()));
+                 Wind(chutedyn_nmea_wind_sensor_hook(&g_anemometer), port::SensorWindConfig<S>()));
   if (s != Status::ok) {
     std::printf("# init failed: %s\n", status_name(s));
     return 2;

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "chutedyn/snapshot.hpp"  // snapshot_format::crc32
+#include "chutedyn/sim/snapshot.hpp"  // snapshot_format::crc32
 
 namespace chutedyn::trainer {
 namespace {

@@ -29,7 +29,7 @@ namespace {
 
 using namespace chutedyn;
 using S = double;
-using Wind = SensorWind<S, SteadyWind<S>>;
+using Wind = port::SensorWind<S, SteadyWind<S>>;
 
 constexpr S kStep = 0.01;
 constexpr int kSteps = 4000;  // 40 s
@@ -40,7 +40,7 @@ std::string flag_names(std::uint32_t flags) {
     const std::uint32_t bit = 1u << b;
     if ((flags & bit) == 0u) continue;
     if (!s.empty()) s += ", ";
-    s += wind_flag::name(bit);
+    s += port::sensor_flag::name(bit);
   }
   return s.empty() ? "healthy" : s;
 }
@@ -61,7 +61,7 @@ bool fly(Simulator<S, Wind>& sim, const char* label, Trace& trace,
       return false;
     }
     const std::uint32_t f =
-        r.flags & (wind_flag::sensor_fault_mask | wind_flag::sensor_degraded_mask);
+        r.flags & (port::sensor_flag::fault_mask | port::sensor_flag::degraded_mask);
     if (f != shown) {
       std::printf("  t = %6.2f s  %s\n", static_cast<double>(i) * kStep, flag_names(f).c_str());
       shown = f;
@@ -73,7 +73,7 @@ bool fly(Simulator<S, Wind>& sim, const char* label, Trace& trace,
   return true;
 }
 
-void print_health(const SensorWindHealth& h) {
+void print_health(const port::SensorWindHealth& h) {
   std::printf(
       "  health: accepted %u, no sample %u, invalid %u, not finite %u, too large %u, rate %u, "
       "time regressed %u; stale %u steps, holding %u steps, fallback %u steps\n",
@@ -101,7 +101,8 @@ std::string mwv_for(double vx, double vy) {
   return sentence(body);
 }
 
-bool plot(const std::string& prefix, const host::WindLog& log, const Trace& a, const Trace& b) {
+bool plot(const std::string& prefix, const port::host::WindLog& log, const Trace& a,
+          const Trace& b) {
   std::string script = "$log << EOD\n";
   char buf[96];
   for (const chutedyn_wind_sample& s : log.samples) {
@@ -158,25 +159,25 @@ int main(int argc, char** argv) {
     return 2;
   }
   AeroTableData<S> table;
-  host::make_table<S>(c, table);
+  if (host::make_table<S>(c, table) != Status::ok) return 2;
   const Parameters<S> params = host::make_parameters<S>(c);
   const InitialState<S> initial = host::make_initial_state<S>(c);
 
-  SensorWindConfig<S> config;  // linear interpolation, 75 m/s, 100 m/s^2
+  port::SensorWindConfig<S> config;  // linear interpolation, 75 m/s, 100 m/s^2
   config.stale_timeout_s = 0.5;
   config.hold_time_s = 1.5;
   const SteadyWind<S> forecast{Vector3<S>(0, 4, 0)};  // the fallback: the forecast wind
 
   // 1. Recorded log.
-  host::WindLog log;
-  if (!host::load_wind_log(log_path, log, error)) {
+  port::host::WindLog log;
+  if (!port::host::load_wind_log(log_path, log, error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 2;
   }
   std::printf("1. wind log %s: %zu samples\n", log_path.c_str(), log.samples.size());
-  for (const host::WindLogProblem& p : log.problems)
+  for (const port::host::WindLogProblem& p : log.problems)
     std::printf("  line %zu skipped: %s\n", p.line, p.message.c_str());
-  WindLogReplay replay(log.samples.data(), log.samples.size());
+  port::WindLogReplay replay(log.samples.data(), log.samples.size());
   Simulator<S, Wind> sim;
   Status s = sim.init(params, table, initial, kStep, Wind(replay.hook(), config, forecast));
   if (s != Status::ok) {

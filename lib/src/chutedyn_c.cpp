@@ -1,7 +1,7 @@
-// The compiled part of the C API (lib/include/chutedyn/chutedyn.h): the
+// The compiled part of the C API (lib/include/chutedyn/c_api.h): the
 // fixed-step Simulator with an InputWind, placed in the caller's storage.
 // Built with -fno-exceptions -fno-rtti; allocates nothing.
-#include "chutedyn/chutedyn.h"
+#include "chutedyn/c_api.h"
 
 #include <cmath>
 #include <cstddef>
@@ -40,109 +40,60 @@ static_assert(CHUTEDYN_TABLE_MAX_POINTS == chutedyn::kTableCapacity,
               "CHUTEDYN_TABLE_MAX_POINTS differs from CHUTEDYN_TABLE_CAPACITY");
 static_assert(CHUTEDYN_STATE_SIZE == chutedyn::kStateSize, "state size");
 
-// The telemetry struct has the C++ layout, field by field (when the header's
-// scalar is the library's, which is the case in this translation unit).
-#define CHUTEDYN_SAME_FIELD(field)                                                         \
-  static_assert(                                                                           \
-      offsetof(chutedyn_telemetry, field) == offsetof(chutedyn::Telemetry<Scalar>, field), \
-      "chutedyn_telemetry." #field " is not where Telemetry has it")
-CHUTEDYN_SAME_FIELD(step_count);
-CHUTEDYN_SAME_FIELD(time_s);
-CHUTEDYN_SAME_FIELD(state);
-CHUTEDYN_SAME_FIELD(attitude_rad);
-CHUTEDYN_SAME_FIELD(alpha_c_rad);
-CHUTEDYN_SAME_FIELD(alpha_p_rad);
-CHUTEDYN_SAME_FIELD(airspeed_c_m_s);
-CHUTEDYN_SAME_FIELD(airspeed_p_m_s);
-CHUTEDYN_SAME_FIELD(force_body_n);
-CHUTEDYN_SAME_FIELD(moment_body_n_m);
-CHUTEDYN_SAME_FIELD(max_error_estimate);
-CHUTEDYN_SAME_FIELD(flags);
-CHUTEDYN_SAME_FIELD(status);
-#undef CHUTEDYN_SAME_FIELD
-static_assert(sizeof(chutedyn_telemetry) == sizeof(chutedyn::Telemetry<Scalar>), "telemetry size");
-
-// The shared status values are the C++ ones.
-#define CHUTEDYN_SAME_STATUS(c_name, cpp_name) \
-  static_assert(static_cast<int>(c_name) == static_cast<int>(Status::cpp_name), #cpp_name)
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_OK, ok);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_CANOPY_NOMINAL_DIAMETER_INVALID,
-                     canopy_nominal_diameter_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_CANOPY_INFLATED_DIAMETER_INVALID,
-                     canopy_inflated_diameter_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_CANOPY_APEX_TO_CENTROID_INVALID,
-                     canopy_apex_to_centroid_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_CANOPY_AXIS_RATIO_INVALID, canopy_axis_ratio_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_CANOPY_MASS_INVALID, canopy_mass_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_CANOPY_INERTIA_EQUATORIAL_INVALID,
-                     canopy_inertia_equatorial_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_CANOPY_INERTIA_AXIAL_INVALID, canopy_inertia_axial_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_APPARENT_MASS_OVERRIDE_INVALID,
-                     apparent_mass_override_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PAYLOAD_MASS_INVALID, payload_mass_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PAYLOAD_DISTANCE_INVALID, payload_distance_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PAYLOAD_DRAG_COEFFICIENT_INVALID,
-                     payload_drag_coefficient_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PAYLOAD_REFERENCE_AREA_INVALID,
-                     payload_reference_area_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PAYLOAD_INERTIA_EQUATORIAL_INVALID,
-                     payload_inertia_equatorial_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PAYLOAD_INERTIA_AXIAL_INVALID, payload_inertia_axial_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AIR_DENSITY_INVALID, air_density_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_GRAVITY_INVALID, gravity_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TOTAL_MASS_NOT_POSITIVE, total_mass_not_positive);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PITCH_COUPLING_SINGULAR, pitch_coupling_singular);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AXIAL_INERTIA_NOT_POSITIVE, axial_inertia_not_positive);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TABLE_TOO_SHORT, table_too_short);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TABLE_TOO_LONG, table_too_long);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TABLE_VALUE_NOT_FINITE, table_value_not_finite);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TABLE_START_NOT_ZERO, table_start_not_zero);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TABLE_NOT_MONOTONIC, table_not_monotonic);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TABLE_END_BELOW_90_DEG, table_end_below_90_deg);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TABLE_END_ABOVE_180_DEG, table_end_above_180_deg);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_PARAMETER_INVALID, wind_parameter_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_PROFILE_TOO_SHORT, wind_profile_too_short);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_PROFILE_TOO_LONG, wind_profile_too_long);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_PROFILE_VALUE_NOT_FINITE, wind_profile_value_not_finite);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_PROFILE_NOT_MONOTONIC, wind_profile_not_monotonic);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TURBULENCE_PARAMETER_INVALID, turbulence_parameter_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_SUM_FULL, wind_sum_full);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SENSOR_CONFIG_INVALID, sensor_config_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SENSOR_MISSING_READ, sensor_missing_read);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_NOT_INITIALISED, not_initialised);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_INITIAL_STATE_NOT_FINITE, initial_state_not_finite);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_STEP_SIZE_INVALID, step_size_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_EULER_SINGULARITY, euler_singularity);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_NOT_FINITE, wind_not_finite);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_STATE_NOT_FINITE, state_not_finite);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TOLERANCE_INVALID, tolerance_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_STEP_SIZE_UNDERFLOW, step_size_underflow);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TIME_NOT_ON_GRID, time_not_on_grid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SNAPSHOT_BUFFER_TOO_SMALL, snapshot_buffer_too_small);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SNAPSHOT_NOT_A_SNAPSHOT, snapshot_not_a_snapshot);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SNAPSHOT_VERSION_UNSUPPORTED, snapshot_version_unsupported);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SNAPSHOT_PLATFORM_MISMATCH, snapshot_platform_mismatch);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SNAPSHOT_CONFIG_MISMATCH, snapshot_config_mismatch);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SNAPSHOT_CORRUPT, snapshot_corrupt);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_SNAPSHOT_VALUE_INVALID, snapshot_value_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_WIND_MODE_INVALID, wind_mode_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_ATMOSPHERE_INVALID, atmosphere_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_ALTITUDE_OUTSIDE_ATMOSPHERE, altitude_outside_atmosphere);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_TRIM_NOT_CONVERGED, trim_not_converged);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_EIGENVALUES_NOT_CONVERGED, eigenvalues_not_converged);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_PLANE_SYMMETRY_INVALID, plane_symmetry_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID, equations_of_motion_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_SHAPE_INVALID, aero_grid_shape_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_VALUE_NOT_FINITE, aero_grid_value_not_finite);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_ALPHA_INVALID, aero_grid_alpha_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_AZIMUTH_INVALID, aero_grid_azimuth_invalid);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_POLE_NOT_UNIQUE, aero_grid_pole_not_unique);
-CHUTEDYN_SAME_STATUS(CHUTEDYN_STATUS_AERO_GRID_NOT_PLANE_SYMMETRIC, aero_grid_not_plane_symmetric);
-#undef CHUTEDYN_SAME_STATUS
-static_assert(chutedyn::kStatusCount == 65u, "a Status was added: add it to chutedyn.h");
+// The telemetry struct and the parameters come from the same lists as the
+// C++ ones (sim/telemetry_list.h, model/parameter_list.h), the statuses
+// too (core/status_list.h): what is left to check is the scalar.
+static_assert(sizeof(chutedyn_telemetry) == sizeof(chutedyn::Telemetry<Scalar>) &&
+                  offsetof(chutedyn_telemetry, status) ==
+                      offsetof(chutedyn::Telemetry<Scalar>, status),
+              "chutedyn_telemetry must have Telemetry's layout");
 
 chutedyn_status to_c(Status s) {
   return static_cast<chutedyn_status>(static_cast<int>(s));
+}
+
+// chutedyn_params to and from Parameters, field by field from the list. An
+// enumeration comes as an int32 from C: only its values are taken (no
+// cast of an arbitrary number to the enumeration), anything else is the
+// field's status.
+bool from_c(Scalar& out, const Scalar& in) {
+  out = in;
+  return true;
+}
+bool from_c(bool& out, const std::int32_t& in) {
+  out = in != 0;
+  return true;
+}
+template <typename E>
+std::enable_if_t<std::is_enum_v<E>, bool> from_c(E& out, const std::int32_t& in) {
+  if (in < 0 || static_cast<std::size_t>(in) >= chutedyn::EnumInfo<E>::count) return false;
+  out = static_cast<E>(in);
+  return true;
+}
+void to_c(const Scalar& in, Scalar& out) {
+  out = in;
+}
+void to_c(const bool& in, std::int32_t& out) {
+  out = in ? 1 : 0;
+}
+template <typename E>
+std::enable_if_t<std::is_enum_v<E>> to_c(const E& in, std::int32_t& out) {
+  out = static_cast<std::int32_t>(in);
+}
+
+chutedyn_status params_from_c(const chutedyn_params& c, chutedyn::Parameters<Scalar>& p) {
+#define CHUTEDYN_DETAIL_FROM_C(path, c_type, c_name, key, check, status, presence) \
+  if (!from_c(p.path, c.c_name)) return to_c(Status::status);
+  CHUTEDYN_PARAMETER_LIST(CHUTEDYN_DETAIL_FROM_C)
+#undef CHUTEDYN_DETAIL_FROM_C
+  return CHUTEDYN_STATUS_OK;
+}
+
+void params_to_c(const chutedyn::Parameters<Scalar>& p, chutedyn_params& c) {
+#define CHUTEDYN_DETAIL_TO_C(path, c_type, c_name, key, check, status, presence) \
+  to_c(p.path, c.c_name);
+  CHUTEDYN_PARAMETER_LIST(CHUTEDYN_DETAIL_TO_C)
+#undef CHUTEDYN_DETAIL_TO_C
 }
 
 // The live simulator in the storage, or null if there is none.
@@ -164,19 +115,11 @@ const char* chutedyn_status_name(chutedyn_status status) {
   if (v >= 0 && static_cast<unsigned>(v) < chutedyn::kStatusCount)
     return chutedyn::status_name(static_cast<Status>(v));
   switch (status) {
-    case CHUTEDYN_STATUS_NULL_ARGUMENT:
-      return "C API: a required pointer argument is NULL";
-    case CHUTEDYN_STATUS_SCALAR_MISMATCH:
-      return "C API: chutedyn_real of the header is not the library's scalar (set "
-             "CHUTEDYN_C_REAL_DOUBLE to match CHUTEDYN_SCALAR)";
-    case CHUTEDYN_STATUS_API_VERSION_MISMATCH:
-      return "C API: the header's CHUTEDYN_C_API_VERSION is not the library's";
-    case CHUTEDYN_STATUS_STORAGE_TOO_SMALL:
-      return "C API: the storage is smaller than the library's simulator";
-    case CHUTEDYN_STATUS_STORAGE_MISALIGNED:
-      return "C API: the storage is not aligned to CHUTEDYN_SIM_ALIGN";
-    case CHUTEDYN_STATUS_TABLE_POINTER_NULL:
-      return "C API: a table array (alpha_rad, cl, cd, cm_apex) is NULL";
+#define CHUTEDYN_DETAIL_C_ONLY_NAME(c_name, value, text) \
+  case CHUTEDYN_STATUS_##c_name:                         \
+    return text;
+    CHUTEDYN_C_ONLY_STATUS_LIST(CHUTEDYN_DETAIL_C_ONLY_NAME)
+#undef CHUTEDYN_DETAIL_C_ONLY_NAME
     default:
       return "unknown status";
   }
@@ -189,9 +132,7 @@ uint32_t chutedyn_library_scalar_bytes(void) {
 chutedyn_status chutedyn_params_defaults(chutedyn_params* params) {
   if (params == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
   std::memset(params, 0, sizeof(*params));
-  params->ellipsoid_axis_ratio = Scalar(0.5);
-  params->air_density_kg_m3 = Scalar(1.225);
-  params->gravity_m_s2 = Scalar(9.80665);
+  params_to_c(chutedyn::Parameters<Scalar>{}, *params);
   return CHUTEDYN_STATUS_OK;
 }
 
@@ -234,41 +175,8 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
     return CHUTEDYN_STATUS_NULL_ARGUMENT;
 
   chutedyn::Parameters<Scalar> p;
-  p.canopy.nominal_diameter_m = params->nominal_diameter_m;
-  p.canopy.inflated_diameter_m = params->inflated_diameter_m;
-  p.canopy.apex_to_centroid_m = params->apex_to_centroid_m;
-  p.canopy.ellipsoid_axis_ratio = params->ellipsoid_axis_ratio;
-  p.canopy.mass_kg = params->canopy_mass_kg;
-  p.canopy.inertia_equatorial_kg_m2 = params->canopy_inertia_equatorial_kg_m2;
-  p.canopy.inertia_axial_kg_m2 = params->canopy_inertia_axial_kg_m2;
-  p.canopy.override_apparent_mass = params->override_apparent_mass != 0;
-  p.canopy.apparent_mass = {params->k1, params->k3, params->k1p, params->k3p};
-  p.payload.mass_kg = params->payload_mass_kg;
-  p.payload.distance_m = params->payload_distance_m;
-  p.payload.drag_coefficient = params->payload_drag_coefficient;
-  p.payload.reference_area_m2 = params->payload_reference_area_m2;
-  p.payload.inertia_equatorial_kg_m2 = params->payload_inertia_equatorial_kg_m2;
-  p.payload.inertia_axial_kg_m2 = params->payload_inertia_axial_kg_m2;
-  p.environment.air_density_kg_m3 = params->air_density_kg_m3;
-  p.environment.gravity_m_s2 = params->gravity_m_s2;
-  // An int from C: only the two named values are models (no cast of an
-  // arbitrary number to the enum).
-  if (params->atmosphere != CHUTEDYN_ATMOSPHERE_CONSTANT_DENSITY &&
-      params->atmosphere != CHUTEDYN_ATMOSPHERE_US1976)
-    return CHUTEDYN_STATUS_ATMOSPHERE_INVALID;
-  p.environment.atmosphere = params->atmosphere == CHUTEDYN_ATMOSPHERE_US1976
-                                 ? chutedyn::AtmosphereModel::us1976
-                                 : chutedyn::AtmosphereModel::constant_density;
-  p.environment.origin_altitude_msl_m = params->origin_altitude_msl_m;
-  if (params->equations_of_motion != CHUTEDYN_EQUATIONS_PAPER &&
-      params->equations_of_motion != CHUTEDYN_EQUATIONS_KIRCHHOFF)
-    return CHUTEDYN_STATUS_EQUATIONS_OF_MOTION_INVALID;
-  p.equations_of_motion = params->equations_of_motion == CHUTEDYN_EQUATIONS_KIRCHHOFF
-                              ? chutedyn::EquationsOfMotion::kirchhoff
-                              : chutedyn::EquationsOfMotion::paper;
-  p.table_includes_munk_moment = params->table_includes_munk_moment != 0;
-  p.canopy.plane_symmetry = {params->plane_symmetric != 0, params->canopy_inertia_y_kg_m2,
-                             params->k2, params->k2p};
+  const chutedyn_status mapped = params_from_c(*params, p);
+  if (mapped != CHUTEDYN_STATUS_OK) return mapped;
 
   chutedyn::AeroTableData<Scalar> t;
   chutedyn::AeroGrid<Scalar> view;
@@ -276,9 +184,11 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
     if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||
                               table->cd == nullptr || table->cm_apex == nullptr))
       return CHUTEDYN_STATUS_TABLE_POINTER_NULL;
-    if (table->count > chutedyn::kTableCapacity) return CHUTEDYN_STATUS_TABLE_TOO_LONG;
-    for (size_t i = 0; i < table->count; ++i)
-      t.add_point(table->alpha_rad[i], table->cl[i], table->cd[i], table->cm_apex[i]);
+    for (size_t i = 0; i < table->count; ++i) {
+      const Status added =
+          t.add_point(table->alpha_rad[i], table->cl[i], table->cd[i], table->cm_apex[i]);
+      if (added != Status::ok) return to_c(added);
+    }
   } else {
     view = {grid->alpha_rad, grid->alpha_count, grid->azimuth_rad, grid->azimuth_count,
             reinterpret_cast<const chutedyn::AeroGridPoint<Scalar>*>(grid->points)};

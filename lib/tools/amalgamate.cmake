@@ -1,8 +1,11 @@
-# Amalgamates the core's headers into one: lib/single_include/chutedyn/chutedyn.hpp.
+# Amalgamates the flight umbrella (lib/include/chutedyn/chutedyn.hpp) into one
+# header: lib/single_include/chutedyn/chutedyn.hpp.
 #   cmake -P lib/tools/amalgamate.cmake      (or -DOUTPUT=elsewhere.hpp)
-# Each header of lib/include/chutedyn/ is inlined once, where it is first
-# included, starting from chutedyn.hpp; its own includes of other chutedyn
-# headers are removed (they were inlined before it). Everything else (system
+# Each header of lib/include/chutedyn/ (and its layer folders) is inlined
+# once, where it is first included, starting from chutedyn.hpp; its own
+# includes of other chutedyn headers are removed (they were inlined before
+# it). The offline analysis (analysis.hpp, analysis/) and the C API
+# (c_api.h) are not part of it. Everything else (system
 # and Eigen includes, include guards, comments) is kept as written, so the
 # result is the same code in the same order. CI regenerates it and fails if
 # the committed file differs.
@@ -13,7 +16,7 @@ if(NOT OUTPUT)
   set(OUTPUT "${root}/lib/single_include/chutedyn/chutedyn.hpp")
 endif()
 set(output "${OUTPUT}")
-set(include_regex "#include \"chutedyn/([a-z_0-9]+\\.hpp)\"")
+set(include_regex "#include \"chutedyn/([a-z_0-9/]+\\.h(pp)?)\"")
 
 set_property(GLOBAL PROPERTY amalgamated_text "")
 set_property(GLOBAL PROPERTY amalgamated_done "")
@@ -37,16 +40,23 @@ function(inline_header name)
     inline_header(${dep})
   endforeach()
   string(REGEX REPLACE "${include_regex}[^\n]*\n" "" body "${text}")
+  # The whole file is clang-format off; a part's own on/off markers (its
+  # macro lists) would switch it back on.
+  string(REGEX REPLACE "[^\n]*clang-format (on|off)[^\n]*\n" "" body "${body}")
   get_property(out GLOBAL PROPERTY amalgamated_text)
   string(APPEND out "// ---- chutedyn/${name} ----\n${body}\n")
   set_property(GLOBAL PROPERTY amalgamated_text "${out}")
 endfunction()
 
 inline_header(chutedyn.hpp)
-# Headers not reachable from chutedyn.hpp would be missing: refuse.
-file(GLOB all RELATIVE "${source_dir}/chutedyn" "${source_dir}/chutedyn/*.hpp")
+# Flight headers not reachable from chutedyn.hpp would be missing: refuse.
+file(GLOB_RECURSE all RELATIVE "${source_dir}/chutedyn" "${source_dir}/chutedyn/*.hpp"
+     "${source_dir}/chutedyn/*.h")
 get_property(done GLOBAL PROPERTY amalgamated_done)
 foreach(h IN LISTS all)
+  if(h MATCHES "^analysis" OR h STREQUAL "c_api.h")
+    continue()
+  endif()
   if(NOT h IN_LIST done)
     message(FATAL_ERROR "amalgamate: chutedyn/${h} is not included by chutedyn.hpp")
   endif()

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace chutedyn::host {
+namespace chutedyn::port::host {
 namespace {
 
 std::string trim(const std::string& s) {
@@ -118,4 +118,4 @@ bool load_wind_log(const std::string& path, WindLog& out, std::string& error) {
   return true;
 }
 
-}  // namespace chutedyn::host
+}  // namespace chutedyn::port::host

@@ -14,7 +14,7 @@
 #define CHUTEDYN_C_REAL_DOUBLE 1
 #endif
 #include "check.h"
-#include "chutedyn/chutedyn.h"
+#include "chutedyn/c_api.h"
 
 static chutedyn_sim sim; /* zero: never initialised */
 

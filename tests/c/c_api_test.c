@@ -1,4 +1,4 @@
-/* The C API (lib/include/chutedyn/chutedyn.h) from real C, compiled as C99:
+/* The C API (lib/include/chutedyn/c_api.h) from real C, compiled as C99:
  * a drop in a steady wind against its physical limit, every error path of
  * every call, snapshot and restore bit for bit, and the "nothing lost" rule
  * on failed steps. Prints the number of checks; fails if any failed or if
@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "chutedyn/chutedyn.h"
+#include "chutedyn/c_api.h"
 
 #define CHECK_STATUS(expr, expected)                                                      \
   do {                                                                                    \
@@ -40,7 +40,7 @@ static chutedyn_table table_of(size_t count) {
 
 static chutedyn_params flat_circular(void) {
   chutedyn_params p;
-  chutedyn_params_defaults(&p);
+  CHECK_STATUS(chutedyn_params_defaults(&p), CHUTEDYN_STATUS_OK);
   p.nominal_diameter_m = 7.32f;
   p.inflated_diameter_m = 4.9776f;
   p.apex_to_centroid_m = 1.2444f;
@@ -263,7 +263,7 @@ static void test_steady_wind_drift(void) {
       ++failed;
     if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
     if (i == 4999) {
-      chutedyn_get_state(&sim, a);
+      CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
       x_at_50 = a[CHUTEDYN_X1];
     }
   }
@@ -280,8 +280,8 @@ static void test_steady_wind_drift(void) {
     CHECK_STATUS(chutedyn_get_error_estimate(NULL, estimate, &largest),
                  CHUTEDYN_STATUS_NULL_ARGUMENT);
   }
-  chutedyn_get_state(&sim, a);
-  chutedyn_get_state(&other, b);
+  CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, b, sizeof a) == 0);
   /* The last 10 s: the drift rate is the wind's (within 1 %: the attitude
    * oscillation moves the centroid a little). */
@@ -298,9 +298,9 @@ static void test_steady_wind_drift(void) {
   CHECK((double)tm.attitude_rad >= 0 && (double)tm.attitude_rad < 0.7);
   /* Reset: back to the initial state and time. */
   CHECK_STATUS(chutedyn_reset(&sim), CHUTEDYN_STATUS_OK);
-  chutedyn_get_state(&sim, a);
+  CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, y, sizeof a) == 0);
-  chutedyn_get_telemetry(&sim, &tm);
+  CHECK_STATUS(chutedyn_get_telemetry(&sim, &tm), CHUTEDYN_STATUS_OK);
   CHECK(tm.step_count == 0u && tm.time_s == 0.0);
 }
 
@@ -317,25 +317,25 @@ static void test_failed_steps_keep_everything(void) {
   chutedyn_telemetry tm;
   int i;
   initial_of(y);
-  chutedyn_init(&sim, &p, &t, y, &c);
-  chutedyn_init(&other, &p, &t, y, &c);
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   for (i = 0; i < 300; ++i) {
     w[0] = (chutedyn_real)(1.0 + 0.5 * sin(0.05 * i)); /* a live, varying wind */
-    chutedyn_step(&sim, w, NULL);
-    chutedyn_step(&other, w, NULL);
+    CHECK_STATUS(chutedyn_step(&sim, w, NULL), CHUTEDYN_STATUS_OK);
+    CHECK_STATUS(chutedyn_step(&other, w, NULL), CHUTEDYN_STATUS_OK);
     if (i == 150) {
-      chutedyn_get_state(&sim, before);
+      CHECK_STATUS(chutedyn_get_state(&sim, before), CHUTEDYN_STATUS_OK);
       CHECK_STATUS(chutedyn_step(&sim, bad, &r), CHUTEDYN_STATUS_WIND_NOT_FINITE);
       CHECK(r.status == CHUTEDYN_STATUS_WIND_NOT_FINITE);
       CHECK_STATUS(chutedyn_step(&sim, NULL, NULL), CHUTEDYN_STATUS_NULL_ARGUMENT);
-      chutedyn_get_state(&sim, a);
+      CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
       CHECK(memcmp(a, before, sizeof a) == 0);
-      chutedyn_get_telemetry(&sim, &tm);
+      CHECK_STATUS(chutedyn_get_telemetry(&sim, &tm), CHUTEDYN_STATUS_OK);
       CHECK(tm.step_count == 151u && tm.status == CHUTEDYN_STATUS_WIND_NOT_FINITE);
     }
   }
-  chutedyn_get_state(&sim, a);
-  chutedyn_get_state(&other, b);
+  CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, b, sizeof a) == 0);
 
   /* Just short of theta = 90 deg and pitching up fast: the step crosses it. */
@@ -343,7 +343,7 @@ static void test_failed_steps_keep_everything(void) {
   a[CHUTEDYN_Q] = 2.0f;
   CHECK_STATUS(chutedyn_set_state(&sim, a), CHUTEDYN_STATUS_OK);
   CHECK_STATUS(chutedyn_step(&sim, w, &r), CHUTEDYN_STATUS_EULER_SINGULARITY);
-  chutedyn_get_state(&sim, b);
+  CHECK_STATUS(chutedyn_get_state(&sim, b), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, b, sizeof a) == 0);
   /* set_state refuses bad states and keeps the current one. */
   a[CHUTEDYN_U] = (chutedyn_real)NAN;
@@ -352,7 +352,7 @@ static void test_failed_steps_keep_everything(void) {
   a[CHUTEDYN_Q] = 0;
   a[CHUTEDYN_THETA] = (chutedyn_real)(kPi / 2.0);
   CHECK_STATUS(chutedyn_set_state(&sim, a), CHUTEDYN_STATUS_EULER_SINGULARITY);
-  chutedyn_get_state(&sim, a);
+  CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, b, sizeof a) == 0);
   CHECK_STATUS(chutedyn_set_state(&sim, NULL), CHUTEDYN_STATUS_NULL_ARGUMENT);
   CHECK_STATUS(chutedyn_get_state(&sim, NULL), CHUTEDYN_STATUS_NULL_ARGUMENT);
@@ -374,12 +374,12 @@ static void test_snapshots(void) {
   size_t size = 0, written = 0;
   int i;
   initial_of(y);
-  chutedyn_init(&sim, &p, &t, y, &c);
+  CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   for (i = 0; i < 100; ++i) {
     w[0] = (chutedyn_real)(3.0 * sin(0.1 * i));
     w[1] = 1.0f;
     w[2] = 0;
-    chutedyn_step(&sim, w, NULL);
+    CHECK_STATUS(chutedyn_step(&sim, w, NULL), CHUTEDYN_STATUS_OK);
   }
   CHECK_STATUS(chutedyn_snapshot_size(&sim, &size), CHUTEDYN_STATUS_OK);
   CHECK(size > 32 && size <= CHUTEDYN_SNAPSHOT_MAX_BYTES);
@@ -392,36 +392,36 @@ static void test_snapshots(void) {
   CHECK(written == size);
   for (i = 100; i < 300; ++i) {
     w[0] = (chutedyn_real)(3.0 * sin(0.1 * i));
-    chutedyn_step(&sim, w, NULL);
+    CHECK_STATUS(chutedyn_step(&sim, w, NULL), CHUTEDYN_STATUS_OK);
   }
-  chutedyn_get_state(&sim, first);
-  chutedyn_get_telemetry(&sim, &tm1);
+  CHECK_STATUS(chutedyn_get_state(&sim, first), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_telemetry(&sim, &tm1), CHUTEDYN_STATUS_OK);
   CHECK_STATUS(chutedyn_restore(&sim, snap, size), CHUTEDYN_STATUS_OK);
-  chutedyn_get_telemetry(&sim, &tm2);
+  CHECK_STATUS(chutedyn_get_telemetry(&sim, &tm2), CHUTEDYN_STATUS_OK);
   CHECK(tm2.step_count == 100u);
   for (i = 100; i < 300; ++i) {
     w[0] = (chutedyn_real)(3.0 * sin(0.1 * i));
-    chutedyn_step(&sim, w, NULL);
+    CHECK_STATUS(chutedyn_step(&sim, w, NULL), CHUTEDYN_STATUS_OK);
   }
-  chutedyn_get_state(&sim, again);
-  chutedyn_get_telemetry(&sim, &tm2);
+  CHECK_STATUS(chutedyn_get_state(&sim, again), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_telemetry(&sim, &tm2), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(first, again, sizeof first) == 0);
   CHECK(memcmp(&tm1, &tm2, sizeof tm1) == 0);
 
   /* Into a second simulator initialised the same way (a restart after a
    * reboot): the same bits too. */
-  chutedyn_init(&other, &p, &t, y, &c);
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   CHECK_STATUS(chutedyn_restore(&other, snap, size), CHUTEDYN_STATUS_OK);
   for (i = 100; i < 300; ++i) {
     w[0] = (chutedyn_real)(3.0 * sin(0.1 * i));
-    chutedyn_step(&other, w, NULL);
+    CHECK_STATUS(chutedyn_step(&other, w, NULL), CHUTEDYN_STATUS_OK);
   }
-  chutedyn_get_state(&other, again);
+  CHECK_STATUS(chutedyn_get_state(&other, again), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(first, again, sizeof first) == 0);
 
   /* Refusals: each leaves the simulator as it was. */
-  chutedyn_get_state(&sim, now);
-  chutedyn_init(&other, &p, &t, y, &c2);
+  CHECK_STATUS(chutedyn_get_state(&sim, now), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c2), CHUTEDYN_STATUS_OK);
   CHECK_STATUS(chutedyn_restore(&other, snap, size), CHUTEDYN_STATUS_SNAPSHOT_CONFIG_MISMATCH);
   CHECK_STATUS(chutedyn_restore(&sim, NULL, size), CHUTEDYN_STATUS_NULL_ARGUMENT);
   CHECK_STATUS(chutedyn_restore(&sim, snap, 10), CHUTEDYN_STATUS_SNAPSHOT_NOT_A_SNAPSHOT);
@@ -452,7 +452,7 @@ static void test_snapshots(void) {
     memcpy(forged + 12, &crc, 4);
     CHECK_STATUS(chutedyn_restore(&sim, forged, size), CHUTEDYN_STATUS_SNAPSHOT_VALUE_INVALID);
   }
-  chutedyn_get_state(&sim, again);
+  CHECK_STATUS(chutedyn_get_state(&sim, again), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(now, again, sizeof now) == 0);
 }
 
@@ -482,8 +482,8 @@ static void test_standard_atmosphere(void) {
     if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
   }
   CHECK(failed == 0);
-  chutedyn_get_state(&sim, a);
-  chutedyn_get_state(&other, b);
+  CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
   ratio = (double)a[CHUTEDYN_W] / (double)b[CHUTEDYN_W];
   CHECK(ratio > 1.7212 / 1.05 && ratio < 1.7212);
   CHECK((double)a[CHUTEDYN_Z1] > 600 && (double)a[CHUTEDYN_Z1] < 800);
@@ -509,8 +509,8 @@ static void fly_both(int steps, chutedyn_real a[CHUTEDYN_STATE_SIZE],
     if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
   }
   CHECK(failed == 0);
-  chutedyn_get_state(&sim, a);
-  chutedyn_get_state(&other, b);
+  CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
 }
 
 static void test_equations_and_plane_symmetry(void) {

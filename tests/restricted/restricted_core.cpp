@@ -3,10 +3,10 @@
 // includes nothing but the core and the C library, so its object can be
 // checked for references to malloc, operator new and the exception runtime.
 #include <chutedyn/port/nmea_mwv.h>
+#include <chutedyn/analysis.hpp>
 #include <chutedyn/chutedyn.hpp>
 #include <chutedyn/port/sensor_wind.hpp>
 #include <chutedyn/port/wind_log_replay.hpp>
-#include <chutedyn/stability.hpp>
 #include <cmath>
 #include <cstring>
 
@@ -26,9 +26,10 @@ template <typename S>
 chutedyn::AeroTableData<S> three_point_table() {
   using namespace chutedyn;
   AeroTableData<S> table;
-  table.add_point(S(0), S(0), S(0.80), S(0));
-  table.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10));
-  table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
+  if (table.add_point(S(0), S(0), S(0.80), S(0)) != Status::ok ||
+      table.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10)) != Status::ok ||
+      table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20)) != Status::ok)
+    return AeroTableData<S>{};  // the simulator's init then refuses it
   return table;
 }
 
@@ -82,15 +83,17 @@ int run_sensor_drop(double* y1_final) {
   using namespace chutedyn;
   const Parameters<S> p = canopy_parameters<S>();
   AeroTableData<S> table;
-  table.add_point(S(0), S(0), S(0.80), S(0));
-  table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
+  if (table.add_point(S(0), S(0), S(0.80), S(0)) != Status::ok ||
+      table.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20)) != Status::ok)
+    return -1;
   InitialState<S> x0;
   x0.w_m_s = S(7);
   WindMix<S> mix;
   WindProfile<S> profile;
   profile.set_origin_altitude_m(S(300));
-  profile.add_point(S(0), Vector3<S>(S(0), S(0), S(0)));
-  profile.add_point(S(400), Vector3<S>(S(0), S(6), S(0)));
+  if (profile.add_point(S(0), Vector3<S>(S(0), S(0), S(0))) != Status::ok ||
+      profile.add_point(S(400), Vector3<S>(S(0), S(6), S(0))) != Status::ok)
+    return -1;
   DrydenConfig<S> dc;
   dc.w20_m_s = dryden_w20_m_s<S>(TurbulenceLevel::light);
   dc.origin_altitude_m = S(300);
@@ -99,10 +102,10 @@ int run_sensor_drop(double* y1_final) {
     return -1;
   chutedyn_nmea_wind_sensor nmea;
   chutedyn_nmea_wind_sensor_init(&nmea, 0.0f);
-  using Wind = SensorWind<S, WindMix<S>>;
+  using Wind = port::SensorWind<S, WindMix<S>>;
   Simulator<S, Wind> sim;
   if (sim.init(p, table, x0, S(0.01),
-               Wind(chutedyn_nmea_wind_sensor_hook(&nmea), SensorWindConfig<S>(), mix)) !=
+               Wind(chutedyn_nmea_wind_sensor_hook(&nmea), port::SensorWindConfig<S>(), mix)) !=
       Status::ok)
     return -2;
   const char* line = "$WIMWV,270.0,T,4.0,M,A*27\r\n";  // 4 m/s from the west
@@ -116,10 +119,10 @@ int run_sensor_drop(double* y1_final) {
   chutedyn_wind_sample samples[2] = {};
   samples[1].timestamp_us = 1000000;
   samples[0].valid = samples[1].valid = 1;
-  WindLogReplay replay(samples, 2);
-  Simulator<S, SensorWind<S>> replayed;
-  if (replayed.init(p, table, x0, S(0.01), SensorWind<S>(replay.hook(), SensorWindConfig<S>())) !=
-      Status::ok)
+  port::WindLogReplay replay(samples, 2);
+  Simulator<S, port::SensorWind<S>> replayed;
+  if (replayed.init(p, table, x0, S(0.01),
+                    port::SensorWind<S>(replay.hook(), port::SensorWindConfig<S>())) != Status::ok)
     return -3;
   for (int i = 0; i < 300; ++i)
     failures += replayed.step().ok() ? 0 : 1;

@@ -27,9 +27,9 @@ Parameters<S> plain_parameters() {
 
 AeroTableData<S> plain_table() {
   AeroTableData<S> t;
-  t.add_point(S(0), S(0), S(0.80), S(0));
-  t.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10));
-  t.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20));
+  CHECK(t.add_point(S(0), S(0), S(0.80), S(0)) == Status::ok);
+  CHECK(t.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10)) == Status::ok);
+  CHECK(t.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20)) == Status::ok);
   return t;
 }
 
@@ -127,9 +127,9 @@ TARGET_TEST(BadParametersAreNamed) {
   Simulator<S> sim;
   CHECK(sim.init(p, plain_table(), InitialState<S>{}, S(0.01)) == Status::payload_mass_invalid);
   AeroTableData<S> t;
-  t.add_point(S(0), S(0), S(0.8), S(0));
-  t.add_point(S(0.5), S(0), S(0.5), S(0));
-  t.add_point(S(0.4), S(0), S(0.5), S(0));
+  CHECK(t.add_point(S(0), S(0), S(0.8), S(0)) == Status::ok);
+  CHECK(t.add_point(S(0.5), S(0), S(0.5), S(0)) == Status::ok);
+  CHECK(t.add_point(S(0.4), S(0), S(0.5), S(0)) == Status::ok);
   CHECK(t.validate() == Status::table_not_monotonic);
   CHECK(sim.init(plain_parameters(), plain_table(), InitialState<S>{}, S(0)) ==
         Status::step_size_invalid);
@@ -199,11 +199,11 @@ TARGET_TEST(ResetRepeatsTheRunToTheBit) {
   Simulator<S> sim;
   CHECK(sim.init(plain_parameters(), plain_table(), x0, S(0.01)) == Status::ok);
   for (int i = 0; i < 500; ++i)
-    sim.step();
+    CHECK(sim.step().ok());
   const StateVector<S> first = sim.state();
   CHECK(sim.reset() == Status::ok);
   for (int i = 0; i < 500; ++i)
-    sim.step();
+    CHECK(sim.step().ok());
   CHECK(std::memcmp(&first, &sim.state(), sizeof first) == 0);
 }
 
@@ -236,17 +236,17 @@ TARGET_TEST(NmeaParserDecodesAndRejects) {
 TARGET_TEST(SensorAdapterFallsBackWithoutData) {
   chutedyn_nmea_wind_sensor nmea;
   chutedyn_nmea_wind_sensor_init(&nmea, 0.0f);
-  using Wind = SensorWind<S, SteadyWind<S>>;
+  using Wind = port::SensorWind<S, SteadyWind<S>>;
   Simulator<S, Wind> sim;
   InitialState<S> x0;
   x0.w_m_s = S(7);
   CHECK(sim.init(plain_parameters(), plain_table(), x0, S(0.01),
-                 Wind(chutedyn_nmea_wind_sensor_hook(&nmea), SensorWindConfig<S>(),
+                 Wind(chutedyn_nmea_wind_sensor_hook(&nmea), port::SensorWindConfig<S>(),
                       SteadyWind<S>{Vector3<S>(0, 2, 0)})) == Status::ok);
   const StepResult<S> r = sim.step();
   CHECK(r.ok());
-  CHECK((r.flags & wind_flag::sensor_using_fallback) != 0u);
-  CHECK((r.flags & wind_flag::sensor_no_sample) != 0u);
+  CHECK((r.flags & port::sensor_flag::using_fallback) != 0u);
+  CHECK((r.flags & port::sensor_flag::no_sample) != 0u);
 }
 
 }  // namespace

@@ -3,9 +3,9 @@
 // falls back deliberately when the sensor fails.
 //
 // Per step (begin_step), in this order:
-//   1. read(): OK, or NO_DATA / ERROR (wind_flag::sensor_no_sample).
+//   1. read(): OK, or NO_DATA / ERROR (sensor_flag::no_sample).
 //   2. A sample whose timestamp equals the last one is a repeat (nothing
-//      new); an older one is wind_flag::sensor_time_regressed and ignored.
+//      new); an older one is sensor_flag::time_regressed and ignored.
 //   3. A new sample is checked: the sensor's own valid flag (sensor_invalid),
 //      NaN or infinite components (sensor_not_finite), speed above
 //      max_speed_m_s (sensor_too_large), change since the last good sample
@@ -42,13 +42,16 @@
 #include <cmath>
 #include <cstdint>
 
+#include "chutedyn/core/status.hpp"
+#include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/math/types.hpp"
+#include "chutedyn/model/state.hpp"
+#include "chutedyn/port/flags.hpp"
 #include "chutedyn/port/wind_sensor.h"
-#include "chutedyn/snapshot.hpp"
-#include "chutedyn/status.hpp"
-#include "chutedyn/types.hpp"
-#include "chutedyn/wind.hpp"
+#include "chutedyn/wind/source.hpp"
+#include "chutedyn/wind/steady.hpp"
 
-namespace chutedyn {
+namespace chutedyn::port {
 
 enum class SampleHold : std::uint8_t { zero_order_hold, linear_interpolation };
 
@@ -121,14 +124,14 @@ class SensorWind {
     // Choose the target.
     const bool stale = since_new_s_ > config_.stale_timeout_s;
     if (stale) {
-      flags |= wind_flag::sensor_stale;
+      flags |= sensor_flag::stale;
       ++health_.stale_steps;
     }
     const bool hold = have_good_ && since_good_s_ <= config_.hold_time_s;
     Scalar ramp_s = step_s;
     if (hold) {
-      if (!fresh && (stale || last_new_rejected_ || (flags & wind_flag::sensor_fault_mask) != 0u)) {
-        flags |= wind_flag::sensor_holding_last_good;
+      if (!fresh && (stale || last_new_rejected_ || (flags & sensor_flag::fault_mask) != 0u)) {
+        flags |= sensor_flag::holding_last_good;
         ++health_.holding_steps;
       }
       if (fresh && have_previous_good_) {
@@ -137,7 +140,7 @@ class SensorWind {
         ramp_s = interval_s > step_s ? interval_s : step_s;
       }
     } else {
-      flags |= wind_flag::sensor_using_fallback;
+      flags |= sensor_flag::using_fallback;
       ++health_.fallback_steps;
     }
     const bool target_changes = fresh || (hold == to_is_fallback_);
@@ -206,6 +209,20 @@ class SensorWind {
     wind_serialize_state(fallback_, a);
   }
 
+  // What configures the adapter, for the snapshot fingerprint: the limits,
+  // the sampling and the fallback's own configuration. The sensor behind
+  // the hook is hardware (its addresses differ from run to run): not in it.
+  template <class Archive>
+  void configuration(Archive& a) const {
+    a(config_.mode);
+    a(config_.max_speed_m_s);
+    a(config_.max_rate_m_s2);
+    a(config_.stale_timeout_s);
+    a(config_.hold_time_s);
+    a(config_.restart_jump_m_s);
+    wind_configuration(fallback_, a);
+  }
+
   const SensorWindHealth& health() const { return health_; }
   const SensorWindConfig<Scalar>& config() const { return config_; }
   Fallback& fallback() { return fallback_; }
@@ -233,13 +250,13 @@ class SensorWind {
         now_us > Scalar(0) ? static_cast<std::uint64_t>(now_us + Scalar(0.5)) : 0u;
     const chutedyn_wind_read_result r = sensor_.read(sensor_.context, now, &s);
     if (r != CHUTEDYN_WIND_READ_OK) {
-      flags |= wind_flag::sensor_no_sample;
+      flags |= sensor_flag::no_sample;
       ++health_.no_sample;
       return false;
     }
     if (have_timestamp_ && s.timestamp_us == last_timestamp_us_) return false;  // a repeat
     if (have_timestamp_ && s.timestamp_us < last_timestamp_us_) {
-      flags |= wind_flag::sensor_time_regressed;
+      flags |= sensor_flag::time_regressed;
       ++health_.time_regressed;
       return false;
     }
@@ -251,18 +268,18 @@ class SensorWind {
                             static_cast<Scalar>(s.velocity_earth_m_s[2]));
     std::uint32_t fault = 0;
     if (s.valid == 0u) {
-      fault = wind_flag::sensor_invalid;
+      fault = sensor_flag::invalid;
       ++health_.invalid;
     } else if (!std::isfinite(v.sum())) {
-      fault = wind_flag::sensor_not_finite;
+      fault = sensor_flag::not_finite;
       ++health_.not_finite;
     } else if (v.norm() > config_.max_speed_m_s) {
-      fault = wind_flag::sensor_too_large;
+      fault = sensor_flag::too_large;
       ++health_.too_large;
     } else if (have_good_) {
       const Scalar dt_s = static_cast<Scalar>(s.timestamp_us - good_timestamp_us_) * Scalar(1e-6);
       if ((v - good_).norm() > config_.max_rate_m_s2 * dt_s) {
-        fault = wind_flag::sensor_rate_exceeded;
+        fault = sensor_flag::rate_exceeded;
         ++health_.rate_exceeded;
       }
     }
@@ -294,6 +311,6 @@ class SensorWind {
   Scalar ramp_start_s_ = 0, ramp_inv_s_ = 0;
 };
 
-}  // namespace chutedyn
+}  // namespace chutedyn::port
 
 #endif  // CHUTEDYN_PORT_SENSOR_WIND_HPP

@@ -1,6 +1,6 @@
 // A wind sensor that replays recorded samples (a wind log), for
 // sensor-in-the-loop runs and tests. The samples live in the caller's storage
-// (an array, or a host vector loaded by chutedyn::host::load_wind_log);
+// (an array, or a host vector loaded by chutedyn::port::host::load_wind_log);
 // reading never allocates.
 //
 // read(now_us) returns the latest sample whose timestamp is at or before
@@ -14,7 +14,7 @@
 
 #include "chutedyn/port/wind_sensor.h"
 
-namespace chutedyn {
+namespace chutedyn::port {
 
 class WindLogReplay {
  public:
@@ -45,6 +45,6 @@ class WindLogReplay {
   std::size_t next_ = 0;
 };
 
-}  // namespace chutedyn
+}  // namespace chutedyn::port
 
 #endif  // CHUTEDYN_PORT_WIND_LOG_REPLAY_HPP

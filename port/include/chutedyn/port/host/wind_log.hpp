@@ -16,7 +16,7 @@
 
 #include "chutedyn/port/wind_sensor.h"
 
-namespace chutedyn::host {
+namespace chutedyn::port::host {
 
 struct WindLogProblem {
   std::size_t line = 0;  // 1-based
@@ -35,6 +35,6 @@ bool parse_wind_log(const std::string& text, WindLog& out);
 // Reads and parses a file; error is set if it cannot be read or has no header.
 bool load_wind_log(const std::string& path, WindLog& out, std::string& error);
 
-}  // namespace chutedyn::host
+}  // namespace chutedyn::port::host
 
 #endif  // CHUTEDYN_PORT_HOST_WIND_LOG_HPP

@@ -1,0 +1,253 @@
+// The paper's variable-step mode (ADSBH), for offline runs: after every ABM4
+// step the Milne estimate is compared with a tolerance; above it the step is
+// rejected and halved, far below it the step is doubled.
+//
+// Steps are always max_step / 2^k, and time is kept as an integer count of
+// the smallest allowed step, so every multiple of max_step (the output
+// interval) is reached exactly and time never drifts. Halving re-spaces the
+// Adams history by cubic interpolation; doubling takes every other point of
+// a seven-point history, so neither needs a restart. A step rejected during
+// the RK4 start-up restarts the start-up at half the step.
+#ifndef CHUTEDYN_VARIABLE_STEP_HPP
+#define CHUTEDYN_VARIABLE_STEP_HPP
+
+#include <cmath>
+#include <cstdint>
+
+#include "chutedyn/core/status.hpp"
+#include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/integrate/abm4.hpp"
+#include "chutedyn/model/state.hpp"
+#include "chutedyn/sim/simulator.hpp"
+
+namespace chutedyn {
+
+template <typename Scalar>
+struct VariableStepOptions {
+  Scalar max_step_s = Scalar(0.1);       // largest step; targets are multiples of it
+  Scalar initial_step_s = Scalar(0.01);  // rounded down to max_step / 2^k
+  int max_halvings = 20;                 // smallest step is max_step / 2^max_halvings
+  // A step is accepted when, for every component,
+  // estimate <= absolute_tolerance + relative_tolerance * |y|.
+  Scalar absolute_tolerance = Scalar(1e-6);
+  Scalar relative_tolerance = Scalar(0);
+  // Doubled when the largest estimate/allowed ratio is below this (4th order:
+  // doubling the step multiplies the local error by about 32).
+  Scalar doubling_ratio = Scalar(1) / Scalar(64);
+};
+
+struct VariableStepStatistics {
+  std::uint64_t accepted = 0;
+  std::uint64_t rejected = 0;
+  std::uint64_t halvings = 0;
+  std::uint64_t doublings = 0;
+};
+
+namespace detail {
+template <typename Derived, typename Scalar>
+inline Scalar tolerance_ratio(const Eigen::MatrixBase<Derived>& estimate,
+                              const Eigen::MatrixBase<Derived>& y,
+                              const VariableStepOptions<Scalar>& o) {
+  Scalar worst = 0;
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
+    const Scalar allowed = o.absolute_tolerance + o.relative_tolerance * std::abs(y(i));
+    const Scalar ratio = estimate(i) / allowed;
+    worst = ratio > worst ? ratio : worst;
+  }
+  return worst;
+}
+}  // namespace detail
+
+// Generic driver over any System (see abm4.hpp) of dimension N.
+template <typename Scalar, int N>
+class VariableStepIntegrator {
+ public:
+  using Vector = Eigen::Matrix<Scalar, N, 1>;
+
+  Status init(const VariableStepOptions<Scalar>& options, Scalar t0_s, const Vector& y0) {
+    initialised_ = false;
+    const auto& o = options;
+    const bool tol_ok = std::isfinite(o.absolute_tolerance) &&
+                        std::isfinite(o.relative_tolerance) && o.absolute_tolerance >= Scalar(0) &&
+                        o.relative_tolerance >= Scalar(0) &&
+                        (o.absolute_tolerance > Scalar(0) || o.relative_tolerance > Scalar(0)) &&
+                        std::isfinite(o.doubling_ratio) && o.doubling_ratio > Scalar(0) &&
+                        o.doubling_ratio < Scalar(1);
+    if (!tol_ok) return Status::tolerance_invalid;
+    if (!(std::isfinite(o.max_step_s) && o.max_step_s > Scalar(0) && o.max_halvings >= 0 &&
+          o.max_halvings <= 40 && std::isfinite(o.initial_step_s) && o.initial_step_s > Scalar(0)))
+      return Status::step_size_invalid;
+    if (!(std::isfinite(t0_s) && std::isfinite(y0.sum()))) return Status::initial_state_not_finite;
+    options_ = o;
+    max_level_ = o.max_halvings;
+    min_step_ = std::ldexp(o.max_step_s, -max_level_);
+    level_ = max_level_;
+    while (level_ > 0 && std::ldexp(min_step_, level_) > o.initial_step_s)
+      --level_;
+    t0_ = t0_s;
+    ticks_ = 0;
+    y_ = y0;
+    compensation_.setZero();
+    error_.setZero();
+    stepper_.restart();
+    stats_ = VariableStepStatistics{};
+    initialised_ = true;
+    return Status::ok;
+  }
+
+  // Steps until time t_target, which must be t0 + k * max_step, k >= current.
+  template <class System>
+  Status advance_to(System& sys, Scalar t_target_s) {
+    if (!initialised_) return Status::not_initialised;
+    const Scalar k_real = (t_target_s - t0_) / options_.max_step_s;
+    const Scalar k_round = std::round(k_real);
+    if (!(std::isfinite(k_real) && std::abs(k_real - k_round) <= Scalar(1e-4) &&
+          k_round >= Scalar(0)))
+      return Status::time_not_on_grid;
+    const std::uint64_t target = static_cast<std::uint64_t>(k_round) << max_level_;
+    if (target < ticks_) return Status::time_not_on_grid;
+    while (ticks_ < target) {
+      const Status s = attempt(sys);
+      if (s != Status::ok) return s;
+    }
+    return Status::ok;
+  }
+
+  Scalar time_s() const { return t0_ + static_cast<Scalar>(ticks_) * min_step_; }
+  Scalar current_step_s() const { return std::ldexp(min_step_, level_); }
+  const Vector& state() const { return y_; }
+  const Vector& error_estimate() const { return error_; }
+  const VariableStepStatistics& statistics() const { return stats_; }
+  // Flags of the last accepted step.
+  std::uint32_t last_flags() const { return last_flags_; }
+
+ private:
+  template <class System>
+  Status attempt(System& sys) {
+    const std::uint64_t step_ticks = std::uint64_t{1} << level_;
+    const Scalar h = std::ldexp(min_step_, level_);
+    const Scalar t = time_s();
+    Vector y = y_, comp = compensation_, err = Vector::Zero();
+    Abm4Stepper<Scalar, N, 7> trial = stepper_;
+    const std::uint32_t flags = trial.do_step(sys, t, h, y, comp, err);
+    const Status s = status_from_flags(flags);
+    if (s != Status::ok) return s;
+    const Scalar ratio = detail::tolerance_ratio(err, y, options_);
+    if (!(ratio <= Scalar(1))) {
+      ++stats_.rejected;
+      if (level_ == 0) return Status::step_size_underflow;
+      --level_;
+      ++stats_.halvings;
+      if (!stepper_.halve_history()) stepper_.restart();  // during start-up
+      return Status::ok;
+    }
+    stepper_ = trial;
+    y_ = y;
+    compensation_ = comp;
+    error_ = err;
+    ticks_ += step_ticks;
+    last_flags_ = flags;
+    ++stats_.accepted;
+    const bool aligned = (ticks_ % (2 * step_ticks)) == 0;
+    if (ratio < options_.doubling_ratio && level_ < max_level_ && aligned &&
+        stepper_.double_history()) {
+      ++level_;
+      ++stats_.doublings;
+    }
+    return Status::ok;
+  }
+
+  VariableStepOptions<Scalar> options_{};
+  Abm4Stepper<Scalar, N, 7> stepper_{};
+  Vector y_ = Vector::Zero();
+  Vector compensation_ = Vector::Zero();
+  Vector error_ = Vector::Zero();
+  VariableStepStatistics stats_{};
+  Scalar t0_ = 0;
+  Scalar min_step_ = 0;
+  std::uint64_t ticks_ = 0;
+  int level_ = 0;
+  int max_level_ = 0;
+  std::uint32_t last_flags_ = 0;
+  bool initialised_ = false;
+};
+
+// The drop model in variable-step mode.
+template <typename Scalar, class Wind = StillAir<Scalar>>
+class VariableStepSimulator {
+  // Rejected steps are repeated, so the wind must be a pure function of time
+  // and position: a source that samples a sensor per step belongs in the
+  // fixed-step Simulator.
+  static_assert(!detail::has_begin_step<Wind, Scalar>::value,
+                "VariableStepSimulator needs a wind source without begin_step()");
+
+ public:
+  using State = StateVector<Scalar>;
+
+  // AeroData: the single-angle AeroTableData or the two-angle AeroGrid
+  // (whose arrays must outlive the simulator unchanged).
+  template <class AeroData>
+  Status init(const Parameters<Scalar>& params, const AeroData& table,
+              const InitialState<Scalar>& initial, const VariableStepOptions<Scalar>& options,
+              const Wind& wind = Wind(), Scalar t0_s = Scalar(0)) {
+    initialised_ = false;
+    Status s = model_.init(params, table);
+    if (s != Status::ok) return s;
+    s = wind_validate(wind);
+    if (s != Status::ok) return s;
+    wind_ = wind;
+    s = integrator_.init(options, t0_s, initial.to_vector());
+    if (s != Status::ok) return s;
+    cos_sign_ = detail::cos_theta_sign(integrator_.state());
+    // The outputs at t0, and the checks a first evaluation makes.
+    State dydt;
+    auto sys = system();
+    s = status_from_flags(sys(t0_s, integrator_.state(), dydt));
+    if (s != Status::ok) return s;
+    initialised_ = true;
+    return Status::ok;
+  }
+
+  // Steps to t_target_s (a multiple of max_step from t0). On failure the
+  // state and time are those of the last accepted step.
+  Status advance_to(Scalar t_target_s) {
+    if (!initialised_) return Status::not_initialised;
+    auto sys = system();
+    const Status s = integrator_.advance_to(sys, t_target_s);
+    // The last evaluation may belong to a rejected attempt: re-evaluate at
+    // the kept state so the diagnostics match it (offline mode; one extra
+    // evaluation per call).
+    State dydt;
+    sys(integrator_.time_s(), integrator_.state(), dydt);
+    return s;
+  }
+
+  const State& state() const { return integrator_.state(); }
+  Scalar time_s() const { return integrator_.time_s(); }
+  Scalar current_step_s() const { return integrator_.current_step_s(); }
+  const State& error_estimate() const { return integrator_.error_estimate(); }
+  const VariableStepStatistics& statistics() const { return integrator_.statistics(); }
+  const Diagnostics<Scalar>& diagnostics() const { return diag_; }
+  Outputs<Scalar> outputs() const {
+    Outputs<Scalar> o;
+    o.time_s = time_s();
+    o.attitude_rad = attitude_rad(state()(state::theta), state()(state::phi));
+    o.air = diag_;
+    return o;
+  }
+  const Model<Scalar>& model() const { return model_; }
+
+ private:
+  detail::ModelSystem<Scalar, Wind> system() { return {&model_, &wind_, &diag_, cos_sign_}; }
+
+  Model<Scalar> model_{};
+  Wind wind_{};
+  VariableStepIntegrator<Scalar, kStateSize> integrator_{};
+  Diagnostics<Scalar> diag_{};
+  Scalar cos_sign_ = 1;
+  bool initialised_ = false;
+};
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_VARIABLE_STEP_HPP

@@ -1,0 +1,484 @@
+// Fixed-step simulator: the model, a wind source and the ABM4 stepper, for
+// calling step() at a fixed rate inside the caller's loop.
+#ifndef CHUTEDYN_SIMULATOR_HPP
+#define CHUTEDYN_SIMULATOR_HPP
+
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+
+#include "chutedyn/aero/grid.hpp"
+#include "chutedyn/aero/table.hpp"
+#include "chutedyn/core/status.hpp"
+#include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/detail/numerics.hpp"
+#include "chutedyn/integrate/abm4.hpp"
+#include "chutedyn/math/quaternion.hpp"
+#include "chutedyn/math/rotation.hpp"
+#include "chutedyn/math/types.hpp"
+#include "chutedyn/model/model.hpp"
+#include "chutedyn/model/parameters.hpp"
+#include "chutedyn/model/state.hpp"
+#include "chutedyn/sim/fingerprint.hpp"
+#include "chutedyn/sim/snapshot.hpp"
+#include "chutedyn/sim/telemetry.hpp"
+#include "chutedyn/wind/source.hpp"
+#include "chutedyn/wind/steady.hpp"
+
+namespace chutedyn {
+
+// What one step() gives: its status, and the bits its evaluations reported
+// (core/step_flags.hpp: the core's, its wind models', and the port
+// adapters' bits 16..31, which the core only passes on).
+template <typename Scalar>
+struct [[nodiscard]] StepResult {
+  Status status = Status::not_initialised;
+  std::uint32_t flags = 0;  // step_flag bits of the step (all evaluations)
+
+  bool ok() const { return status == Status::ok; }
+};
+
+// The paper's outputs at the current state (MODEL.md section 7).
+template <typename Scalar>
+struct Outputs {
+  Scalar time_s = 0;
+  Scalar attitude_rad = 0;    // eq. (4)
+  Diagnostics<Scalar> air{};  // incidences, airspeeds, forces at the current state
+};
+
+namespace detail {
+// Binds model and wind into the System form the steppers take; keeps the
+// diagnostics of the latest evaluation.
+//
+// It also completes the singularity check. The model flags |cos theta| below
+// the limit, but a step can jump over 90 deg between evaluations without
+// ever landing that close. Integrated continuously, cos theta can only change
+// sign by passing through zero, so any evaluation whose cos theta has the
+// other sign than at the last (re)start has crossed the singularity.
+// N = 13 (the quaternion form) has no singularity to watch.
+template <typename Scalar, class Wind, int N = kStateSize>
+struct ModelSystem {
+  const Model<Scalar>* model;
+  const Wind* wind;
+  Diagnostics<Scalar>* diag;
+  Scalar cos_theta_sign;  // +1 or -1: sign of cos theta at the (re)start
+  // Whether the three-argument call has the model test its derivatives for
+  // non-finite values. false: for Abm4Stepper::do_step, which tests the
+  // states made from them and asks (the four-argument call) for the test of
+  // the derivative it keeps.
+  bool check_finite = true;
+  using Vector = Eigen::Matrix<Scalar, N, 1>;
+  std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt) {
+    return (*this)(t, y, dydt, check_finite);
+  }
+  std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt, bool check_finite_now) {
+    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now);
+    if constexpr (N == kStateSize)
+      flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
+    return flags;
+  }
+};
+
+// What the quaternion form keeps besides its integrated vector: the state
+// in the paper's form (Euler angles), for state() and the outputs. The
+// Euler form has nothing (an empty base: no bytes).
+template <typename Scalar, bool Quaternion>
+struct EulerView {};
+template <typename Scalar>
+struct EulerView<Scalar, true> {
+  StateVector<Scalar> euler = StateVector<Scalar>::Zero();
+};
+
+template <typename Scalar>
+Scalar cos_theta_sign(const StateVector<Scalar>& y) {
+  return std::cos(y(state::theta)) < Scalar(0) ? Scalar(-1) : Scalar(1);
+}
+
+// A NaN or infinity anywhere makes the sum non-finite (the states are far
+// below overflow, so finite values cannot sum to infinity).
+template <typename Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& v) {
+  return std::isfinite(v.sum());
+}
+
+// What a snapshot must match: every input of init() but the initial state
+// (a checkpoint restores into a simulator started anywhere), and the types.
+template <typename Scalar, class Wind, class AeroData>
+std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& aero,
+                                 const Wind& wind, Scalar step_s, Scalar t0_s,
+                                 std::size_t snapshot_payload_bytes, AttitudeForm form) {
+  Fingerprint f;
+  f(static_cast<std::uint32_t>(sizeof(Scalar)));
+  f(form);
+  f(static_cast<std::uint64_t>(sizeof(Wind)));
+  f(static_cast<std::uint64_t>(snapshot_payload_bytes));
+  f.parameters(p);
+  f(static_cast<std::uint8_t>(std::is_same_v<AeroData, AeroGrid<Scalar>> ? 2 : 1));
+  aero.configuration(f);
+  wind_configuration(wind, f);
+  f(step_s);
+  f(t0_s);
+  return f.value();
+}
+}  // namespace detail
+
+// Form: how the attitude is integrated (quaternion.hpp). euler, the
+// default, integrates the paper's 12 states; quaternion integrates 13 (the
+// attitude as a unit quaternion, renormalised after every step) and reports
+// the same 12-state form, Euler angles, through state() and the outputs.
+template <typename Scalar, class Wind = StillAir<Scalar>, AttitudeForm Form = AttitudeForm::euler>
+class Simulator {
+  static constexpr bool kQuaternion = Form == AttitudeForm::quaternion;
+
+ public:
+  using State = StateVector<Scalar>;
+  // The vector the stepper integrates: State, or QuaternionStateVector.
+  using Integrated = std::conditional_t<kQuaternion, QuaternionStateVector<Scalar>, State>;
+  static constexpr int kIntegratedSize = kQuaternion ? kQuaternionStateSize : kStateSize;
+  // Five derivatives kept, one more than the method needs: the fifth is the
+  // oldest the last step's error estimate reads (error_estimate()).
+  using Stepper = Abm4Stepper<Scalar, kIntegratedSize, 5>;
+
+  // Validates everything, computes the model and evaluates the derivatives
+  // at the initial state (which gives the outputs at t0). step_s > 0 is the
+  // fixed step. On failure the simulator is left uninitialised.
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>& table,
+              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
+              Scalar t0_s = Scalar(0)) {
+    return init_with(params, table, initial, step_s, wind, t0_s);
+  }
+  // With aerodynamic data over two angles (aero_grid.hpp): the grid's
+  // arrays are the caller's and must outlive the simulator unchanged.
+  Status init(const Parameters<Scalar>& params, const AeroGrid<Scalar>& grid,
+              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
+              Scalar t0_s = Scalar(0)) {
+    return init_with(params, grid, initial, step_s, wind, t0_s);
+  }
+
+ private:
+  template <class AeroData>
+  Status init_with(const Parameters<Scalar>& params, const AeroData& table,
+                   const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind,
+                   Scalar t0_s) {
+    initialised_ = false;
+    Status s = model_.init(params, table);
+    if (s != Status::ok) return s;
+    s = wind_validate(wind);
+    if (s != Status::ok) return s;
+    s = model_.set_wind_rate_interval(step_s);  // checks step_s
+    if (s != Status::ok) return s;
+    if (!std::isfinite(t0_s)) return Status::initial_state_not_finite;
+    wind_ = wind;
+    h_ = step_s;
+    t0_ = t0_s;
+    initial_ = initial.to_vector();
+    StateSizer sizer;
+    serialize_state(sizer);
+    config_hash_ =
+        detail::config_fingerprint(params, table, wind_, step_s, t0_s, sizer.size(), Form);
+    initialised_ = true;
+    s = reset();
+    if (s != Status::ok) initialised_ = false;
+    return s;
+  }
+
+ public:
+  // Back to the initial state and time, and the wind source to its start
+  // (its reset(), if it has one); restarts the history.
+  Status reset() {
+    if (!initialised_) return Status::not_initialised;
+    wind_reset(wind_);
+    const Status s = restart_at(t0_, initial_);
+    if (s == Status::ok) steps_ = 0;
+    last_ = StepResult<Scalar>{};
+    last_.status = s;
+    return s;
+  }
+
+  // Replaces the state from outside (keeps the time); restarts the history
+  // (MODEL.md section 5). Rejected, with nothing changed, if y is not finite
+  // or at the Euler singularity, or the wind there is not finite.
+  Status set_state(const State& y) {
+    if (!initialised_) return Status::not_initialised;
+    const Status s = restart_at(time_s(), y);
+    if (s == Status::ok) last_ = StepResult<Scalar>{Status::ok, 0u};
+    return s;
+  }
+
+  // One fixed step. On failure the state, time and history stay as they
+  // were before the call.
+  StepResult<Scalar> step() {
+    StepResult<Scalar> result;
+    if (!initialised_) return result;
+    const Scalar t = time_s();
+    std::uint32_t flags = 0;
+    if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
+      const WindStepContext<Scalar> context{&state(), now().diag.airspeed_c_m_s()};
+      flags = wind_begin_step(wind_, t, h_, context);
+      if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+    }
+    const Current& from = now();
+    Current& to = current_[active_ ^ 1u];
+    // Every evaluation fills to.diag; the last one is at the state reached.
+    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &to.diag, cos_sign_,
+                                                           false};
+    // A wind discontinuity restarts the history as part of the step: a
+    // failed step keeps the old one.
+    const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
+    flags |= stepper_.do_step(sys, t, h_, from.y, from.compensation, to.y, to.compensation,
+                              to.estimate_basis, restart);
+    if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+    if constexpr (kQuaternion) finish_quaternion_step(from, to);
+    active_ ^= 1u;
+    ++steps_;
+    result.flags = flags;
+    result.status = Status::ok;
+    last_ = result;
+    return result;
+  }
+
+  // The telemetry frame at the current state, with the last step's result.
+  Telemetry<Scalar> telemetry() const {
+    const Current& c = now();
+    Telemetry<Scalar> f{};
+    f.step_count = steps_;
+    f.time_s = static_cast<double>(t0_) + static_cast<double>(steps_) * static_cast<double>(h_);
+    const State& y = state();
+    for (int i = 0; i < kStateSize; ++i)
+      f.state[i] = y(i);
+    f.attitude_rad = attitude_rad(y(state::theta), y(state::phi));
+    f.alpha_c_rad = c.diag.alpha_c_rad;
+    f.alpha_p_rad = c.diag.alpha_p_rad();
+    f.airspeed_c_m_s = c.diag.airspeed_c_m_s();
+    f.airspeed_p_m_s = c.diag.airspeed_p_m_s();
+    for (int i = 0; i < 3; ++i) {
+      f.force_body_n[i] = c.diag.force_body_n(i);
+      f.moment_body_n_m[i] = c.diag.moment_body_n_m(i);
+    }
+    f.max_error_estimate = max_error_estimate();
+    f.flags = last_.flags;
+    f.status = static_cast<std::uint32_t>(last_.status);
+    return f;
+  }
+  // Result of the last step (or the status of init, reset, set_state, restore).
+  const StepResult<Scalar>& last_result() const { return last_; }
+
+  // Snapshots (snapshot.hpp): the complete dynamic state, history and the
+  // wind source's state included. Restoring it into a simulator initialised
+  // the same way and stepping repeats the original run bit for bit.
+  std::size_t snapshot_size() const {
+    StateSizer sizer;
+    const_cast<Simulator&>(*this).serialize_state(sizer);  // the sizer writes nothing
+    return snapshot_format::kHeaderBytes + sizer.size();
+  }
+  Status snapshot(void* buffer, std::size_t capacity, std::size_t* written = nullptr) const {
+    if (written != nullptr) *written = 0;
+    if (!initialised_) return Status::not_initialised;
+    const std::size_t size = snapshot_size();
+    if (buffer == nullptr || capacity < size) return Status::snapshot_buffer_too_small;
+    auto* out = static_cast<unsigned char*>(buffer);
+    unsigned char* payload = out + snapshot_format::kHeaderBytes;
+    StateWriter writer(payload, size - snapshot_format::kHeaderBytes);
+    const_cast<Simulator&>(*this).serialize_state(writer);  // the writer only reads
+    SnapshotHeader header;
+    header.scalar_bytes = static_cast<std::uint8_t>(sizeof(Scalar));
+    header.byte_order = snapshot_format::byte_order();
+    header.payload_bytes = static_cast<std::uint32_t>(writer.size());
+    header.crc32 = snapshot_format::crc32(payload, writer.size());
+    header.config_fingerprint = config_hash_;
+    header.write(out);
+    if (written != nullptr) *written = size;
+    return Status::ok;
+  }
+  // Checks everything before changing anything: on any failure the
+  // simulator is exactly as it was.
+  Status restore(const void* buffer, std::size_t size) {
+    if (!initialised_) return Status::not_initialised;
+    if (buffer == nullptr || size < snapshot_format::kHeaderBytes)
+      return Status::snapshot_not_a_snapshot;
+    const auto* in = static_cast<const unsigned char*>(buffer);
+    SnapshotHeader header;
+    header.read(in);
+    if (header.magic != snapshot_format::kMagic) return Status::snapshot_not_a_snapshot;
+    if (header.version != snapshot_format::kVersion) return Status::snapshot_version_unsupported;
+    if (header.scalar_bytes != sizeof(Scalar) || header.byte_order != snapshot_format::byte_order())
+      return Status::snapshot_platform_mismatch;
+    if (header.config_fingerprint != config_hash_) return Status::snapshot_config_mismatch;
+    const std::size_t payload_size = size - snapshot_format::kHeaderBytes;
+    if (header.payload_bytes != payload_size || size != snapshot_size())
+      return Status::snapshot_corrupt;
+    const unsigned char* payload = in + snapshot_format::kHeaderBytes;
+    if (snapshot_format::crc32(payload, payload_size) != header.crc32)
+      return Status::snapshot_corrupt;
+    StateChecker checker(payload, payload_size);
+    serialize_state(checker);
+    if (!checker.ok()) return Status::snapshot_value_invalid;
+    StateReader reader(payload);
+    serialize_state(reader);
+    return Status::ok;
+  }
+
+  bool initialised() const { return initialised_; }
+  // The state in the paper's form (Euler angles) in either form.
+  const State& state() const {
+    if constexpr (kQuaternion) {
+      return now().euler;
+    } else {
+      return now().y;
+    }
+  }
+  // The quaternion form's attitude (unit norm, q0 >= 0 not kept: the
+  // sign follows the motion).
+  template <bool Q = kQuaternion, typename = std::enable_if_t<Q>>
+  Quaternion<Scalar> attitude_quaternion() const {
+    return now().y.template segment<4>(qstate::q0);
+  }
+  Scalar time_s() const { return t0_ + static_cast<Scalar>(steps_) * h_; }
+  Scalar step_s() const { return h_; }
+  std::uint64_t step_count() const { return steps_; }
+  // Per-component local error estimate of the last successful step (of
+  // the integrated vector: the quaternion's four components in that form),
+  // zero after init, reset, set_state and a restart of the history. Computed
+  // here, when asked, from what the step kept (Abm4Stepper::error_estimate:
+  // the same arithmetic as in the step, so the same bits), so that a step
+  // costs nothing for it; about what one step's estimate used to add to the
+  // step (111 instructions on the Cortex-M4F, 76 on the M7).
+  Integrated error_estimate() const {
+    Integrated e;
+    stepper_.error_estimate(now().estimate_basis, e);
+    return e;
+  }
+  // Its largest component.
+  Scalar max_error_estimate() const {
+    Integrated e;
+    return stepper_.error_estimate(now().estimate_basis, e);
+  }
+  bool in_startup() const { return stepper_.in_startup(); }
+  const Diagnostics<Scalar>& diagnostics() const { return now().diag; }
+  Outputs<Scalar> outputs() const {
+    Outputs<Scalar> o;
+    o.time_s = time_s();
+    o.attitude_rad = attitude_rad(state()(state::theta), state()(state::phi));
+    o.air = now().diag;
+    return o;
+  }
+  const Model<Scalar>& model() const { return model_; }
+  Wind& wind() { return wind_; }
+  const Wind& wind() const { return wind_; }
+
+ private:
+  StepResult<Scalar> fail(StepResult<Scalar>& result, std::uint32_t flags) {
+    result.flags = flags;
+    result.status = status_from_flags(flags);
+    last_ = result;
+    return result;
+  }
+
+  // The dynamic state, walked by the snapshot archives (snapshot.hpp).
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    Current& c = now();
+    a(steps_);
+    a(cos_sign_);
+    a(c.y);
+    if constexpr (kQuaternion) a(c.euler);
+    a(c.compensation);
+    a(c.estimate_basis);
+    a(c.diag.alpha_c_rad);
+    a(c.diag.cos_theta);
+    a(c.diag.air_velocity_c_body_m_s);
+    a(c.diag.air_velocity_p_body_m_s);
+    a(c.diag.force_body_n);
+    a(c.diag.moment_body_n_m);
+    auto status = static_cast<std::uint32_t>(last_.status);
+    a.bounded(status, static_cast<std::uint32_t>(kStatusCount));
+    if constexpr (Archive::loading) last_.status = static_cast<Status>(status);
+    a(last_.flags);
+    stepper_.serialize_state(a);
+    wind_serialize_state(wind_, a);
+  }
+
+  Status restart_at(Scalar t, const State& y) {
+    if (!detail::all_finite(y)) return Status::initial_state_not_finite;
+    Diagnostics<Scalar> diag;
+    const Scalar sign = detail::cos_theta_sign(y);
+    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &diag, sign};
+    Integrated integrated;
+    if constexpr (kQuaternion) {
+      integrated.template head<6>() = y.template head<6>();
+      integrated.template segment<4>(qstate::q0) =
+          quaternion_from_euler(y(state::theta), y(state::phi), y(state::psi));
+      integrated.template tail<3>() = y.template tail<3>();
+    } else {
+      integrated = y;
+    }
+    Stepper fresh;
+    const std::uint32_t flags = fresh.start(sys, t, integrated);
+    const Status s = status_from_flags(flags);
+    if (s != Status::ok) return s;
+    stepper_ = fresh;
+    Current& c = now();
+    c.y = integrated;
+    if constexpr (kQuaternion) c.euler = y;
+    c.compensation.setZero();
+    c.estimate_basis.setZero();
+    c.diag = diag;
+    cos_sign_ = sign;
+    return Status::ok;
+  }
+
+  // What a step produces and the next one starts from. Two of them: a step
+  // writes the other one and, once it succeeds, the simulator switches to
+  // it, so nothing is copied per step and a failed step leaves the current
+  // one as it was.
+  struct Current : detail::EulerView<Scalar, kQuaternion> {
+    Integrated y = Integrated::Zero();
+    Integrated compensation = Integrated::Zero();  // compensated_sum.hpp
+    // What the step wrote for its error estimate (Abm4Stepper::do_step).
+    Integrated estimate_basis = Integrated::Zero();
+    Diagnostics<Scalar> diag{};  // of the last evaluation, at y
+  };
+
+  // The quaternion form after a successful step: back to unit norm (the
+  // integration drifts off it by its local error; the compensation of the
+  // four components is dropped with the rounding it held), and the Euler
+  // view, its angles continued from the last step's.
+  void finish_quaternion_step(const Current& from, Current& to) {
+    if constexpr (kQuaternion) {  // (an explicit instantiation compiles every member)
+      auto q = to.y.template segment<4>(qstate::q0);
+      q /= std::sqrt(q.squaredNorm());
+      to.compensation.template segment<4>(qstate::q0).setZero();
+      to.euler.template head<6>() = to.y.template head<6>();
+      to.euler.template tail<3>() = to.y.template tail<3>();
+      euler_from_quaternion<Scalar>(q, from.euler(state::phi), from.euler(state::psi),
+                                    to.euler(state::theta), to.euler(state::phi),
+                                    to.euler(state::psi));
+    } else {
+      (void)from;
+      (void)to;
+    }
+  }
+  Current& now() { return current_[active_]; }
+  const Current& now() const { return current_[active_]; }
+
+  // The members a step touches come first, the model (whose table is most
+  // of the object) last: on the Cortex-M every member then sits within the
+  // reach of one load's offset from the object's address.
+  Current current_[2]{};
+  unsigned active_ = 0;
+  Stepper stepper_{};
+  Scalar h_ = 0;
+  Scalar t0_ = 0;
+  Scalar cos_sign_ = 1;
+  std::uint64_t steps_ = 0;
+  StepResult<Scalar> last_{};
+  bool initialised_ = false;
+  Wind wind_{};
+  std::uint64_t config_hash_ = 0;
+  State initial_ = State::Zero();  // in the paper's form, in either form
+  Model<Scalar> model_{};
+};
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_SIMULATOR_HPP

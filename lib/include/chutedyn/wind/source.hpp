@@ -1,0 +1,170 @@
+// Wind sources: the air's velocity in Earth axes as a function of time and
+// Earth position (the paper's WIND, MODEL.md section 6), the contract every
+// source follows, and the calls that use a source's optional hooks.
+//
+// A wind source is any type W with
+//   Vector3<S> operator()(S t_s, const Vector3<S>& position_earth_m) const;
+// or, for a source that reports per-evaluation flags (a profile left its
+// altitude range, say),
+//   Vector3<S> operator()(S t_s, const Vector3<S>& position_earth_m,
+//                         std::uint32_t& flags) const;
+// and optionally
+//   Status validate() const;           checked by the simulator's init()
+//   void reset();                      called by init() and reset()
+//   std::uint32_t begin_step(S t_s, S step_s, const WindStepContext<S>& c);
+//                                      called once before each step
+//   template <class A> void serialize_state(A& a);
+//                                      its dynamic state, for snapshots
+//   template <class A> void configuration(A& a) const;
+//                                      what configures it, for the snapshot
+//                                      fingerprint (sim/fingerprint.hpp)
+// begin_step lets a source advance a random process or sample a sensor once
+// per step and hold (or interpolate) the value through the step's
+// evaluations; the step_flag bits it returns are reported in the step's
+// flags, and step_flag::wind_discontinuity restarts the integration history
+// before the step (so a jump in the wind does not enter the Adams
+// polynomials). A failed step may repeat begin_step from the same time: a
+// source must then give the same wind again. Sources are held by value and
+// called statically: no virtual dispatch in the step. A source that holds
+// other sources (a sum, a sensor's fallback) forwards every hook to each of
+// them with the calls below, which do nothing for a hook a source lacks.
+#ifndef CHUTEDYN_WIND_SOURCE_HPP
+#define CHUTEDYN_WIND_SOURCE_HPP
+
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+
+#include "chutedyn/core/status.hpp"
+#include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/math/types.hpp"
+#include "chutedyn/model/state.hpp"
+
+namespace chutedyn {
+
+// What a source learns at the start of a step, for models that depend on the
+// vehicle (turbulence scale lengths depend on altitude, time constants on
+// airspeed).
+template <typename Scalar>
+struct WindStepContext {
+  const StateVector<Scalar>* state = nullptr;  // state at the start of the step
+  Scalar airspeed_m_s = 0;  // canopy airspeed at the start of the step (last evaluation)
+};
+
+namespace detail {
+template <class W, class Scalar, class = void>
+struct has_begin_step : std::false_type {};
+template <class W, class Scalar>
+struct has_begin_step<W, Scalar,
+                      std::void_t<decltype(std::declval<W&>().begin_step(
+                          Scalar(), Scalar(), std::declval<const WindStepContext<Scalar>&>()))>>
+    : std::true_type {};
+
+template <class W, class = void>
+struct has_validate : std::false_type {};
+template <class W>
+struct has_validate<W, std::void_t<decltype(std::declval<const W&>().validate())>>
+    : std::true_type {};
+
+template <class W, class = void>
+struct has_reset : std::false_type {};
+template <class W>
+struct has_reset<W, std::void_t<decltype(std::declval<W&>().reset())>> : std::true_type {};
+
+template <class W, class Scalar, class = void>
+struct has_flagged_call : std::false_type {};
+template <class W, class Scalar>
+struct has_flagged_call<
+    W, Scalar,
+    std::void_t<decltype(std::declval<const W&>()(Scalar(), std::declval<const Vector3<Scalar>&>(),
+                                                  std::declval<std::uint32_t&>()))>>
+    : std::true_type {};
+
+template <class W, class Archive, class = void>
+struct has_serialize_state : std::false_type {};
+template <class W, class Archive>
+struct has_serialize_state<
+    W, Archive, std::void_t<decltype(std::declval<W&>().serialize_state(std::declval<Archive&>()))>>
+    : std::true_type {};
+
+template <class W, class Archive, class = void>
+struct has_configuration : std::false_type {};
+template <class W, class Archive>
+struct has_configuration<
+    W, Archive,
+    std::void_t<decltype(std::declval<const W&>().configuration(std::declval<Archive&>()))>>
+    : std::true_type {};
+}  // namespace detail
+
+// The air velocity from any source; its flags, if it has any, are OR-ed in.
+template <class Wind, typename Scalar>
+Vector3<Scalar> wind_at(const Wind& wind, Scalar t_s, const Vector3<Scalar>& position,
+                        std::uint32_t& flags) {
+  if constexpr (detail::has_flagged_call<Wind, Scalar>::value) {
+    return wind(t_s, position, flags);
+  } else {
+    (void)flags;
+    return wind(t_s, position);
+  }
+}
+
+// Calls the optional hooks when the source has them.
+template <class Wind, typename Scalar>
+std::uint32_t wind_begin_step(Wind& wind, Scalar t_s, Scalar step_s,
+                              const WindStepContext<Scalar>& context) {
+  if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
+    return static_cast<std::uint32_t>(wind.begin_step(t_s, step_s, context));
+  } else {
+    (void)wind;
+    (void)t_s;
+    (void)step_s;
+    (void)context;
+    return 0u;
+  }
+}
+
+template <class Wind>
+Status wind_validate(const Wind& wind) {
+  if constexpr (detail::has_validate<Wind>::value) {
+    return wind.validate();
+  } else {
+    (void)wind;
+    return Status::ok;
+  }
+}
+
+template <class Wind>
+void wind_reset(Wind& wind) {
+  if constexpr (detail::has_reset<Wind>::value) {
+    wind.reset();
+  } else {
+    (void)wind;
+  }
+}
+
+// Walks a source's dynamic state if it has any; a source without
+// serialize_state() is a pure function of time, position and configuration.
+template <class Wind, class Archive>
+void wind_serialize_state(Wind& wind, Archive& a) {
+  if constexpr (detail::has_serialize_state<Wind, Archive>::value) {
+    wind.serialize_state(a);
+  } else {
+    (void)wind;
+    (void)a;
+  }
+}
+
+// Walks a source's configuration if it has any (StillAir has none).
+template <class Wind, class Archive>
+void wind_configuration(const Wind& wind, Archive& a) {
+  if constexpr (detail::has_configuration<Wind, Archive>::value) {
+    wind.configuration(a);
+  } else {
+    (void)wind;
+    (void)a;
+  }
+}
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_WIND_SOURCE_HPP
