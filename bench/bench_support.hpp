@@ -60,15 +60,15 @@ Simulator<S> settled_reference() {
 // A variant (attitude form, equations of motion) started from that settled
 // state and stepped 100 times, so its history is full and its state is the
 // same swing.
-template <typename S, AttitudeForm Form>
-Simulator<S, StillAir<S>, Form> settled_variant(const Simulator<S>& settled,
-                                                EquationsOfMotion eom) {
+template <typename S, AttitudeForm Form, class Options = PaperModel>
+Simulator<S, StillAir<S>, Form, Abm4, Options> settled_variant(const Simulator<S>& settled,
+                                                               EquationsOfMotion eom) {
   const host::Case spec = load_case_file("flat-circular-still-air.json");
   AeroTableData<S> table;
   REQUIRE(host::make_table<S>(spec, table) == Status::ok);
   Parameters<S> p = host::make_parameters<S>(spec);
   p.equations_of_motion = eom;
-  Simulator<S, StillAir<S>, Form> sim;
+  Simulator<S, StillAir<S>, Form, Abm4, Options> sim;
   REQUIRE(sim.init(p, table, host::make_initial_state<S>(spec), S(0.01), StillAir<S>(),
                    settled.time_s()) == Status::ok);
   REQUIRE(sim.set_state(settled.state()) == Status::ok);

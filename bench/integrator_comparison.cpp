@@ -61,6 +61,10 @@ struct PlainSystem {
 
 template <typename S>
 using QuaternionSimulator = Simulator<S, StillAir<S>, AttitudeForm::quaternion>;
+// Kirchhoff's equations compiled in (model/options.hpp).
+using KirchhoffModel = ModelOf<TableCanopy, KirchhoffEquations, ConstantDensity>;
+template <typename S>
+using KirchhoffSimulator = Simulator<S, StillAir<S>, AttitudeForm::euler, Abm4, KirchhoffModel>;
 
 template <typename S>
 struct Setup {
@@ -68,8 +72,9 @@ struct Setup {
   // The options' costs on the same swing (quaternion.md, kirchhoff.md).
   QuaternionSimulator<S> settled_quaternion =
       bench::settled_variant<S, AttitudeForm::quaternion>(settled, EquationsOfMotion::paper);
-  Simulator<S> settled_kirchhoff =
-      bench::settled_variant<S, AttitudeForm::euler>(settled, EquationsOfMotion::kirchhoff);
+  KirchhoffSimulator<S> settled_kirchhoff =
+      bench::settled_variant<S, AttitudeForm::euler, KirchhoffModel>(settled,
+                                                                     EquationsOfMotion::kirchhoff);
 };
 
 // The four methods, each advancing its own state by one step per call.
@@ -87,7 +92,7 @@ struct Methods {
   int n_sim = 0, n_abm = 0, n_rk4 = 0, n_plain = 0;
 
   QuaternionSimulator<S> qsim;
-  Simulator<S> ksim;
+  KirchhoffSimulator<S> ksim;
   int n_q = 0, n_k = 0;
 
   explicit Methods(const Setup<S>& s)

@@ -41,7 +41,7 @@ void benchmarks(const char* name) {
   BENCHMARK(std::string("table lookup ") + name) {
     alpha += S(0.013);
     alpha = alpha > S(3) ? S(0) : alpha;
-    return model.aero().lookup(alpha).cn;
+    return model.canopy().table().lookup(alpha).cn;
   };
   Simulator<S> restarted = b.settled;
   BENCHMARK(std::string("RK4 start-up step ") + name) {

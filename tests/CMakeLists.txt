@@ -45,6 +45,7 @@ add_executable(chutedyn_tests
   sensor_wind_test.cpp
   snapshot_test.cpp
   stability_test.cpp
+  stages_test.cpp
   trainer_frame_test.cpp
   trig_test.cpp
   version_test.cpp

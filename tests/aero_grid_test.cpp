@@ -62,7 +62,7 @@ TYPED_TEST(AeroGridTest, InvalidGridsAreNamed) {
     AeroGrid<S> v = g.view();
     change(g, v);
     EXPECT_EQ(v.validate(), expected) << what;
-    Model<S> model;
+    Model<S, SelectableModel> model;
     EXPECT_EQ(model.init(ref.params, v), expected) << what;
     EXPECT_FALSE(model.initialised());
   };
@@ -205,7 +205,7 @@ TYPED_TEST(AeroGridTest, DirectAndSearchedIndexingAgree) {
 template <typename S, class AeroData>
 std::vector<StateVector<S>> fly(const Parameters<S>& p, const AeroData& data,
                                 const InitialState<S>& x0, int steps, int every) {
-  Simulator<S> sim;
+  AnySimulator<S> sim;
   EXPECT_EQ(sim.init(p, data, x0, S(0.01)), Status::ok);
   std::vector<StateVector<S>> out{sim.state()};
   for (int i = 1; i <= steps; ++i) {
@@ -322,7 +322,7 @@ TEST(AeroGrid, ADriveForceMakesTheStableCanopyGlideAtItsTrim) {
   for (auto& c : g.points)
     c.cx += 0.04;
   const auto trim_of = [&](const AeroGrid<double>& grid) {
-    Model<double> model;
+    StabilityModel<double> model;
     EXPECT_EQ(model.init(ref.params, grid), Status::ok);
     Trim<double> trim;
     EXPECT_EQ(find_trim(model, 0.05, trim), Status::ok);
@@ -337,7 +337,7 @@ TEST(AeroGrid, ADriveForceMakesTheStableCanopyGlideAtItsTrim) {
   EXPECT_GT(glide_angle, 0.02);
   EXPECT_LT(glide_angle, 0.5);
 
-  Simulator<double> sim;
+  AnySimulator<double> sim;
   InitialState<double> x0 = ref.initial;
   ASSERT_EQ(sim.init(ref.params, g.view(), x0, 0.01), Status::ok);
   for (int i = 0; i < 6000; ++i)
@@ -348,7 +348,7 @@ TEST(AeroGrid, ADriveForceMakesTheStableCanopyGlideAtItsTrim) {
   // Steady: the canopy's and the payload's air forces balance the weight
   // (the net force in the diagnostics is weight plus air forces).
   const Diagnostics<double>& diag = sim.diagnostics();
-  const double weight = sim.model().mass_properties().body_mass_kg * 9.81;
+  const double weight = mass_properties_of(ref.params).body_mass_kg * 9.81;
   EXPECT_LT(diag.force_body_n.norm(), 1e-4 * weight);
 }
 
@@ -359,7 +359,7 @@ TYPED_TEST(AeroGridTest, SnapshotsNeedTheSameGridValues) {
   const OwnedGrid<S> copy = g;  // the same values elsewhere in memory
   OwnedGrid<S> other = g;
   other.at(5, 5).cz += S(0.01);
-  Simulator<S> a, b, c, single;
+  AnySimulator<S> a, b, c, single;
   ASSERT_EQ(a.init(ref.params, g.view(), ref.initial, S(0.01)), Status::ok);
   ASSERT_EQ(b.init(ref.params, copy.view(), ref.initial, S(0.01)), Status::ok);
   ASSERT_EQ(c.init(ref.params, other.view(), ref.initial, S(0.01)), Status::ok);

@@ -69,9 +69,9 @@ TYPED_TEST(AtmosphereTest, DescentFollowsTheTerminalVelocityOfEachAltitude) {
   p.environment.origin_altitude_msl_m = S(12000);
   InitialState<S> x0;
   x0.w_m_s = S(40);
-  Simulator<S> sim;
+  AnySimulator<S> sim;
   ASSERT_EQ(sim.init(p, plain_table<S>(), x0, S(0.01)), Status::ok);
-  const double m = d(sim.model().mass_properties().body_mass_kg);
+  const double m = d(mass_properties_of(p).body_mass_kg);
   const double area = 0.8 * kPi<double> * 7.32 * 7.32 / 4 + 0.9 * 0.25;
   double worst = 0;
   int checks = 0;
@@ -103,7 +103,7 @@ TYPED_TEST(AtmosphereTest, ConstantDensityIsThePapersAndTheDefault) {
   InitialState<S> x0;
   x0.w_m_s = S(7);
   x0.z1_m = S(-10);
-  Simulator<S> a, b;
+  AnySimulator<S> a, b;
   ASSERT_EQ(a.init(constant, plain_table<S>(), x0, S(0.01)), Status::ok);
   ASSERT_EQ(b.init(standard, plain_table<S>(), x0, S(0.01)), Status::ok);
   for (int n = 0; n < 300; ++n) {
@@ -121,7 +121,7 @@ TYPED_TEST(AtmosphereTest, LeavingTheRangeFailsTheStepAndKeepsTheState) {
   p.environment.origin_altitude_msl_m = S(-4990);  // 10 m above the lowest altitude
   InitialState<S> x0;
   x0.w_m_s = S(7);
-  Simulator<S> sim;
+  AnySimulator<S> sim;
   ASSERT_EQ(sim.init(p, plain_table<S>(), x0, S(0.01)), Status::ok);
   Status last = Status::ok;
   int n = 0;

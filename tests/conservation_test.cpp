@@ -31,7 +31,7 @@ TYPED_TEST(ConservationTest, EnergyAndAngularMomentumAreConserved) {
   x0.u_m_s = static_cast<S>(-A3 * Q / M1);
   x0.v_m_s = static_cast<S>(A3 * P / M1);
   ASSERT_EQ(sim.init(p, plain_table<S>(), x0, S(0.01)), Status::ok);
-  const auto& m = sim.model().mass_properties();
+  const MassProperties<S> m = mass_properties_of(p);
   ASSERT_NE(d(m.I1), d(m.I3));
   const Matrix6<double> mass = m.mass_matrix.template cast<double>();
   struct Invariants {

@@ -83,7 +83,7 @@ TEST(Sensitivity, PeriodIsTheLinearModesPeriod) {
   std::string error;
   ASSERT_TRUE(host::fly(c, m, error)) << error;
   const auto ref = load_reference<double>("aeroconical-still-air.json");
-  Model<double> model;
+  StabilityModel<double> model;
   ASSERT_EQ(model.init(ref.params, ref.table), Status::ok);
   Trim<double> trim;
   ASSERT_EQ(find_trim(model, 0.0, trim), Status::ok);

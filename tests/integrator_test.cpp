@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -10,6 +11,38 @@
 
 namespace chutedyn::test {
 namespace {
+
+// The stepper through separate vectors (the state, its compensation and the
+// estimate's basis), as the tests below were written.
+template <class Stepper, class System, typename S, class V>
+std::uint32_t do_step(Stepper& stepper, System& sys, S t, S h, V& y, V& comp, V& err,
+                      bool restart = false) {
+  typename Stepper::Point point;
+  point.y = y;
+  point.compensation = comp;
+  const std::uint32_t flags = step_in_place(stepper, sys, t, h, point, err, restart);
+  y = point.y;
+  comp = point.compensation;
+  return flags;
+}
+template <class Stepper, class System, typename S, class V>
+std::uint32_t do_step(Stepper& stepper, System& sys, S t, S h, const V& y, const V& comp, V& y_next,
+                      V& comp_next, V& basis) {
+  typename Stepper::Point from, to;
+  from.y = y;
+  from.compensation = comp;
+  const std::uint32_t flags = stepper.step(sys, t, h, from, to);
+  y_next = to.y;
+  comp_next = to.compensation;
+  basis = to.estimate_basis;
+  return flags;
+}
+template <class Stepper, class V>
+auto estimate_of(const Stepper& stepper, const V& basis, V& out) {
+  typename Stepper::Point at;
+  at.estimate_basis = basis;
+  return stepper.error_estimate(at, out);
+}
 
 // y'' = -w^2 y as a first-order system; exact solution a rotation.
 template <typename S>
@@ -35,7 +68,7 @@ double oscillator_error(double h, double t_end) {
   Eigen::Matrix<S, 2, 1> y(S(1), S(0.5)), comp = Eigen::Matrix<S, 2, 1>::Zero(), err;
   const int n = static_cast<int>(std::lround(t_end / h));
   for (int i = 0; i < n; ++i)
-    stepper.do_step(sys, static_cast<S>(i * h), static_cast<S>(h), y, comp, err);
+    do_step(stepper, sys, static_cast<S>(i * h), static_cast<S>(h), y, comp, err);
   return (y.template cast<double>() - Oscillator<S>::exact(1.3, t_end, {1, 0.5})).norm();
 }
 
@@ -92,7 +125,7 @@ TYPED_TEST(StepperTest, FirstThreeStepsAreRk4ThenAdams) {
   const S h = S(0.1);
   for (int i = 0; i < 6; ++i) {
     const int before = sys.evaluations;
-    const std::uint32_t flags = stepper.do_step(sys, S(i) * h, h, y, comp, err);
+    const std::uint32_t flags = do_step(stepper, sys, S(i) * h, h, y, comp, err);
     const int used = sys.evaluations - before;
     if (i < 3) {
       EXPECT_NE(flags & step_flag::startup, 0u) << i;
@@ -132,15 +165,15 @@ TYPED_TEST(StepperTest, EstimateOnRequestIsMilnesFromTheFourthDifference) {
     const double w = static_cast<double>(sys.omega);
     return Eigen::Vector2d(x(1), -w * w * x(0));
   };
-  EXPECT_EQ(stepper.error_estimate(basis, estimate), S(0)) << "no step yet";
+  EXPECT_EQ(estimate_of(stepper, basis, estimate), S(0)) << "no step yet";
   EXPECT_EQ(estimate, V::Zero());
   derivatives.push_back(f_of(y.template cast<double>()));
   for (int i = 0; i < 12; ++i) {
     const std::uint32_t flags =
-        stepper.do_step(sys, S(i) * h, h, y, comp, y_next, comp_next, basis);
+        do_step(stepper, sys, S(i) * h, h, y, comp, y_next, comp_next, basis);
     ASSERT_EQ(flags & step_flag::error_mask, 0u) << i;
     EXPECT_EQ((flags & step_flag::startup) != 0u, i < 3) << i;
-    const S largest = stepper.error_estimate(basis, estimate);
+    const S largest = estimate_of(stepper, basis, estimate);
     EXPECT_EQ(largest, estimate.maxCoeff()) << i;
     if (i >= 3) {
       const std::size_t n = derivatives.size();
@@ -186,20 +219,20 @@ TEST(IntegratorTest, AFailedStepKeepsTheLastEstimate) {
     V y(1, 0.5), comp = V::Zero(), y_next = V::Zero(), comp_next = V::Zero(), basis = V::Zero(),
                  scratch = V::Zero(), before = V::Zero(), after = V::Zero();
     for (int i = 0; i < 10; ++i) {
-      ASSERT_EQ(
-          stepper.do_step(sys, i * h, h, y, comp, y_next, comp_next, basis) & step_flag::error_mask,
-          0u);
+      ASSERT_EQ(do_step(stepper, sys, i * h, h, y, comp, y_next, comp_next, basis) &
+                    step_flag::error_mask,
+                0u);
       y = y_next;
       comp = comp_next;
     }
-    stepper.error_estimate(basis, before);
+    estimate_of(stepper, basis, before);
     ASSERT_GT(before.maxCoeff(), 0.0);
     sys.calls = 0;
     sys.fail_at = fail_at;
-    EXPECT_NE(stepper.do_step(sys, 10 * h, h, y, comp, y_next, comp_next, scratch) &
+    EXPECT_NE(do_step(stepper, sys, 10 * h, h, y, comp, y_next, comp_next, scratch) &
                   step_flag::state_not_finite,
               0u);
-    stepper.error_estimate(basis, after);
+    estimate_of(stepper, basis, after);
     EXPECT_EQ(after, before) << "fail at " << fail_at;
   }
 }
@@ -234,7 +267,7 @@ TYPED_TEST(StepperTest, OverflowIsAnErrorAndNothingIsCommitted) {
   Abm4Stepper<S, 1> stepper;
   V y(std::numeric_limits<S>::max() * S(0.75)), comp = V::Zero(), err = V::Zero();
   const V before = y;
-  const std::uint32_t flags = stepper.do_step(sys, S(0), S(1), y, comp, err);
+  const std::uint32_t flags = do_step(stepper, sys, S(0), S(1), y, comp, err);
   EXPECT_NE(flags & step_flag::state_not_finite, 0u);
   EXPECT_EQ(status_from_flags(flags), Status::state_not_finite);
   EXPECT_EQ(d(y(0)), d(before(0)));
@@ -261,21 +294,21 @@ TEST(IntegratorTest, AFailedRestartedStepKeepsTheHistory) {
     Abm4Stepper<double, 2> sa, sb;
     V ya(1, 0.5), yb = ya, ca = V::Zero(), cb = V::Zero(), ea, eb;
     for (int i = 0; i < 10; ++i) {
-      sa.do_step(a, i * h, h, ya, ca, ea);
-      sb.do_step(b, i * h, h, yb, cb, eb);
+      do_step(sa, a, i * h, h, ya, ca, ea);
+      do_step(sb, b, i * h, h, yb, cb, eb);
     }
     ASSERT_FALSE(sa.in_startup());
     a.calls = 0;
     a.fail_at = fail_at;
     const V before = ya;
-    const std::uint32_t flags = sa.do_step(a, 10 * h, h, ya, ca, ea, true);
+    const std::uint32_t flags = do_step(sa, a, 10 * h, h, ya, ca, ea, true);
     EXPECT_NE(flags & step_flag::state_not_finite, 0u);
     EXPECT_EQ(ya, before);
     EXPECT_EQ(sa.history_size(), 5) << "fail at " << fail_at;
     a.fail_at = -1;
     for (int i = 10; i < 20; ++i) {
-      EXPECT_EQ(sa.do_step(a, i * h, h, ya, ca, ea) & step_flag::startup, 0u);
-      sb.do_step(b, i * h, h, yb, cb, eb);
+      EXPECT_EQ(do_step(sa, a, i * h, h, ya, ca, ea) & step_flag::startup, 0u);
+      do_step(sb, b, i * h, h, yb, cb, eb);
     }
     EXPECT_EQ(ya, yb) << "fail at " << fail_at;
   }
@@ -284,8 +317,8 @@ TEST(IntegratorTest, AFailedRestartedStepKeepsTheHistory) {
   Abm4Stepper<double, 2> sc;
   V y(1, 0.5), comp = V::Zero(), err;
   for (int i = 0; i < 10; ++i)
-    sc.do_step(c, i * h, h, y, comp, err);
-  const std::uint32_t flags = sc.do_step(c, 10 * h, h, y, comp, err, true);
+    do_step(sc, c, i * h, h, y, comp, err);
+  const std::uint32_t flags = do_step(sc, c, 10 * h, h, y, comp, err, true);
   EXPECT_NE(flags & step_flag::startup, 0u);
   EXPECT_NE(flags & step_flag::history_restarted, 0u);
   EXPECT_EQ(sc.history_size(), 2);
@@ -301,7 +334,7 @@ TEST(IntegratorTest, MilneEstimateTracksTheLocalError) {
   double worst_ratio = 0, best_ratio = 1e9;
   for (int i = 0; i < 400; ++i) {
     const Eigen::Vector2d before = y + (-comp);  // the compensated state
-    stepper.do_step(sys, i * h, h, y, comp, err);
+    do_step(stepper, sys, i * h, h, y, comp, err);
     if (i < 3) continue;  // start-up has its own (conservative) estimate
     const double local = (y - Oscillator<double>::exact(1.3, h, before)).norm();
     const double estimate = err.norm();
@@ -322,7 +355,7 @@ TEST(IntegratorTest, StartupEstimateIsConservative) {
   const double h = 0.05;
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector2d before = y;
-    stepper.do_step(sys, i * h, h, y, comp, err);
+    do_step(stepper, sys, i * h, h, y, comp, err);
     const double local = (y - Oscillator<double>::exact(1.3, h, before)).norm();
     EXPECT_GT(err.norm(), local) << i;
     EXPECT_LT(err.norm(), 1e-3);
@@ -417,6 +450,102 @@ TYPED_TEST(StepperTest, VariableStepSimulatorMatchesTheFixedStepRun) {
       d(var.outputs().attitude_rad),
       std::acos(std::cos(d(var.state()(state::theta))) * std::cos(d(var.state()(state::phi)))),
       1e-6);
+}
+
+}  // namespace
+}  // namespace chutedyn::test
+
+namespace chutedyn::test {
+namespace {
+
+// The stepper as a policy: fixed-step RK4 flies the same drop as ABM4 to
+// within the fourth order's error, and is fourth order itself.
+TEST(StepperPolicy, Rk4FliesTheSameDropWithinTheOrdersError) {
+  // The order on the smooth motion of the vacuum test above (a table's
+  // breakpoints cap any method's observed order on a drop).
+  auto spin = [](double h) {
+    Parameters<double> p = plain_parameters<double>();
+    p.environment.air_density_kg_m3 = 0;
+    InitialState<double> x0;
+    x0.w_m_s = 5;
+    x0.p_rad_s = 0.3;
+    x0.q_rad_s = -0.2;
+    x0.r_rad_s = 2.0;
+    x0.theta_rad = 0.2;
+    Simulator<double, StillAir<double>, AttitudeForm::euler, Rk4> sim;
+    EXPECT_EQ(sim.init(p, plain_table<double>(), x0, h), Status::ok);
+    const int n = static_cast<int>(std::lround(4.0 / h));
+    for (int i = 0; i < n; ++i)
+      EXPECT_TRUE(sim.step().ok());
+    return StateVector<double>(sim.state());
+  };
+  const StateVector<double> spin_ref = spin(0.0025 / 4);
+  const double s1 = (spin(0.04) - spin_ref).norm();
+  const double s2 = (spin(0.02) - spin_ref).norm();
+  RecordProperty("ratio", std::to_string(s1 / s2));
+  EXPECT_NEAR(s1 / s2, 16.0, 3.0) << s1 << " " << s2;
+
+  // The same drop: both methods within their (fourth-order) error of a
+  // run at a sixteenth of the step, and so within that of each other.
+  const auto ref = load_reference<double>("aeroconical-still-air.json");
+  const auto fly = [&](auto& sim, double h) {
+    EXPECT_EQ(sim.init(ref.params, ref.table, ref.initial, h), Status::ok);
+    const int n = static_cast<int>(std::lround(20.0 / h));
+    for (int i = 0; i < n; ++i)
+      EXPECT_TRUE(sim.step().ok());
+    return StateVector<double>(sim.state());
+  };
+  Simulator<double> fine;
+  const StateVector<double> exact = fly(fine, 0.01 / 16);
+  Simulator<double, StillAir<double>, AttitudeForm::euler, Rk4> rk4;
+  Simulator<double> abm4;
+  const StateVector<double> rk4_at = fly(rk4, 0.01);
+  const double e_rk4 = (rk4_at - exact).norm();
+  const double e_abm4 = (fly(abm4, 0.01) - exact).norm();
+  RecordProperty("errors", std::to_string(e_rk4) + " " + std::to_string(e_abm4));
+  EXPECT_LT((rk4_at - abm4.state()).norm(), 2 * std::max(e_rk4, e_abm4));
+  EXPECT_LT(e_rk4, 1e-5);
+  EXPECT_LT(e_abm4, 1e-5);
+}
+
+// RK4 as a policy honours the stepper contract: a failed step changes
+// nothing, a snapshot repeats the run bit for bit, its estimate is the
+// embedded third-order one.
+TEST(StepperPolicy, Rk4KeepsTheSimulatorsContract) {
+  const auto ref = load_reference<double>("flat-circular-gust.json");
+  const auto gust = HalfSineGust<double>::make(12.192, 4, 10, Vector3<double>(0, 1, 0));
+  using Sim = Simulator<double, HalfSineGust<double>, AttitudeForm::euler, Rk4>;
+  Sim sim;
+  ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, 0.01, gust), Status::ok);
+  EXPECT_FALSE(sim.in_startup());
+  EXPECT_EQ(sim.max_error_estimate(), 0.0);
+  for (int i = 0; i < 300; ++i)
+    ASSERT_TRUE(sim.step().ok());
+  EXPECT_GT(sim.max_error_estimate(), 0.0);
+  EXPECT_LT(sim.max_error_estimate(), 1e-6);
+  std::vector<unsigned char> snapshot(sim.snapshot_size());
+  ASSERT_EQ(sim.snapshot(snapshot.data(), snapshot.size()), Status::ok);
+  std::vector<StateVector<double>> first;
+  for (int i = 0; i < 900; ++i) {  // through the gust
+    ASSERT_TRUE(sim.step().ok());
+    first.push_back(sim.state());
+  }
+  ASSERT_EQ(sim.restore(snapshot.data(), snapshot.size()), Status::ok);
+  for (int i = 0; i < 900; ++i) {
+    ASSERT_TRUE(sim.step().ok());
+    ASSERT_EQ(std::memcmp(&first[static_cast<std::size_t>(i)], &sim.state(), sizeof first[0]), 0)
+        << i;
+  }
+  // A state the derivatives cannot take: refused, nothing changed.
+  const StateVector<double> before = sim.state();
+  StateVector<double> vertical = before;
+  vertical(state::theta) = kPi<double> / 2;
+  EXPECT_EQ(sim.set_state(vertical), Status::euler_singularity);
+  EXPECT_EQ(std::memcmp(&before, &sim.state(), sizeof before), 0);
+  // A snapshot of the other stepper is another configuration's.
+  Simulator<double, HalfSineGust<double>> abm4;
+  ASSERT_EQ(abm4.init(ref.params, ref.table, ref.initial, 0.01, gust), Status::ok);
+  EXPECT_EQ(abm4.restore(snapshot.data(), snapshot.size()), Status::snapshot_config_mismatch);
 }
 
 }  // namespace

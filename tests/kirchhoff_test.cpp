@@ -44,19 +44,19 @@ Parameters<S> force_free(EquationsOfMotion eom) {
 
 // (p, h) = M nu: the impulse and the angular impulse about C, body axes.
 template <typename S>
-Vector6<S> impulse(const Model<S>& model, const StateVector<S>& y) {
+Vector6<S> impulse(const MassProperties<S>& mass, const StateVector<S>& y) {
   Vector6<S> nu;
   for (int i = 0; i < 6; ++i)
     nu(i) = y(i);
-  return model.mass_properties().mass_matrix * nu;
+  return mass.mass_matrix * nu;
 }
 
 template <typename S>
-double energy(const Model<S>& model, const StateVector<S>& y) {
+double energy(const MassProperties<S>& mass, const StateVector<S>& y) {
   Vector6<S> nu;
   for (int i = 0; i < 6; ++i)
     nu(i) = y(i);
-  return 0.5 * d(nu.dot(impulse(model, y)));
+  return 0.5 * d(nu.dot(impulse(mass, y)));
 }
 
 template <typename S>
@@ -79,9 +79,9 @@ struct Drift {
 // 20 s at 5 ms; the largest relative change of each constant.
 template <typename S>
 Drift fly_force_free(EquationsOfMotion eom) {
-  Simulator<S> sim;
+  AnySimulator<S> sim;
   EXPECT_EQ(sim.init(force_free<S>(eom), zero_table<S>(), tumbling<S>(), S(0.005)), Status::ok);
-  const Model<S>& m = sim.model();
+  const MassProperties<S> m = mass_properties_of(force_free<S>(eom));
   const auto invariants = [&](double& e, double& pn, double& ph) {
     const Vector6<S> ph6 = impulse(m, sim.state());
     e = energy(m, sim.state());
@@ -127,9 +127,9 @@ TYPED_TEST(KirchhoffTest, ForceFreeMotionKeepsEnergyImpulseAndTheirInvariant) {
 // M = (ma3 - ma1) u w = (k3 - k1) m_e V^2 sin(alpha) cos(alpha) about y.
 TYPED_TEST(KirchhoffTest, MunkMomentIsTheAnalyticValue) {
   using S = TypeParam;
-  Model<S> model;
+  Model<S, SelectableModel> model;
   ASSERT_EQ(model.init(force_free<S>(EquationsOfMotion::kirchhoff), zero_table<S>()), Status::ok);
-  const MassProperties<S>& mp = model.mass_properties();
+  const MassProperties<S> mp = mass_properties_of(force_free<S>(EquationsOfMotion::kirchhoff));
   const double V = 7, alpha = 0.3;
   StateVector<S> y = StateVector<S>::Zero();
   y(state::u) = S(V * std::sin(alpha));
@@ -151,12 +151,12 @@ TYPED_TEST(KirchhoffTest, MunkMomentIsTheAnalyticValue) {
   // Left to the table (table_includes_munk_moment): no moment at all.
   Parameters<S> in_table = force_free<S>(EquationsOfMotion::kirchhoff);
   in_table.table_includes_munk_moment = true;
-  Model<S> without;
+  Model<S, SelectableModel> without;
   ASSERT_EQ(without.init(in_table, zero_table<S>()), Status::ok);
   (void)without.derivatives(S(0), y, StillAir<S>{}, dydt, diag);
   EXPECT_EQ(dydt(state::q), S(0));
   // The paper's equations have no such moment: without rotation, nothing.
-  Model<S> paper;
+  Model<S, SelectableModel> paper;
   ASSERT_EQ(paper.init(force_free<S>(EquationsOfMotion::paper), zero_table<S>()), Status::ok);
   (void)paper.derivatives(S(0), y, StillAir<S>{}, dydt, diag);
   EXPECT_EQ(dydt(state::q), S(0));
@@ -185,9 +185,9 @@ TYPED_TEST(KirchhoffTest, AcceleratingAirAcceleratesTheAirMass) {
   const double tol = is_float<S> ? 2e-6 : 1e-13;
   for (double own_mass : {8.0, 1e-6}) {
     p.canopy.mass_kg = S(own_mass);
-    Model<S> model;
+    Model<S, SelectableModel> model;
     ASSERT_EQ(model.init(p, zero_table<S>()), Status::ok);
-    const MassProperties<S>& mp = model.mass_properties();
+    const MassProperties<S> mp = mass_properties_of(p);
     StateVector<S> dydt;
     Diagnostics<S> diag;
     ASSERT_EQ(model.derivatives(S(0), y, wind, dydt, diag) & step_flag::error_mask, 0u);
@@ -203,7 +203,7 @@ TYPED_TEST(KirchhoffTest, AcceleratingAirAcceleratesTheAirMass) {
     }
   }
   p.equations_of_motion = EquationsOfMotion::paper;
-  Model<S> paper;
+  Model<S, SelectableModel> paper;
   ASSERT_EQ(paper.init(p, zero_table<S>()), Status::ok);
   StateVector<S> dydt;
   Diagnostics<S> diag;
@@ -221,7 +221,7 @@ TYPED_TEST(KirchhoffTest, SteadyWindChangesNothingInTheAirsFrame) {
   const ReferenceCase<S> ref = load_reference<S>("aeroconical-still-air.json");
   Parameters<S> p = ref.params;
   p.equations_of_motion = EquationsOfMotion::kirchhoff;
-  Model<S> model;
+  Model<S, SelectableModel> model;
   ASSERT_EQ(model.init(p, ref.table), Status::ok);
   const SteadyWind<S> wind{Vector3<S>(S(6), S(-3), S(1))};
   StateVector<S> y = tumbling<S>().to_vector();
@@ -260,10 +260,10 @@ TYPED_TEST(KirchhoffTest, EqualMassesInStillAirAgreeWithThePaper) {
   paper.canopy.apparent_mass = {S(0.7), S(0.7), S(0.34), S(0)};
   Parameters<S> kirchhoff = paper;
   kirchhoff.equations_of_motion = EquationsOfMotion::kirchhoff;
-  Model<S> mp, mk;
+  Model<S, SelectableModel> mp, mk;
   ASSERT_EQ(mp.init(paper, ref.table), Status::ok);
   ASSERT_EQ(mk.init(kirchhoff, ref.table), Status::ok);
-  ASSERT_EQ(mk.mass_properties().M1, mk.mass_properties().M3);
+  ASSERT_EQ(mass_properties_of(kirchhoff).M1, mass_properties_of(kirchhoff).M3);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> speed(-8, 8), rate(-1, 1), angle(-1.2, 1.2);
   const double eps = d(std::numeric_limits<S>::epsilon());
@@ -290,7 +290,7 @@ TYPED_TEST(KirchhoffTest, EqualMassesInStillAirAgreeWithThePaper) {
   x0.v_m_s = S(1);
   x0.phi_rad = S(0.2);
   x0.r_rad_s = S(0.1);
-  Simulator<S> sp, sk;
+  AnySimulator<S> sp, sk;
   ASSERT_EQ(sp.init(paper, ref.table, x0, S(0.01)), Status::ok);
   ASSERT_EQ(sk.init(kirchhoff, ref.table, x0, S(0.01)), Status::ok);
   for (int i = 0; i < 2000; ++i) {
@@ -318,7 +318,7 @@ TYPED_TEST(KirchhoffTest, InvalidChoiceAndSnapshotFingerprint) {
   EXPECT_NE(std::string(status_name(Status::equations_of_motion_invalid)).find("kirchhoff"),
             std::string::npos);
   p.equations_of_motion = EquationsOfMotion::kirchhoff;
-  Simulator<S> k, paper;
+  AnySimulator<S> k, paper;
   ASSERT_EQ(k.init(p, plain_table<S>(), InitialState<S>{}, S(0.01)), Status::ok);
   p.equations_of_motion = EquationsOfMotion::paper;
   ASSERT_EQ(paper.init(p, plain_table<S>(), InitialState<S>{}, S(0.01)), Status::ok);

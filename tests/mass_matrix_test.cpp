@@ -65,7 +65,7 @@ TYPED_TEST(MassMatrixTest, DerivativesSatisfyEquationOneAsWritten) {
   StateVector<S> f;
   Diagnostics<S> diag;
   ASSERT_EQ(model.derivatives(S(0), y, wind, f, diag) & step_flag::error_mask, 0u);
-  const auto& m = model.mass_properties();
+  const MassProperties<S> m = mass_properties_of(ref.params);
   const double U = d(y(0)), V = d(y(1)), W = d(y(2)), P = d(y(3)), Q = d(y(4)), R = d(y(5));
   const double dU = d(f(0)), dV = d(f(1)), dW = d(f(2)), dP = d(f(3)), dQ = d(f(4)), dR = d(f(5));
   const double M1 = d(m.M1), M2 = d(m.M2), M3 = d(m.M3), I1 = d(m.I1), I2 = d(m.I2), I3 = d(m.I3),

@@ -169,7 +169,9 @@ TYPED_TEST(NoAllocationTest, StandardAtmosphere) {
   int failures = 0;
   {
     CountingWindow window;
-    Simulator<S> sim;
+    Simulator<S, StillAir<S>, AttitudeForm::euler, Abm4,
+              ModelOf<TableCanopy, PaperEquations, StandardAtmosphere>>
+        sim;
     failures += sim.init(ref.params, ref.table, ref.initial, S(0.01)) == Status::ok ? 0 : 1;
     for (int i = 0; i < 10000; ++i)
       failures += sim.step().ok() ? 0 : 1;
@@ -187,7 +189,7 @@ TYPED_TEST(NoAllocationTest, StabilityAnalysis) {
   int modes = 0;
   {
     CountingWindow window;
-    Model<S> model;
+    StabilityModel<S> model;
     failures += model.init(ref.params, ref.table) == Status::ok ? 0 : 1;
     Trim<S> trim;
     failures += find_trim(model, deg_to_rad(S(30)), trim) == Status::ok ? 0 : 1;
@@ -215,7 +217,9 @@ TYPED_TEST(NoAllocationTest, KirchhoffAndQuaternionAttitude) {
   int failures = 0;
   {
     CountingWindow window;
-    Simulator<S, HalfSineGust<S>, AttitudeForm::quaternion> sim;
+    Simulator<S, HalfSineGust<S>, AttitudeForm::quaternion, Abm4,
+              ModelOf<TableCanopy, KirchhoffEquations, ConstantDensity>>
+        sim;
     failures += sim.init(p, ref.table, ref.initial, S(0.01), gust) == Status::ok ? 0 : 1;
     for (int i = 0; i < 1000; ++i)
       failures += sim.step().ok() ? 0 : 1;
@@ -243,7 +247,9 @@ TYPED_TEST(NoAllocationTest, TwoAngleGrid) {
   int failures = 0;
   {
     CountingWindow window;
-    Simulator<S> sim;
+    Simulator<S, StillAir<S>, AttitudeForm::euler, Abm4,
+              ModelOf<GridCanopy, PaperEquations, ConstantDensity>>
+        sim;
     failures += sim.init(ref.params, grid, x0, S(0.01)) == Status::ok ? 0 : 1;
     for (int i = 0; i < 1000; ++i)
       failures += sim.step().ok() ? 0 : 1;

@@ -99,19 +99,19 @@ TEST(ParameterFields, TheListHasEveryFieldOnce) {
 TEST(ParameterFields, EachFieldChangedRefusesASnapshotTakenBeforeTheChange) {
   const auto ref = load_reference<double>("flat-circular-still-air.json");
   const Parameters<double> base = base_parameters();
-  Simulator<double> original;
+  AnySimulator<double> original;
   ASSERT_EQ(original.init(base, ref.table, ref.initial, 0.01), Status::ok);
   for (int i = 0; i < 20; ++i)
     ASSERT_TRUE(original.step().ok());
   std::vector<unsigned char> snapshot(original.snapshot_size());
   ASSERT_EQ(original.snapshot(snapshot.data(), snapshot.size()), Status::ok);
-  Simulator<double> same;
+  AnySimulator<double> same;
   ASSERT_EQ(same.init(base, ref.table, ref.initial, 0.01), Status::ok);
   EXPECT_EQ(same.restore(snapshot.data(), snapshot.size()), Status::ok);
 
   for_each_changed_field([&](std::size_t k, const std::string& key, const Parameters<double>& p) {
     ASSERT_TRUE(only_field_differs(base, p, k)) << key;
-    Simulator<double> other;
+    AnySimulator<double> other;
     ASSERT_EQ(other.init(p, ref.table, ref.initial, 0.01), Status::ok) << key;
     EXPECT_EQ(other.restore(snapshot.data(), snapshot.size()), Status::snapshot_config_mismatch)
         << key;

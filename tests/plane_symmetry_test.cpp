@@ -48,7 +48,7 @@ struct Canopies {
 template <typename S>
 StateVector<S> fly(const Parameters<S>& p, const AeroTableData<S>& table, const InitialState<S>& x0,
                    int steps) {
-  Simulator<S> sim;
+  AnySimulator<S> sim;
   EXPECT_EQ(sim.init(p, table, x0, S(0.01)), Status::ok);
   for (int i = 0; i < steps; ++i)
     EXPECT_TRUE(sim.step().ok());
@@ -107,7 +107,7 @@ TYPED_TEST(PlaneSymmetryTest, EachPlaneFliesAsTheAxisymmetricCanopyOfItsValues) 
 TEST(PlaneSymmetry, ModesSplitIntoAPitchAndARollSwing) {
   Canopies<double> c;
   const auto swings = [&](const Parameters<double>& p) {
-    Model<double> model;
+    StabilityModel<double> model;
     EXPECT_EQ(model.init(p, c.ref.table), Status::ok);
     Trim<double> trim;
     EXPECT_EQ(find_trim(model, 0.0, trim), Status::ok);

@@ -18,7 +18,7 @@ namespace {
 
 template <typename S>
 struct Analysed {
-  Model<S> model;
+  StabilityModel<S> model;
   Trim<S> trim;
   ModeSet<S> modes;
   Status status = Status::not_initialised;
@@ -232,7 +232,7 @@ TEST(StabilityAnalysis, ModeQuantitiesFollowFromTheEigenvalue) {
 }
 
 TEST(StabilityAnalysis, FailuresAreNamed) {
-  Model<double> uninitialised;
+  StabilityModel<double> uninitialised;
   Trim<double> trim;
   trim.iterations = 77;
   EXPECT_EQ(find_trim(uninitialised, 0.0, trim), Status::not_initialised);
@@ -241,7 +241,7 @@ TEST(StabilityAnalysis, FailuresAreNamed) {
             Status::not_initialised);
 
   const auto ref = load_reference<double>("aeroconical-still-air.json");
-  Model<double> model;
+  StabilityModel<double> model;
   ASSERT_EQ(model.init(ref.params, ref.table), Status::ok);
   EXPECT_EQ(find_trim(model, deg_to_rad(90.0), trim), Status::trim_not_converged);
   EXPECT_EQ(find_trim(model, std::nan(""), trim), Status::trim_not_converged);

@@ -75,6 +75,22 @@ AeroTableData<Scalar> plain_table() {
   return t;
 }
 
+// A simulator that takes any case: every option of the parameters and
+// either kind of aerodynamic data (model/options.hpp's SelectableModel).
+template <typename Scalar, class Wind = StillAir<Scalar>, AttitudeForm Form = AttitudeForm::euler>
+using AnySimulator = Simulator<Scalar, Wind, Form, Abm4, SelectableModel>;
+
+// The mass properties a model computes from p (the mass matrix's air at
+// the origin's density, as the model's density policy takes it).
+template <typename Scalar>
+MassProperties<Scalar> mass_properties_of(const Parameters<Scalar>& p) {
+  Parameters<Scalar> for_mass = p;
+  for_mass.environment.air_density_kg_m3 = SelectableDensity<Scalar>::mass_density(p);
+  MassProperties<Scalar> m;
+  EXPECT_EQ(m.compute(for_mass), Status::ok);
+  return m;
+}
+
 template <typename Scalar>
 double d(Scalar x) {
   return static_cast<double>(x);

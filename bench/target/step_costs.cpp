@@ -23,6 +23,10 @@ namespace {
 
 using S = chutedyn::Real;
 using Sim = chutedyn::Simulator<S>;
+// The two-angle grid compiled in instead of the table (model/options.hpp).
+using GridSim = chutedyn::Simulator<
+    S, chutedyn::StillAir<S>, chutedyn::AttitudeForm::euler, chutedyn::Abm4,
+    chutedyn::ModelOf<chutedyn::GridCanopy, chutedyn::PaperEquations, chutedyn::ConstantDensity>>;
 
 constexpr S c(double x) {
   return static_cast<S>(x);
@@ -31,6 +35,8 @@ constexpr S c(double x) {
 constexpr int kCopies = 16;
 Sim g_sim;
 Sim g_copies[kCopies];
+GridSim g_grid_sim;
+GridSim g_grid_copies[kCopies];
 chutedyn_systick g_clock;
 volatile S g_sink;
 
@@ -43,8 +49,9 @@ __attribute__((noinline)) void spin(std::uint32_t n) {
 
 // The copies take the steps the checked simulator (g_sim) takes; their
 // results are its own, so they are not looked at inside the measured window.
-__attribute__((noinline)) void step_copies() {
-  for (Sim& s : g_copies)
+template <class Simulator>
+__attribute__((noinline)) void step_copies(Simulator (&copies)[kCopies]) {
+  for (Simulator& s : copies)
     (void)s.step();
 }
 
@@ -69,22 +76,22 @@ struct DropCost {
 // Flies the 40 s drop from x0 in still air; before each step, the K copies
 // take that same step inside one SysTick window.
 // Aero: the single-angle table or the two-angle grid.
-template <class Aero>
-DropCost fly(const chutedyn::InitialState<S>& x0, const Aero& aero) {
+template <class Simulator, class Aero>
+DropCost fly(Simulator& sim, Simulator (&copies)[kCopies], const chutedyn::InitialState<S>& x0,
+             const Aero& aero) {
   using namespace chutedyn;
   DropCost r;
-  if (g_sim.init(drop_case::parameters<S>(), aero, x0, c(drop_case::step_s)) != Status::ok)
-    return r;
+  if (sim.init(drop_case::parameters<S>(), aero, x0, c(drop_case::step_s)) != Status::ok) return r;
   r.steps = static_cast<long>(drop_case::duration_s / drop_case::step_s + 0.5);
   double sum = 0;
   for (long n = 1; n <= r.steps; ++n) {
-    for (Sim& s : g_copies)
-      s = g_sim;
+    for (Simulator& s : copies)
+      s = sim;
     const std::uint64_t t0 = chutedyn_systick_now(&g_clock);
-    step_copies();
+    step_copies(copies);
     const std::uint64_t t1 = chutedyn_systick_now(&g_clock);
-    const bool startup = g_sim.in_startup();
-    if (!g_sim.step().ok()) return r;
+    const bool startup = sim.in_startup();
+    if (!sim.step().ok()) return r;
     const double instr = static_cast<double>(t1 - t0) * g_per_tick / kCopies;
     sum += instr;
     if (instr > r.worst) {
@@ -171,10 +178,11 @@ int main() {
                                                     },
                                                     per_tick) -
                                                     empty);
-    std::printf("# op table lookup: %.1f\n",
-                per_call([&](int i) { g_sink = g_sim.model().aero().lookup(c(0.5) + arg(i)).cn; },
-                         per_tick) -
-                    empty);
+    std::printf(
+        "# op table lookup: %.1f\n",
+        per_call([&](int i) { g_sink = g_sim.model().canopy().table().lookup(c(0.5) + arg(i)).cn; },
+                 per_tick) -
+            empty);
   }
   {
     // The grid's lookup on four kinds of query (each 1000 varying ones):
@@ -210,7 +218,7 @@ int main() {
   }
 
   // Every step of the reference drop, then of the same drop in 3-D.
-  const DropCost planar = fly(drop_case::initial_state<S>(), table);
+  const DropCost planar = fly(g_sim, g_copies, drop_case::initial_state<S>(), table);
   if (!planar.ok) return 3;
   std::printf("# scalar %s, %ld steps\n", sizeof(S) == 4 ? "float" : "double", planar.steps);
   std::printf("# step mean: %.1f\n", planar.mean);
@@ -228,7 +236,7 @@ int main() {
   x3.psi_rad = c(0.5);
   x3.p_rad_s = c(0.1);
   x3.r_rad_s = c(0.3);
-  const DropCost spatial = fly(x3, table);
+  const DropCost spatial = fly(g_sim, g_copies, x3, table);
   if (!spatial.ok) return 3;
   std::printf("# 3-D step mean: %.1f\n", spatial.mean);
   std::printf("# 3-D steady step min: %.1f\n", spatial.best_steady);
@@ -240,7 +248,7 @@ int main() {
       planar.worst_steady > spatial.worst_steady ? planar.worst_steady : spatial.worst_steady;
   std::printf("# both drops steady max/min: %.4f\n", hi / lo);
   // The 3-D drop with the two-angle grid in place of the table.
-  const DropCost gridded = fly(x3, grid);
+  const DropCost gridded = fly(g_grid_sim, g_grid_copies, x3, grid);
   if (!gridded.ok) return 3;
   std::printf("# grid 3-D step mean: %.1f\n", gridded.mean);
   std::printf("# grid 3-D steady step min: %.1f\n", gridded.best_steady);

@@ -11,7 +11,7 @@ bool find_trims(const Case& c, std::vector<TrimModes>& out, std::string& error) 
   const Parameters<double> params = make_parameters<double>(c);
   CaseAero<double> aero;  // viewed by the model (the grid): outlives it
   Status s = aero.make(c);
-  Model<double> model;
+  StabilityModel<double> model;
   if (s == Status::ok) s = aero.with([&](const auto& data) { return model.init(params, data); });
   if (s != Status::ok) {
     error = c.path + ": " + status_name(s);

@@ -58,7 +58,7 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
   Status s = aero.make(c);
   WindMix<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind);
-  Simulator<Scalar, WindMix<Scalar>, Form> sim;
+  Simulator<Scalar, WindMix<Scalar>, Form, Abm4, SelectableModel> sim;  // any case
   if (s == Status::ok)
     s = aero.with([&](const auto& data) {
       return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c),
@@ -111,7 +111,7 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
   Status s = aero.make(c);
   StaticWind<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind.mix);
-  VariableStepSimulator<Scalar, StaticWind<Scalar>> sim;
+  VariableStepSimulator<Scalar, StaticWind<Scalar>, SelectableModel> sim;
   if (s == Status::ok)
     s = aero.with([&](const auto& data) {
       return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c), vo, wind);

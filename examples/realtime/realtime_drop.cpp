@@ -128,7 +128,8 @@ int main(int argc, char** argv) {
   host::CaseAero<S> aero;  // the table or the grid (viewed by the simulator: outlives it)
   Status st = host::make_wind<S>(c, weather);
   if (st == Status::ok) st = aero.make(c);
-  Simulator<S, InputWind<S>> sim;
+  // Any case: the table or the grid, every option of the parameters.
+  Simulator<S, InputWind<S>, AttitudeForm::euler, Abm4, SelectableModel> sim;
   InputWind<S> input(WindInputMode::ramp);
   const InitialState<S> x0 = host::make_initial_state<S>(c);
   std::uint32_t ignored = 0;

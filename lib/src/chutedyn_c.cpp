@@ -21,7 +21,9 @@ namespace {
 using Scalar = CHUTEDYN_DEFAULT_SCALAR;
 using chutedyn::Status;
 using Wind = chutedyn::InputWind<Scalar>;
-using Sim = chutedyn::Simulator<Scalar, Wind>;
+// Every option of the parameters and either kind of aerodynamic data.
+using Sim = chutedyn::Simulator<Scalar, Wind, chutedyn::AttitudeForm::euler, chutedyn::Abm4,
+                                chutedyn::SelectableModel>;
 
 constexpr std::uint32_t kMagic = 0x43445349u;  // "ISDC": storage holds a live simulator
 
@@ -184,6 +186,9 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
     if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||
                               table->cd == nullptr || table->cm_apex == nullptr))
       return CHUTEDYN_STATUS_TABLE_POINTER_NULL;
+    // Refused before the arrays are read: a count beyond the capacity says
+    // nothing of how long the caller's arrays are.
+    if (table->count > chutedyn::kTableCapacity) return CHUTEDYN_STATUS_TABLE_TOO_LONG;
     for (size_t i = 0; i < table->count; ++i) {
       const Status added =
           t.add_point(table->alpha_rad[i], table->cl[i], table->cd[i], table->cm_apex[i]);

@@ -89,9 +89,14 @@ static uint32_t crc32_of(const unsigned char* p, size_t n) {
 static chutedyn_sim sim, other;
 static unsigned char snap[CHUTEDYN_SNAPSHOT_MAX_BYTES], forged[CHUTEDYN_SNAPSHOT_MAX_BYTES];
 
+/* The number of shared statuses, from their list. */
+#define COUNT_STATUS(c_name, name, value, text) +1
+enum { kSharedStatuses = 0 CHUTEDYN_STATUS_LIST(COUNT_STATUS) };
+#undef COUNT_STATUS
+
 static void test_status_names(void) {
   int v, unknown = 0;
-  for (v = 0; v <= 64; ++v) {
+  for (v = 0; v < kSharedStatuses; ++v) {
     const char* name = chutedyn_status_name((chutedyn_status)v);
     if (name == NULL || strcmp(name, "unknown status") == 0) ++unknown;
   }
@@ -101,7 +106,7 @@ static void test_status_names(void) {
   }
   CHECK(unknown == 0);
   CHECK(strcmp(chutedyn_status_name(CHUTEDYN_STATUS_OK), "ok") == 0);
-  CHECK(strcmp(chutedyn_status_name((chutedyn_status)65), "unknown status") == 0);
+  CHECK(strcmp(chutedyn_status_name((chutedyn_status)kSharedStatuses), "unknown status") == 0);
   CHECK(strcmp(chutedyn_status_name((chutedyn_status)99), "unknown status") == 0);
   CHECK(strstr(chutedyn_status_name(CHUTEDYN_STATUS_TABLE_NOT_MONOTONIC), "strictly increasing") !=
         NULL);

@@ -49,7 +49,8 @@ int run_descent(double* w_final, double* attitude_final) {
   // The options: Kirchhoff's equations in the gust, quaternion attitude.
   Parameters<S> k = p;
   k.equations_of_motion = EquationsOfMotion::kirchhoff;
-  Simulator<S, HalfSineGust<S>, AttitudeForm::quaternion> quat;
+  using KirchhoffModel = ModelOf<TableCanopy, KirchhoffEquations, ConstantDensity>;
+  Simulator<S, HalfSineGust<S>, AttitudeForm::quaternion, Abm4, KirchhoffModel> quat;
   if (quat.init(k, table, x0, S(0.01), gust) != Status::ok) return 5;
   for (int i = 0; i < 2000; ++i)
     if (!quat.step().ok()) return 6;
@@ -60,7 +61,8 @@ int run_descent(double* w_final, double* attitude_final) {
     azimuth[j] = kPi<S> * S(j) / S(4);
   if (axisymmetric_grid_points(table, azimuth, 5, points) != Status::ok) return 7;
   const AeroGrid<S> grid{table.alpha_rad, 3, azimuth, 5, points};
-  Simulator<S, HalfSineGust<S>> two_angle;
+  using GridModel = ModelOf<GridCanopy, PaperEquations, ConstantDensity>;
+  Simulator<S, HalfSineGust<S>, AttitudeForm::euler, Abm4, GridModel> two_angle;
   if (two_angle.init(p, grid, x0, S(0.01), gust) != Status::ok) return 8;
   for (int i = 0; i < 2000; ++i)
     if (!two_angle.step().ok()) return 9;
@@ -137,7 +139,7 @@ int run_stability(double* descent_m_s, double* least_stable_per_s) {
   using namespace chutedyn;
   const Parameters<S> p = canopy_parameters<S>();
   const AeroTableData<S> table = three_point_table<S>();
-  Model<S> model;
+  StabilityModel<S> model;
   if (model.init(p, table) != Status::ok) return 1;
   Trim<S> trim;
   if (find_trim(model, S(0), trim) != Status::ok) return 2;

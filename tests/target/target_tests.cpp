@@ -83,12 +83,14 @@ struct Oscillator {
 double oscillator_error(S h) {
   Abm4Stepper<S, 2> stepper;
   Oscillator sys;
-  Eigen::Matrix<S, 2, 1> y(S(1), S(0)), comp = Eigen::Matrix<S, 2, 1>::Zero(), err;
-  stepper.start(sys, S(0), y);
+  Abm4Stepper<S, 2>::Point point;
+  point.y = Eigen::Matrix<S, 2, 1>(S(1), S(0));
+  Eigen::Matrix<S, 2, 1> err;
+  if (stepper.start(sys, S(0), point.y) != 0u) return 1;
   const int n = static_cast<int>(2.0 / static_cast<double>(h) + 0.5);
   for (int i = 0; i < n; ++i)
-    stepper.do_step(sys, static_cast<S>(i) * h, h, y, comp, err);
-  return std::fabs(static_cast<double>(y(0)) - std::cos(2.0));
+    (void)step_in_place(stepper, sys, static_cast<S>(i) * h, h, point, err);
+  return std::fabs(static_cast<double>(point.y(0)) - std::cos(2.0));
 }
 
 TARGET_TEST(IntegratorIsFourthOrder) {
@@ -108,13 +110,13 @@ TARGET_TEST(IntegratorIsFourthOrder) {
 TARGET_TEST(TableInterpolatesLinearlyAndMirrors) {
   Model<S> model;
   CHECK(model.init(plain_parameters(), plain_table()) == Status::ok);
-  const AeroSample<S> mid = model.aero().lookup(deg_to_rad(S(22.5)));
-  const AeroSample<S> a = model.aero().lookup(S(0));
-  const AeroSample<S> b = model.aero().lookup(deg_to_rad(S(45)));
+  const AeroSample<S> mid = model.canopy().table().lookup(deg_to_rad(S(22.5)));
+  const AeroSample<S> a = model.canopy().table().lookup(S(0));
+  const AeroSample<S> b = model.canopy().table().lookup(deg_to_rad(S(45)));
   CHECK_NEAR(mid.cn, 0.5 * (static_cast<double>(a.cn) + static_cast<double>(b.cn)), 1e-5);
   CHECK(!mid.beyond_table);
   // Past the last angle (90 deg) the table is mirrored: CN(pi - a), -CT, -CM.
-  const AeroSample<S> back = model.aero().lookup(deg_to_rad(S(157.5)));
+  const AeroSample<S> back = model.canopy().table().lookup(deg_to_rad(S(157.5)));
   CHECK(back.beyond_table);
   CHECK_NEAR(back.cn, mid.cn, 1e-5);
   CHECK_NEAR(back.ct, -mid.ct, 1e-5);

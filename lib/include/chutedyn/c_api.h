@@ -76,7 +76,7 @@ typedef struct CHUTEDYN_SIM_ALIGNED chutedyn_sim {
   } storage;
 } chutedyn_sim;
 
-/* The statuses: 0 .. 64 are the C++ chutedyn::Status values, from the same
+/* The statuses: those below 100 are the C++ chutedyn::Status values, from the same
  * list (core/status_list.h); from 100 on they belong to the C API. */
 /* clang-format off */
 #define CHUTEDYN_C_ONLY_STATUS_LIST(X) \

@@ -8,11 +8,11 @@
 // the simulator, snapshots and telemetry). The offline analysis (linear
 // stability, the variable-step mode) is chutedyn/analysis.hpp; the C API is
 // chutedyn/c_api.h. The layers, bottom up (lib/docs/architecture.md):
-//   core/       statuses and step flags
+//   core/       statuses, step flags, the state's layout
 //   math/       fixed-size types, units, trigonometry, rotations, random numbers
-//   model/      state, parameters, mass properties, atmosphere, the right-hand side
 //   aero/       the canopy's aerodynamic data (single-angle table, two-angle grid)
 //   wind/       wind sources, their contract and their sums
+//   model/      parameters, mass properties, atmosphere, the right-hand side's stages
 //   integrate/  the steppers (ABM4, RK4)
 //   sim/        the fixed-step simulator, snapshots, telemetry
 //   detail/     internals of the above
@@ -22,6 +22,7 @@
 #include "chutedyn/profile.hpp"
 #include "chutedyn/version.hpp"
 
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 
@@ -33,12 +34,12 @@
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/math/units.hpp"
 
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/model/apparent_mass.hpp"
 #include "chutedyn/model/atmosphere.hpp"
 #include "chutedyn/model/mass_properties.hpp"
 #include "chutedyn/model/model.hpp"
 #include "chutedyn/model/parameters.hpp"
-#include "chutedyn/model/state.hpp"
 
 #include "chutedyn/aero/grid.hpp"
 #include "chutedyn/aero/table.hpp"
@@ -55,11 +56,16 @@
 #include "chutedyn/wind/sum.hpp"
 
 #include "chutedyn/integrate/abm4.hpp"
+#include "chutedyn/integrate/history.hpp"
 #include "chutedyn/integrate/rk4.hpp"
+#include "chutedyn/integrate/stepper.hpp"
 
 #include "chutedyn/sim/fingerprint.hpp"
+#include "chutedyn/sim/model_system.hpp"
+#include "chutedyn/sim/outputs.hpp"
 #include "chutedyn/sim/simulator.hpp"
 #include "chutedyn/sim/snapshot.hpp"
+#include "chutedyn/sim/step_result.hpp"
 #include "chutedyn/sim/telemetry.hpp"
 
 #endif  // CHUTEDYN_CHUTEDYN_HPP

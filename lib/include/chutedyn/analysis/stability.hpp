@@ -8,8 +8,8 @@
 // size Eigen and eigen_small.hpp's solver), but it needs a few kilobytes of
 // stack. Templates only: a program that does not call
 // it carries none of it.
-#ifndef CHUTEDYN_STABILITY_HPP
-#define CHUTEDYN_STABILITY_HPP
+#ifndef CHUTEDYN_ANALYSIS_STABILITY_HPP
+#define CHUTEDYN_ANALYSIS_STABILITY_HPP
 
 #include <algorithm>
 #include <cmath>
@@ -19,12 +19,12 @@
 #include <utility>
 
 #include "chutedyn/analysis/eigen_small.hpp"
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/math/units.hpp"
 #include "chutedyn/model/model.hpp"
-#include "chutedyn/model/state.hpp"
 #include "chutedyn/wind/source.hpp"
 #include "chutedyn/wind/steady.hpp"
 
@@ -32,6 +32,34 @@ namespace chutedyn {
 
 template <typename Scalar>
 using StateMatrix = Eigen::Matrix<Scalar, kStateSize, kStateSize>;
+
+// The model the analysis linearises: every option selectable (the case
+// decides), and the parameters it was made from, which the trim's first
+// guess reads.
+template <typename Scalar>
+class StabilityModel {
+ public:
+  template <class AeroData>
+  Status init(const Parameters<Scalar>& p, const AeroData& aero) {
+    params_ = p;
+    return model_.init(p, aero);
+  }
+  bool initialised() const { return model_.initialised(); }
+  const Parameters<Scalar>& parameters() const { return params_; }
+  const Model<Scalar, SelectableModel>& model() const { return model_; }
+  Scalar axial_drag_coefficient() const { return model_.axial_drag_coefficient(); }
+  // The single-angle table's coefficients (with a table).
+  const AeroCoefficients<Scalar>& aero() const { return model_.canopy().table(); }
+  template <class Wind>
+  std::uint32_t derivatives(Scalar t_s, const StateVector<Scalar>& y, const Wind& wind,
+                            StateVector<Scalar>& dydt, Diagnostics<Scalar>& diag) const {
+    return model_.derivatives(t_s, y, wind, dydt, diag);
+  }
+
+ private:
+  Model<Scalar, SelectableModel> model_{};
+  Parameters<Scalar> params_{};
+};
 
 // A steady descent in the x1-z1 plane: v = p = q = r = phi = psi = 0 and
 // u, w, theta such that du/dt = dw/dt = dq/dt = 0. The flight path is then
@@ -87,7 +115,7 @@ namespace detail {
 
 // Still-air derivatives; the error bits of the evaluation as a bool.
 template <typename Scalar>
-bool still_air_derivatives(const Model<Scalar>& model, const StateVector<Scalar>& y,
+bool still_air_derivatives(const StabilityModel<Scalar>& model, const StateVector<Scalar>& y,
                            StateVector<Scalar>& dydt) {
   Diagnostics<Scalar> diag;
   const std::uint32_t flags = model.derivatives(Scalar(0), y, StillAir<Scalar>{}, dydt, diag);
@@ -96,7 +124,7 @@ bool still_air_derivatives(const Model<Scalar>& model, const StateVector<Scalar>
 
 // The trim equations' residual at (u, w, theta), scaled to m/s^2.
 template <typename Scalar>
-bool trim_residual(const Model<Scalar>& model, const Eigen::Matrix<Scalar, 3, 1>& x,
+bool trim_residual(const StabilityModel<Scalar>& model, const Eigen::Matrix<Scalar, 3, 1>& x,
                    Eigen::Matrix<Scalar, 3, 1>& f) {
   StateVector<Scalar> y = StateVector<Scalar>::Zero();
   y(state::u) = x(0);
@@ -124,7 +152,7 @@ Scalar difference_step(Scalar value, Scalar scale) {
 // when the iteration does not reach a residual of a few hundred ulps of g
 // within 60 iterations, or leaves the Euler range or the table.
 template <typename Scalar>
-Status find_trim(const Model<Scalar>& model, Scalar theta_guess_rad, Trim<Scalar>& out) {
+Status find_trim(const StabilityModel<Scalar>& model, Scalar theta_guess_rad, Trim<Scalar>& out) {
   using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
   using Mat3 = Eigen::Matrix<Scalar, 3, 3>;
   if (!model.initialised()) return Status::not_initialised;
@@ -164,8 +192,8 @@ Status find_trim(const Model<Scalar>& model, Scalar theta_guess_rad, Trim<Scalar
       jac.col(j) = (fp - fm) / (Scalar(2) * h);
     }
     Vec3 dx;
-    // The 3x3 inverse by mass_properties.hpp's Gauss-Jordan (Eigen's LU
-    // would link a heap path).
+    // The 3x3 inverse by model/mass_properties.hpp's Gauss-Jordan (Eigen's
+    // LU would link a heap path).
     Mat3 inv = jac;
     if (!invert_in_place(inv)) return Status::trim_not_converged;
     dx = -(inv * f);
@@ -208,7 +236,8 @@ Status find_trim(const Model<Scalar>& model, Scalar theta_guess_rad, Trim<Scalar
 // to 1). Fails with state_not_finite, or with the step's own status (Euler
 // singularity, table range, atmosphere), if any evaluation does.
 template <typename Scalar>
-Status linearise(const Model<Scalar>& model, const StateVector<Scalar>& y, StateMatrix<Scalar>& a) {
+Status linearise(const StabilityModel<Scalar>& model, const StateVector<Scalar>& y,
+                 StateMatrix<Scalar>& a) {
   if (!model.initialised()) return Status::not_initialised;
   if (!std::isfinite(y.sum())) return Status::initial_state_not_finite;
   const Scalar speed = std::max(Scalar(1), y.template head<3>().norm());
@@ -298,4 +327,4 @@ inline const char* state_name(int index) {
 
 }  // namespace chutedyn
 
-#endif  // CHUTEDYN_STABILITY_HPP
+#endif  // CHUTEDYN_ANALYSIS_STABILITY_HPP

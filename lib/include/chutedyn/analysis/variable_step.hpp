@@ -8,16 +8,17 @@
 // Adams history by cubic interpolation; doubling takes every other point of
 // a seven-point history, so neither needs a restart. A step rejected during
 // the RK4 start-up restarts the start-up at half the step.
-#ifndef CHUTEDYN_VARIABLE_STEP_HPP
-#define CHUTEDYN_VARIABLE_STEP_HPP
+#ifndef CHUTEDYN_ANALYSIS_VARIABLE_STEP_HPP
+#define CHUTEDYN_ANALYSIS_VARIABLE_STEP_HPP
 
 #include <cmath>
 #include <cstdint>
 
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/integrate/abm4.hpp"
-#include "chutedyn/model/state.hpp"
+#include "chutedyn/integrate/stepper.hpp"
 #include "chutedyn/sim/simulator.hpp"
 
 namespace chutedyn {
@@ -58,11 +59,45 @@ inline Scalar tolerance_ratio(const Eigen::MatrixBase<Derived>& estimate,
 }
 }  // namespace detail
 
-// Generic driver over any System (see abm4.hpp) of dimension N.
+// Re-spaces an ABM4 history from h to h/2 by cubic interpolation of the
+// last four derivatives (fourth-order, like the method). Needs 4 entries.
+template <typename Scalar, int N, int H>
+bool halve_history(Abm4Stepper<Scalar, N, H>& stepper) {
+  auto& h = stepper.history();
+  if (h.size() < 4) return false;
+  using Vector = Eigen::Matrix<Scalar, N, 1>;
+  const Vector f0 = h.f(0), f1 = h.f(1), f2 = h.f(2), f3 = h.f(3);
+  h.f(1) = (Scalar(5) * f0 + Scalar(15) * f1 - Scalar(5) * f2 + f3) / Scalar(16);  // t - h/2
+  h.f(2) = f1;                                                                     // t - h
+  h.f(3) = (-f0 + Scalar(9) * f1 + Scalar(9) * f2 - f3) / Scalar(16);              // t - 3h/2
+  h.truncate(4);
+  stepper.forget_estimate();
+  return true;
+}
+
+// Re-spaces an ABM4 history from h to 2h by taking every other point.
+// Needs 7 entries.
+template <typename Scalar, int N, int H>
+bool double_history(Abm4Stepper<Scalar, N, H>& stepper) {
+  static_assert(H >= 7, "doubling takes every other of seven derivatives");
+  auto& h = stepper.history();
+  if (h.size() < 7) return false;
+  h.f(1) = h.f(2);
+  h.f(2) = h.f(4);
+  h.f(3) = h.f(6);
+  h.truncate(4);
+  stepper.forget_estimate();
+  return true;
+}
+
+// Generic driver over any System (integrate/stepper.hpp) of dimension N.
 template <typename Scalar, int N>
 class VariableStepIntegrator {
  public:
   using Vector = Eigen::Matrix<Scalar, N, 1>;
+  // Seven derivatives, so that doubling the step can take every other point.
+  using Stepper = Abm4Stepper<Scalar, N, 7>;
+  using Point = typename Stepper::Point;
 
   Status init(const VariableStepOptions<Scalar>& options, Scalar t0_s, const Vector& y0) {
     initialised_ = false;
@@ -86,8 +121,8 @@ class VariableStepIntegrator {
       --level_;
     t0_ = t0_s;
     ticks_ = 0;
-    y_ = y0;
-    compensation_.setZero();
+    point_ = Point{};
+    point_.y = y0;
     error_.setZero();
     stepper_.restart();
     stats_ = VariableStepStatistics{};
@@ -115,7 +150,7 @@ class VariableStepIntegrator {
 
   Scalar time_s() const { return t0_ + static_cast<Scalar>(ticks_) * min_step_; }
   Scalar current_step_s() const { return std::ldexp(min_step_, level_); }
-  const Vector& state() const { return y_; }
+  const Vector& state() const { return point_.y; }
   const Vector& error_estimate() const { return error_; }
   const VariableStepStatistics& statistics() const { return stats_; }
   // Flags of the last accepted step.
@@ -127,30 +162,30 @@ class VariableStepIntegrator {
     const std::uint64_t step_ticks = std::uint64_t{1} << level_;
     const Scalar h = std::ldexp(min_step_, level_);
     const Scalar t = time_s();
-    Vector y = y_, comp = compensation_, err = Vector::Zero();
-    Abm4Stepper<Scalar, N, 7> trial = stepper_;
-    const std::uint32_t flags = trial.do_step(sys, t, h, y, comp, err);
+    Point point = point_;
+    Vector err = Vector::Zero();
+    Stepper trial = stepper_;
+    const std::uint32_t flags = step_in_place(trial, sys, t, h, point, err);
     const Status s = status_from_flags(flags);
     if (s != Status::ok) return s;
-    const Scalar ratio = detail::tolerance_ratio(err, y, options_);
+    const Scalar ratio = detail::tolerance_ratio(err, point.y, options_);
     if (!(ratio <= Scalar(1))) {
       ++stats_.rejected;
       if (level_ == 0) return Status::step_size_underflow;
       --level_;
       ++stats_.halvings;
-      if (!stepper_.halve_history()) stepper_.restart();  // during start-up
+      if (!halve_history(stepper_)) stepper_.restart();  // during start-up
       return Status::ok;
     }
     stepper_ = trial;
-    y_ = y;
-    compensation_ = comp;
+    point_ = point;
     error_ = err;
     ticks_ += step_ticks;
     last_flags_ = flags;
     ++stats_.accepted;
     const bool aligned = (ticks_ % (2 * step_ticks)) == 0;
     if (ratio < options_.doubling_ratio && level_ < max_level_ && aligned &&
-        stepper_.double_history()) {
+        double_history(stepper_)) {
       ++level_;
       ++stats_.doublings;
     }
@@ -158,9 +193,8 @@ class VariableStepIntegrator {
   }
 
   VariableStepOptions<Scalar> options_{};
-  Abm4Stepper<Scalar, N, 7> stepper_{};
-  Vector y_ = Vector::Zero();
-  Vector compensation_ = Vector::Zero();
+  Stepper stepper_{};
+  Point point_{};
   Vector error_ = Vector::Zero();
   VariableStepStatistics stats_{};
   Scalar t0_ = 0;
@@ -173,7 +207,7 @@ class VariableStepIntegrator {
 };
 
 // The drop model in variable-step mode.
-template <typename Scalar, class Wind = StillAir<Scalar>>
+template <typename Scalar, class Wind = StillAir<Scalar>, class ModelOptions = PaperModel>
 class VariableStepSimulator {
   // Rejected steps are repeated, so the wind must be a pure function of time
   // and position: a source that samples a sensor per step belongs in the
@@ -235,12 +269,14 @@ class VariableStepSimulator {
     o.air = diag_;
     return o;
   }
-  const Model<Scalar>& model() const { return model_; }
+  const Model<Scalar, ModelOptions>& model() const { return model_; }
 
  private:
-  detail::ModelSystem<Scalar, Wind> system() { return {&model_, &wind_, &diag_, cos_sign_}; }
+  detail::ModelSystem<Scalar, Model<Scalar, ModelOptions>, Wind> system() {
+    return {&model_, &wind_, &diag_, cos_sign_};
+  }
 
-  Model<Scalar> model_{};
+  Model<Scalar, ModelOptions> model_{};
   Wind wind_{};
   VariableStepIntegrator<Scalar, kStateSize> integrator_{};
   Diagnostics<Scalar> diag_{};
@@ -250,4 +286,4 @@ class VariableStepSimulator {
 
 }  // namespace chutedyn
 
-#endif  // CHUTEDYN_VARIABLE_STEP_HPP
+#endif  // CHUTEDYN_ANALYSIS_VARIABLE_STEP_HPP

@@ -88,7 +88,10 @@
   X(AERO_GRID_ALPHA_INVALID, aero_grid_alpha_invalid, 61, "canopy.aero_grid alpha must start at 0 deg, increase strictly and end in [90, 180] deg") \
   X(AERO_GRID_AZIMUTH_INVALID, aero_grid_azimuth_invalid, 62, "canopy.aero_grid azimuth must start at 0 deg, increase strictly and end at 180 deg") \
   X(AERO_GRID_POLE_NOT_UNIQUE, aero_grid_pole_not_unique, 63, "canopy.aero_grid: at alpha = 0 (and 180) deg the coefficients must not depend on the azimuth") \
-  X(AERO_GRID_NOT_PLANE_SYMMETRIC, aero_grid_not_plane_symmetric, 64, "canopy.aero_grid: cy, cl and cn must be zero at azimuth 0 and 180 deg (symmetry about the x-z plane)")
+  X(AERO_GRID_NOT_PLANE_SYMMETRIC, aero_grid_not_plane_symmetric, 64, "canopy.aero_grid: cy, cl and cn must be zero at azimuth 0 and 180 deg (symmetry about the x-z plane)") \
+  /* The model's compile-time options (model/options.hpp) */ \
+  X(EQUATIONS_OF_MOTION_NOT_IN_MODEL, equations_of_motion_not_in_model, 65, "model.equations_of_motion: the simulator's model does not compile these equations in (choose them in its model options, model/options.hpp)") \
+  X(ATMOSPHERE_NOT_IN_MODEL, atmosphere_not_in_model, 66, "environment.atmosphere: the simulator's model does not compile this atmosphere in (choose it in its model options, model/options.hpp)")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

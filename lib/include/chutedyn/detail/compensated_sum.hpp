@@ -1,4 +1,5 @@
-// Compensated (Kahan) accumulation of the state.
+// Compensated (Kahan) accumulation of the state: the one place the steppers
+// add an increment to a state.
 //
 // Why: every step adds a small increment to a large state. In float, at 3 km
 // one ULP of a position is 0.24 mm against ~75 mm moved per step, so plain
@@ -6,29 +7,25 @@
 // biased when the increment hardly changes (a steady descent). Carrying the
 // rounding error of each addition in a second vector and feeding it back
 // into the next makes the accumulated state as accurate as if it were kept
-// in twice the precision. It has no products, so FMA contraction cannot
+// in twice the precision. It has no products, so fused multiply-adds cannot
 // break it; it must not be compiled with -ffast-math (which reassociates).
-#ifndef CHUTEDYN_COMPENSATED_SUM_HPP
-#define CHUTEDYN_COMPENSATED_SUM_HPP
+#ifndef CHUTEDYN_DETAIL_COMPENSATED_SUM_HPP
+#define CHUTEDYN_DETAIL_COMPENSATED_SUM_HPP
 
-#include <Eigen/Core>
+namespace chutedyn::detail {
 
-namespace chutedyn {
-
-// sum += increment, with compensation holding what the stored sum has in
-// excess of the exact one.
-template <typename DerivedSum, typename DerivedComp, typename DerivedInc>
-inline void compensated_add(Eigen::MatrixBase<DerivedSum>& sum,
-                            Eigen::MatrixBase<DerivedComp>& compensation,
-                            const Eigen::MatrixBase<DerivedInc>& increment) {
-  for (Eigen::Index i = 0; i < sum.size(); ++i) {
-    const auto corrected = increment(i) - compensation(i);
-    const auto next = sum(i) + corrected;
-    compensation(i) = (next - sum(i)) - corrected;
-    sum(i) = next;
-  }
+// sum_next = sum + increment, with compensation what sum holds in excess of
+// the exact sum and comp_next what sum_next does. T: a scalar, or a
+// fixed-size Eigen vector (the same operations on every component).
+// sum_next and comp_next must not be sum or compensation.
+template <class T>
+inline void compensated_add(const T& sum, const T& compensation, const T& increment, T& sum_next,
+                            T& comp_next) {
+  const T corrected = increment - compensation;
+  sum_next = sum + corrected;
+  comp_next = (sum_next - sum) - corrected;
 }
 
-}  // namespace chutedyn
+}  // namespace chutedyn::detail
 
-#endif  // CHUTEDYN_COMPENSATED_SUM_HPP
+#endif  // CHUTEDYN_DETAIL_COMPENSATED_SUM_HPP

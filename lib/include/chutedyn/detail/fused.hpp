@@ -28,8 +28,8 @@
 // targets agree to the bit when both fuse or neither does, otherwise in
 // the last bits only (the firmware's drop against the host's:
 // examples/firmware/CMakeLists.txt).
-#ifndef CHUTEDYN_FUSED_HPP
-#define CHUTEDYN_FUSED_HPP
+#ifndef CHUTEDYN_DETAIL_FUSED_HPP
+#define CHUTEDYN_DETAIL_FUSED_HPP
 
 #include <cmath>
 #include <type_traits>
@@ -83,6 +83,21 @@ inline Scalar mul_add(Scalar a, Scalar b, Scalar c) {
   }
 }
 
+namespace detail {
+// mul_add for a scalar b, and for an Eigen vector b (scalar a): a * b + c
+// as an expression, which only an unfused build may use (a fused one must
+// go component by component to fuse like the targets).
+template <typename Scalar, class T, class U>
+inline auto mul_add_any(Scalar a, const T& b, const U& c) {
+  if constexpr (std::is_arithmetic_v<T>) {
+    return mul_add(a, b, c);
+  } else {
+    static_assert(!kFusedMultiplyAdd<Scalar>, "whole-vector sums are unfused only");
+    return a * b + c;
+  }
+}
+}  // namespace detail
+
 }  // namespace chutedyn
 
-#endif  // CHUTEDYN_FUSED_HPP
+#endif  // CHUTEDYN_DETAIL_FUSED_HPP

@@ -1,19 +1,23 @@
-// Classic fourth-order Runge-Kutta, used to start the Adams history and
-// available on its own.
-#ifndef CHUTEDYN_RK4_HPP
-#define CHUTEDYN_RK4_HPP
+// Classic fourth-order Runge-Kutta: the increment (which the ABM4 stepper's
+// start-up uses) and a fixed-step stepper policy of its own (tag Rk4,
+// integrate/stepper.hpp).
+#ifndef CHUTEDYN_INTEGRATE_RK4_HPP
+#define CHUTEDYN_INTEGRATE_RK4_HPP
 
+#include <cmath>
 #include <cstdint>
 
-#include "chutedyn/core/status.hpp"
+#include <Eigen/Core>
+
 #include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/detail/compensated_sum.hpp"
+#include "chutedyn/integrate/history.hpp"
+#include "chutedyn/integrate/stepper.hpp"
 
 namespace chutedyn {
 
-// System: std::uint32_t sys(Scalar t, const Vector& y, Vector& dydt), which
-// returns step_flag bits. Given k1 = f(t, y), computes the RK4 increment
-// h/6 (k1 + 2 k2 + 2 k3 + k4) and k4. Stops at the first evaluation with an
-// error bit and returns its flags.
+// Given k1 = f(t, y): the increment h/6 (k1 + 2 k2 + 2 k3 + k4) and k4.
+// Stops at the first evaluation with an error bit and returns its flags.
 template <class System, class Vector, typename Scalar>
 std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y, const Vector& k1, Scalar h,
                             Vector& increment, Vector& k4) {
@@ -32,8 +36,8 @@ std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y, const Vector
   return flags;
 }
 
-// A plain RK4 step (four evaluations): y <- y(t + h). The state is left
-// unchanged when an evaluation reports an error bit.
+// A plain RK4 step (four evaluations): y <- y(t + h); y is unchanged when
+// an evaluation reports an error bit.
 template <class System, class Vector, typename Scalar>
 std::uint32_t rk4_step(System& sys, Scalar t, Scalar h, Vector& y) {
   Vector k1, k4, increment;
@@ -45,6 +49,92 @@ std::uint32_t rk4_step(System& sys, Scalar t, Scalar h, Vector& y) {
   return flags;
 }
 
+// Fixed-step RK4 as a stepper policy: four evaluations per step, the last
+// at the new state (which the next step takes as its k1, so the caller's
+// diagnostics are those of the state reached). Fourth order like ABM4 but
+// with no start-up and no history to restart: a step after a discontinuity
+// costs the same as any other. Its estimate is the start-up's of ABM4,
+// h/6 |k4 - f(y_next)| (the embedded third-order solution).
+template <typename Scalar, int N>
+class Rk4Stepper {
+ public:
+  static constexpr std::uint8_t kId = 2;
+  using Vector = Eigen::Matrix<Scalar, N, 1>;
+  using Point = StepPoint<Scalar, N>;
+
+  void restart() {
+    newest_.clear();
+    estimated_ = false;
+  }
+  bool in_startup() const { return false; }
+
+  template <class System>
+  std::uint32_t start(System& sys, Scalar t, const Vector& y) {
+    restart();
+    const std::uint32_t flags = sys(t, y, newest_.spare());
+    if ((flags & step_flag::error_mask) != 0u) return flags;
+    newest_.advance();
+    return flags;
+  }
+
+  template <class System>
+  std::uint32_t step(System& sys, Scalar t, Scalar h, const Point& from, Point& to,
+                     bool restart_history = false) {
+    std::uint32_t flags = 0;
+    const typename Ring::Mark mark = newest_.mark();
+    const auto fail = [&](std::uint32_t f) {
+      newest_.rewind(mark);
+      return f;
+    };
+    if (restart_history || newest_.size() == 0) {
+      // k1 again at the start (a wind that jumped gives another one).
+      newest_.clear();
+      flags |= step_flag::history_restarted | sys(t, from.y, newest_.spare());
+      if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+      newest_.advance();
+    }
+    Vector increment;
+    flags |= rk4_increment(sys, t, from.y, newest_.f(0), h, increment, to.estimate_basis);
+    if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+    detail::compensated_add<Vector>(from.y, from.compensation, increment, to.y, to.compensation);
+    if (!std::isfinite(to.y.sum())) return fail(flags | step_flag::state_not_finite);
+    flags |= detail::evaluate_checked(sys, t + h, to.y, newest_.spare());
+    if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+    newest_.advance();
+    last_h_ = h;
+    estimated_ = true;
+    return flags;
+  }
+
+  Scalar error_estimate(const Point& at, Vector& out) const {
+    if (!estimated_) {
+      out.setZero();
+      return Scalar(0);
+    }
+    out = ((last_h_ / Scalar(6)) * (at.estimate_basis - newest_.f(0))).cwiseAbs();
+    return out.maxCoeff();
+  }
+
+  template <class Archive>
+  void serialize_state(Archive& a) {
+    newest_.serialize_state(a);
+    a(estimated_);
+    a(last_h_);
+  }
+
+ private:
+  // The derivative at the current state, and a spare for the step.
+  using Ring = DerivativeHistory<Scalar, N, 1>;
+  Ring newest_{};
+  bool estimated_ = false;
+  Scalar last_h_ = 0;
+};
+
+struct Rk4 {
+  template <class Scalar, int N>
+  using type = Rk4Stepper<Scalar, N>;
+};
+
 }  // namespace chutedyn
 
-#endif  // CHUTEDYN_RK4_HPP
+#endif  // CHUTEDYN_INTEGRATE_RK4_HPP

@@ -1,7 +1,16 @@
-// Fixed-step simulator: the model, a wind source and the ABM4 stepper, for
+// The fixed-step simulator: the model, a wind source and a stepper, for
 // calling step() at a fixed rate inside the caller's loop.
-#ifndef CHUTEDYN_SIMULATOR_HPP
-#define CHUTEDYN_SIMULATOR_HPP
+//
+//   Simulator<Scalar, Wind, Attitude, Stepper, Model>
+//     Scalar    float or double
+//     Wind      a wind source (wind/source.hpp); StillAir by default
+//     Attitude  AttitudeForm::euler (the paper's, the default) or quaternion
+//     Stepper   Abm4 (the default: ABM4 PECE with RK4 start-up) or Rk4
+//               (integrate/stepper.hpp)
+//     Model     the model's compile-time options (model/options.hpp);
+//               PaperModel by default
+#ifndef CHUTEDYN_SIM_SIMULATOR_HPP
+#define CHUTEDYN_SIM_SIMULATOR_HPP
 
 #include <cmath>
 #include <cstdint>
@@ -9,76 +18,29 @@
 
 #include "chutedyn/aero/grid.hpp"
 #include "chutedyn/aero/table.hpp"
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
-#include "chutedyn/detail/numerics.hpp"
 #include "chutedyn/integrate/abm4.hpp"
+#include "chutedyn/integrate/stepper.hpp"
 #include "chutedyn/math/quaternion.hpp"
 #include "chutedyn/math/rotation.hpp"
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/model/model.hpp"
+#include "chutedyn/model/options.hpp"
 #include "chutedyn/model/parameters.hpp"
-#include "chutedyn/model/state.hpp"
 #include "chutedyn/sim/fingerprint.hpp"
+#include "chutedyn/sim/model_system.hpp"
+#include "chutedyn/sim/outputs.hpp"
 #include "chutedyn/sim/snapshot.hpp"
+#include "chutedyn/sim/step_result.hpp"
 #include "chutedyn/sim/telemetry.hpp"
 #include "chutedyn/wind/source.hpp"
 #include "chutedyn/wind/steady.hpp"
 
 namespace chutedyn {
 
-// What one step() gives: its status, and the bits its evaluations reported
-// (core/step_flags.hpp: the core's, its wind models', and the port
-// adapters' bits 16..31, which the core only passes on).
-template <typename Scalar>
-struct [[nodiscard]] StepResult {
-  Status status = Status::not_initialised;
-  std::uint32_t flags = 0;  // step_flag bits of the step (all evaluations)
-
-  bool ok() const { return status == Status::ok; }
-};
-
-// The paper's outputs at the current state (MODEL.md section 7).
-template <typename Scalar>
-struct Outputs {
-  Scalar time_s = 0;
-  Scalar attitude_rad = 0;    // eq. (4)
-  Diagnostics<Scalar> air{};  // incidences, airspeeds, forces at the current state
-};
-
 namespace detail {
-// Binds model and wind into the System form the steppers take; keeps the
-// diagnostics of the latest evaluation.
-//
-// It also completes the singularity check. The model flags |cos theta| below
-// the limit, but a step can jump over 90 deg between evaluations without
-// ever landing that close. Integrated continuously, cos theta can only change
-// sign by passing through zero, so any evaluation whose cos theta has the
-// other sign than at the last (re)start has crossed the singularity.
-// N = 13 (the quaternion form) has no singularity to watch.
-template <typename Scalar, class Wind, int N = kStateSize>
-struct ModelSystem {
-  const Model<Scalar>* model;
-  const Wind* wind;
-  Diagnostics<Scalar>* diag;
-  Scalar cos_theta_sign;  // +1 or -1: sign of cos theta at the (re)start
-  // Whether the three-argument call has the model test its derivatives for
-  // non-finite values. false: for Abm4Stepper::do_step, which tests the
-  // states made from them and asks (the four-argument call) for the test of
-  // the derivative it keeps.
-  bool check_finite = true;
-  using Vector = Eigen::Matrix<Scalar, N, 1>;
-  std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt) {
-    return (*this)(t, y, dydt, check_finite);
-  }
-  std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt, bool check_finite_now) {
-    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now);
-    if constexpr (N == kStateSize)
-      flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
-    return flags;
-  }
-};
-
 // What the quaternion form keeps besides its integrated vector: the state
 // in the paper's form (Euler angles), for state() and the outputs. The
 // Euler form has nothing (an empty base: no bytes).
@@ -89,27 +51,18 @@ struct EulerView<Scalar, true> {
   StateVector<Scalar> euler = StateVector<Scalar>::Zero();
 };
 
-template <typename Scalar>
-Scalar cos_theta_sign(const StateVector<Scalar>& y) {
-  return std::cos(y(state::theta)) < Scalar(0) ? Scalar(-1) : Scalar(1);
-}
-
-// A NaN or infinity anywhere makes the sum non-finite (the states are far
-// below overflow, so finite values cannot sum to infinity).
-template <typename Derived>
-bool all_finite(const Eigen::MatrixBase<Derived>& v) {
-  return std::isfinite(v.sum());
-}
-
 // What a snapshot must match: every input of init() but the initial state
-// (a checkpoint restores into a simulator started anywhere), and the types.
+// (a checkpoint restores into a simulator started anywhere), and the types
+// (sim/fingerprint.hpp).
 template <typename Scalar, class Wind, class AeroData>
 std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& aero,
                                  const Wind& wind, Scalar step_s, Scalar t0_s,
-                                 std::size_t snapshot_payload_bytes, AttitudeForm form) {
+                                 std::size_t snapshot_payload_bytes, AttitudeForm form,
+                                 std::uint8_t stepper_id) {
   Fingerprint f;
   f(static_cast<std::uint32_t>(sizeof(Scalar)));
   f(form);
+  f(stepper_id);
   f(static_cast<std::uint64_t>(sizeof(Wind)));
   f(static_cast<std::uint64_t>(snapshot_payload_bytes));
   f.parameters(p);
@@ -122,11 +75,8 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& ae
 }
 }  // namespace detail
 
-// Form: how the attitude is integrated (quaternion.hpp). euler, the
-// default, integrates the paper's 12 states; quaternion integrates 13 (the
-// attitude as a unit quaternion, renormalised after every step) and reports
-// the same 12-state form, Euler angles, through state() and the outputs.
-template <typename Scalar, class Wind = StillAir<Scalar>, AttitudeForm Form = AttitudeForm::euler>
+template <typename Scalar, class Wind = StillAir<Scalar>, AttitudeForm Form = AttitudeForm::euler,
+          class StepperTag = Abm4, class ModelOptions = PaperModel>
 class Simulator {
   static constexpr bool kQuaternion = Form == AttitudeForm::quaternion;
 
@@ -135,33 +85,20 @@ class Simulator {
   // The vector the stepper integrates: State, or QuaternionStateVector.
   using Integrated = std::conditional_t<kQuaternion, QuaternionStateVector<Scalar>, State>;
   static constexpr int kIntegratedSize = kQuaternion ? kQuaternionStateSize : kStateSize;
-  // Five derivatives kept, one more than the method needs: the fifth is the
-  // oldest the last step's error estimate reads (error_estimate()).
-  using Stepper = Abm4Stepper<Scalar, kIntegratedSize, 5>;
+  using Stepper = typename StepperTag::template type<Scalar, kIntegratedSize>;
+  using ModelType = Model<Scalar, ModelOptions>;
 
   // Validates everything, computes the model and evaluates the derivatives
   // at the initial state (which gives the outputs at t0). step_s > 0 is the
-  // fixed step. On failure the simulator is left uninitialised.
-  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>& table,
-              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
-              Scalar t0_s = Scalar(0)) {
-    return init_with(params, table, initial, step_s, wind, t0_s);
-  }
-  // With aerodynamic data over two angles (aero_grid.hpp): the grid's
-  // arrays are the caller's and must outlive the simulator unchanged.
-  Status init(const Parameters<Scalar>& params, const AeroGrid<Scalar>& grid,
-              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
-              Scalar t0_s = Scalar(0)) {
-    return init_with(params, grid, initial, step_s, wind, t0_s);
-  }
-
- private:
+  // fixed step. AeroData: AeroTableData (copied) or AeroGrid (a view: its
+  // arrays must outlive the simulator unchanged), as the model's canopy
+  // policy takes. On failure the simulator is left uninitialised.
   template <class AeroData>
-  Status init_with(const Parameters<Scalar>& params, const AeroData& table,
-                   const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind,
-                   Scalar t0_s) {
+  Status init(const Parameters<Scalar>& params, const AeroData& aero,
+              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
+              Scalar t0_s = Scalar(0)) {
     initialised_ = false;
-    Status s = model_.init(params, table);
+    Status s = model_.init(params, aero);
     if (s != Status::ok) return s;
     s = wind_validate(wind);
     if (s != Status::ok) return s;
@@ -174,15 +111,14 @@ class Simulator {
     initial_ = initial.to_vector();
     StateSizer sizer;
     serialize_state(sizer);
-    config_hash_ =
-        detail::config_fingerprint(params, table, wind_, step_s, t0_s, sizer.size(), Form);
+    config_hash_ = detail::config_fingerprint(params, aero, wind_, step_s, t0_s, sizer.size(), Form,
+                                              Stepper::kId);
     initialised_ = true;
     s = reset();
     if (s != Status::ok) initialised_ = false;
     return s;
   }
 
- public:
   // Back to the initial state and time, and the wind source to its start
   // (its reset(), if it has one); restarts the history.
   Status reset() {
@@ -207,35 +143,7 @@ class Simulator {
 
   // One fixed step. On failure the state, time and history stay as they
   // were before the call.
-  StepResult<Scalar> step() {
-    StepResult<Scalar> result;
-    if (!initialised_) return result;
-    const Scalar t = time_s();
-    std::uint32_t flags = 0;
-    if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
-      const WindStepContext<Scalar> context{&state(), now().diag.airspeed_c_m_s()};
-      flags = wind_begin_step(wind_, t, h_, context);
-      if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
-    }
-    const Current& from = now();
-    Current& to = current_[active_ ^ 1u];
-    // Every evaluation fills to.diag; the last one is at the state reached.
-    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &to.diag, cos_sign_,
-                                                           false};
-    // A wind discontinuity restarts the history as part of the step: a
-    // failed step keeps the old one.
-    const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
-    flags |= stepper_.do_step(sys, t, h_, from.y, from.compensation, to.y, to.compensation,
-                              to.estimate_basis, restart);
-    if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
-    if constexpr (kQuaternion) finish_quaternion_step(from, to);
-    active_ ^= 1u;
-    ++steps_;
-    result.flags = flags;
-    result.status = Status::ok;
-    last_ = result;
-    return result;
-  }
+  StepResult<Scalar> step();
 
   // The telemetry frame at the current state, with the last step's result.
   Telemetry<Scalar> telemetry() const {
@@ -263,9 +171,10 @@ class Simulator {
   // Result of the last step (or the status of init, reset, set_state, restore).
   const StepResult<Scalar>& last_result() const { return last_; }
 
-  // Snapshots (snapshot.hpp): the complete dynamic state, history and the
-  // wind source's state included. Restoring it into a simulator initialised
-  // the same way and stepping repeats the original run bit for bit.
+  // Snapshots (sim/snapshot.hpp): the complete dynamic state, history and
+  // the wind source's state included. Restoring it into a simulator
+  // initialised the same way and stepping repeats the original run bit for
+  // bit.
   std::size_t snapshot_size() const {
     StateSizer sizer;
     const_cast<Simulator&>(*this).serialize_state(sizer);  // the sizer writes nothing
@@ -324,34 +233,33 @@ class Simulator {
     if constexpr (kQuaternion) {
       return now().euler;
     } else {
-      return now().y;
+      return now().point.y;
     }
   }
-  // The quaternion form's attitude (unit norm, q0 >= 0 not kept: the
+  // The quaternion form's attitude (unit norm; q0 >= 0 is not kept: the
   // sign follows the motion).
   template <bool Q = kQuaternion, typename = std::enable_if_t<Q>>
   Quaternion<Scalar> attitude_quaternion() const {
-    return now().y.template segment<4>(qstate::q0);
+    return now().point.y.template segment<4>(qstate::q0);
   }
   Scalar time_s() const { return t0_ + static_cast<Scalar>(steps_) * h_; }
   Scalar step_s() const { return h_; }
   std::uint64_t step_count() const { return steps_; }
   // Per-component local error estimate of the last successful step (of
   // the integrated vector: the quaternion's four components in that form),
-  // zero after init, reset, set_state and a restart of the history. Computed
-  // here, when asked, from what the step kept (Abm4Stepper::error_estimate:
-  // the same arithmetic as in the step, so the same bits), so that a step
-  // costs nothing for it; about what one step's estimate used to add to the
-  // step (111 instructions on the Cortex-M4F, 76 on the M7).
+  // zero after init, reset, set_state and a restart of the history.
+  // Computed here, when asked, from what the step kept (the same
+  // arithmetic as in the step, so the same bits), so that a step costs
+  // nothing for an estimate nobody reads.
   Integrated error_estimate() const {
     Integrated e;
-    stepper_.error_estimate(now().estimate_basis, e);
+    (void)stepper_.error_estimate(now().point, e);
     return e;
   }
   // Its largest component.
   Scalar max_error_estimate() const {
     Integrated e;
-    return stepper_.error_estimate(now().estimate_basis, e);
+    return stepper_.error_estimate(now().point, e);
   }
   bool in_startup() const { return stepper_.in_startup(); }
   const Diagnostics<Scalar>& diagnostics() const { return now().diag; }
@@ -362,11 +270,13 @@ class Simulator {
     o.air = now().diag;
     return o;
   }
-  const Model<Scalar>& model() const { return model_; }
+  const ModelType& model() const { return model_; }
   Wind& wind() { return wind_; }
   const Wind& wind() const { return wind_; }
 
  private:
+  using System = detail::ModelSystem<Scalar, ModelType, Wind, kIntegratedSize>;
+
   StepResult<Scalar> fail(StepResult<Scalar>& result, std::uint32_t flags) {
     result.flags = flags;
     result.status = status_from_flags(flags);
@@ -374,16 +284,16 @@ class Simulator {
     return result;
   }
 
-  // The dynamic state, walked by the snapshot archives (snapshot.hpp).
+  // The dynamic state, walked by the snapshot archives (sim/snapshot.hpp).
   template <class Archive>
   void serialize_state(Archive& a) {
     Current& c = now();
     a(steps_);
     a(cos_sign_);
-    a(c.y);
+    a(c.point.y);
     if constexpr (kQuaternion) a(c.euler);
-    a(c.compensation);
-    a(c.estimate_basis);
+    a(c.point.compensation);
+    a(c.point.estimate_basis);
     a(c.diag.alpha_c_rad);
     a(c.diag.cos_theta);
     a(c.diag.air_velocity_c_body_m_s);
@@ -399,10 +309,10 @@ class Simulator {
   }
 
   Status restart_at(Scalar t, const State& y) {
-    if (!detail::all_finite(y)) return Status::initial_state_not_finite;
+    if (!std::isfinite(y.sum())) return Status::initial_state_not_finite;
     Diagnostics<Scalar> diag;
     const Scalar sign = detail::cos_theta_sign(y);
-    detail::ModelSystem<Scalar, Wind, kIntegratedSize> sys{&model_, &wind_, &diag, sign};
+    System sys{&model_, &wind_, &diag, sign};
     Integrated integrated;
     if constexpr (kQuaternion) {
       integrated.template head<6>() = y.template head<6>();
@@ -418,10 +328,10 @@ class Simulator {
     if (s != Status::ok) return s;
     stepper_ = fresh;
     Current& c = now();
-    c.y = integrated;
+    c.point.y = integrated;
     if constexpr (kQuaternion) c.euler = y;
-    c.compensation.setZero();
-    c.estimate_basis.setZero();
+    c.point.compensation.setZero();
+    c.point.estimate_basis.setZero();
     c.diag = diag;
     cos_sign_ = sign;
     return Status::ok;
@@ -432,11 +342,8 @@ class Simulator {
   // it, so nothing is copied per step and a failed step leaves the current
   // one as it was.
   struct Current : detail::EulerView<Scalar, kQuaternion> {
-    Integrated y = Integrated::Zero();
-    Integrated compensation = Integrated::Zero();  // compensated_sum.hpp
-    // What the step wrote for its error estimate (Abm4Stepper::do_step).
-    Integrated estimate_basis = Integrated::Zero();
-    Diagnostics<Scalar> diag{};  // of the last evaluation, at y
+    StepPoint<Scalar, kIntegratedSize> point{};
+    Diagnostics<Scalar> diag{};  // of the last evaluation, at point.y
   };
 
   // The quaternion form after a successful step: back to unit norm (the
@@ -445,11 +352,11 @@ class Simulator {
   // view, its angles continued from the last step's.
   void finish_quaternion_step(const Current& from, Current& to) {
     if constexpr (kQuaternion) {  // (an explicit instantiation compiles every member)
-      auto q = to.y.template segment<4>(qstate::q0);
+      auto q = to.point.y.template segment<4>(qstate::q0);
       q /= std::sqrt(q.squaredNorm());
-      to.compensation.template segment<4>(qstate::q0).setZero();
-      to.euler.template head<6>() = to.y.template head<6>();
-      to.euler.template tail<3>() = to.y.template tail<3>();
+      to.point.compensation.template segment<4>(qstate::q0).setZero();
+      to.euler.template head<6>() = to.point.y.template head<6>();
+      to.euler.template tail<3>() = to.point.y.template tail<3>();
       euler_from_quaternion<Scalar>(q, from.euler(state::phi), from.euler(state::psi),
                                     to.euler(state::theta), to.euler(state::phi),
                                     to.euler(state::psi));
@@ -461,9 +368,7 @@ class Simulator {
   Current& now() { return current_[active_]; }
   const Current& now() const { return current_[active_]; }
 
-  // The members a step touches come first, the model (whose table is most
-  // of the object) last: on the Cortex-M every member then sits within the
-  // reach of one load's offset from the object's address.
+  // The members a step touches first, the model last.
   Current current_[2]{};
   unsigned active_ = 0;
   Stepper stepper_{};
@@ -476,9 +381,40 @@ class Simulator {
   Wind wind_{};
   std::uint64_t config_hash_ = 0;
   State initial_ = State::Zero();  // in the paper's form, in either form
-  Model<Scalar> model_{};
+  ModelType model_{};
 };
+
+// Defined out of the class so that a program can compile it once (an
+// explicit instantiation) and declare it elsewhere (extern template).
+template <typename Scalar, class Wind, AttitudeForm Form, class StepperTag, class ModelOptions>
+StepResult<Scalar> Simulator<Scalar, Wind, Form, StepperTag, ModelOptions>::step() {
+  StepResult<Scalar> result;
+  if (!initialised_) return result;
+  const Scalar t = time_s();
+  std::uint32_t flags = 0;
+  if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
+    const WindStepContext<Scalar> context{&state(), now().diag.airspeed_c_m_s()};
+    flags = wind_begin_step(wind_, t, h_, context);
+    if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+  }
+  const Current& from = now();
+  Current& to = current_[active_ ^ 1u];
+  // Every evaluation fills to.diag; the last one is at the state reached.
+  System sys{&model_, &wind_, &to.diag, cos_sign_, false};
+  // A wind discontinuity restarts the history as part of the step: a
+  // failed step keeps the old one.
+  const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
+  flags |= stepper_.step(sys, t, h_, from.point, to.point, restart);
+  if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+  if constexpr (kQuaternion) finish_quaternion_step(from, to);
+  active_ ^= 1u;
+  ++steps_;
+  result.flags = flags;
+  result.status = Status::ok;
+  last_ = result;
+  return result;
+}
 
 }  // namespace chutedyn
 
-#endif  // CHUTEDYN_SIMULATOR_HPP
+#endif  // CHUTEDYN_SIM_SIMULATOR_HPP

@@ -39,12 +39,12 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/math/deterministic_math.hpp"
 #include "chutedyn/math/random.hpp"
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/math/units.hpp"
-#include "chutedyn/model/state.hpp"
 #include "chutedyn/wind/flags.hpp"
 #include "chutedyn/wind/source.hpp"
 

@@ -35,10 +35,10 @@
 #include <type_traits>
 #include <utility>
 
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/math/types.hpp"
-#include "chutedyn/model/state.hpp"
 
 namespace chutedyn {
 

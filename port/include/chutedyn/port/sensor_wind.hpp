@@ -42,10 +42,10 @@
 #include <cmath>
 #include <cstdint>
 
+#include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/math/types.hpp"
-#include "chutedyn/model/state.hpp"
 #include "chutedyn/port/flags.hpp"
 #include "chutedyn/port/wind_sensor.h"
 #include "chutedyn/wind/source.hpp"

@@ -1,8 +1,8 @@
 // The state vector (MODEL.md section 1): its 12 components in the paper's
 // order, the named initial values, and the 13-component vector of the
 // quaternion attitude form.
-#ifndef CHUTEDYN_MODEL_STATE_HPP
-#define CHUTEDYN_MODEL_STATE_HPP
+#ifndef CHUTEDYN_CORE_STATE_HPP
+#define CHUTEDYN_CORE_STATE_HPP
 
 #include "chutedyn/math/types.hpp"
 
@@ -65,4 +65,4 @@ inline constexpr int z1 = 12;
 
 }  // namespace chutedyn
 
-#endif  // CHUTEDYN_MODEL_STATE_HPP
+#endif  // CHUTEDYN_CORE_STATE_HPP

@@ -1,0 +1,62 @@
+// The model's compile-time choices: which canopy loads, equations of motion
+// and air density a simulator compiles in. A choice fixed for a simulator's
+// life costs nothing per evaluation when it is made here; a Selectable
+// policy leaves it to the parameters and data given to init, at the price
+// of a branch per evaluation (for tools and the C API, which take any case).
+//
+//   struct MyModel {
+//     template <class S> using Canopy = GridCanopy<S>;
+//     template <class S> using Equations = KirchhoffEquations<S>;
+//     template <class S> using Density = ConstantDensity<S>;
+//   };
+//   Simulator<float, StillAir<float>, AttitudeForm::euler, Abm4, MyModel> sim;
+//
+// A simulator refuses at init what its model does not compile in: the
+// equations or the atmosphere the parameters ask for
+// (Status::equations_of_motion_not_in_model, atmosphere_not_in_model), and
+// at compile time aerodynamic data of the other kind.
+#ifndef CHUTEDYN_MODEL_OPTIONS_HPP
+#define CHUTEDYN_MODEL_OPTIONS_HPP
+
+#include "chutedyn/model/canopy_loads.hpp"
+#include "chutedyn/model/density.hpp"
+#include "chutedyn/model/equations_of_motion.hpp"
+
+namespace chutedyn {
+
+// The paper's model: the single-angle table, the paper's equations, the
+// constant density. The default of every simulator.
+struct PaperModel {
+  template <class S>
+  using Canopy = TableCanopy<S>;
+  template <class S>
+  using Equations = PaperEquations<S>;
+  template <class S>
+  using Density = ConstantDensity<S>;
+};
+
+// Every option, chosen at init by the parameters and the aerodynamic data.
+struct SelectableModel {
+  template <class S>
+  using Canopy = SelectableCanopy<S>;
+  template <class S>
+  using Equations = SelectableEquations<S>;
+  template <class S>
+  using Density = SelectableDensity<S>;
+};
+
+// Any combination: ModelOf<GridCanopy, KirchhoffEquations, StandardAtmosphere>.
+template <template <class> class CanopyPolicy, template <class> class EquationsPolicy,
+          template <class> class DensityPolicy>
+struct ModelOf {
+  template <class S>
+  using Canopy = CanopyPolicy<S>;
+  template <class S>
+  using Equations = EquationsPolicy<S>;
+  template <class S>
+  using Density = DensityPolicy<S>;
+};
+
+}  // namespace chutedyn
+
+#endif  // CHUTEDYN_MODEL_OPTIONS_HPP
