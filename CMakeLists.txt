@@ -42,6 +42,18 @@ option(CHUTEDYN_BUILD_BENCH "Build the Catch2 benchmarks (needs catch2)" ${_chut
 option(CHUTEDYN_FUZZ "Build the libFuzzer target of the NMEA parser (clang)" OFF)
 set(CHUTEDYN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
+option(CHUTEDYN_TEST_DEBUG_INFO
+       "Debug information in the tests and benchmarks of a RelWithDebInfo build" OFF)
+
+# What the test and benchmark programs add to their compile options: no
+# debug information in the default (RelWithDebInfo) build unless asked for,
+# since -g is about 40 % of their compile time and a test is debugged in a
+# Debug build (-DCMAKE_BUILD_TYPE=Debug keeps -g; README, "Tests").
+add_library(chutedyn_test_build INTERFACE)
+if(NOT CHUTEDYN_TEST_DEBUG_INFO)
+  target_compile_options(chutedyn_test_build INTERFACE $<$<CONFIG:RelWithDebInfo>:-g0>)
+endif()
+
 if(CHUTEDYN_SANITIZE)
   add_compile_options(-fsanitize=${CHUTEDYN_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)

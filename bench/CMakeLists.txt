@@ -19,7 +19,7 @@ add_executable(chutedyn_bench step_benchmark.cpp wind_benchmark.cpp integrator_c
                jitter.cpp two_cores.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2::Catch2
-                      Boost::headers Threads::Threads chutedyn_warnings)
+                      Boost::headers Threads::Threads chutedyn_warnings chutedyn_test_build)
 target_compile_definitions(chutedyn_bench PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # odeint copies steppers whose scratch std::arrays are not initialised until
 # first use; GCC then warns inside boost's headers. Not our code, only here.

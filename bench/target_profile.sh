@@ -11,7 +11,7 @@
 #
 #   bench/target_profile.sh [BUILD_DIR] [TOP_LINES]
 #     BUILD_DIR: a cross build (default build-cortex-m4f; build-cortex-m7
-#     for the M7), TOP_LINES: how many lines to list (default 40).
+#     for the M7, build-cortex-m0 for the M0), TOP_LINES: how many lines to list (default 40).
 #
 # Needs the cross toolchain and qemu-system-arm (toolchains/README.md).
 set -euo pipefail
@@ -23,6 +23,8 @@ cmake --build "$dir" --target step_profile -j2 >/dev/null
 elf="$dir/bench/target/step_profile.elf"
 if grep -q 'cortex-m7' "$dir/CMakeCache.txt"; then
   machine="mps2-an500"; cpu="cortex-m7"
+elif grep -q 'cortex-m0' "$dir/CMakeCache.txt"; then
+  machine="microbit"; cpu="cortex-m0"
 else
   machine="mps2-an386"; cpu="cortex-m4"
 fi

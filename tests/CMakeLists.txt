@@ -53,7 +53,11 @@ add_executable(chutedyn_tests
   wind_models_test.cpp)
 target_link_libraries(chutedyn_tests PRIVATE
   chutedyn_case chutedyn_port_host chutedyn_realtime chutedyn::c nlohmann_json::nlohmann_json
-  GTest::gtest_main chutedyn_warnings)
+  GTest::gtest_main chutedyn_warnings chutedyn_test_build)
+# The headers every test file reads, parsed once per target.
+set(test_pch <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <chutedyn/chutedyn.hpp>
+    <cmath> <string> <vector>)
+target_precompile_headers(chutedyn_tests PRIVATE ${test_pch})
 target_compile_definitions(chutedyn_tests PRIVATE
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHUTEDYN_CLI="$<TARGET_FILE:chutedyn_cli>"
@@ -68,7 +72,7 @@ gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 if(NOT CHUTEDYN_SANITIZE)
   add_executable(chutedyn_alloc_tests no_allocation_test.cpp)
   target_link_libraries(chutedyn_alloc_tests PRIVATE chutedyn_case chutedyn_port chutedyn::c
-                        GTest::gtest_main chutedyn_warnings)
+                        GTest::gtest_main chutedyn_warnings chutedyn_test_build)
   target_compile_definitions(chutedyn_alloc_tests PRIVATE
     CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(chutedyn_alloc_tests DISCOVERY_TIMEOUT 60)
@@ -79,7 +83,8 @@ endif()
 add_library(chutedyn_restricted_core OBJECT restricted/restricted_core.cpp
             ${PROJECT_SOURCE_DIR}/port/src/nmea_mwv.c)
 target_include_directories(chutedyn_restricted_core PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
-target_link_libraries(chutedyn_restricted_core PRIVATE chutedyn::chutedyn chutedyn_warnings)
+target_link_libraries(chutedyn_restricted_core PRIVATE chutedyn::chutedyn chutedyn_warnings
+                      chutedyn_test_build)
 target_compile_options(chutedyn_restricted_core PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti> -UNDEBUG)
 target_compile_definitions(chutedyn_restricted_core PRIVATE EIGEN_NO_MALLOC)
@@ -115,7 +120,8 @@ foreach(header IN LISTS public_headers port_headers)
   endif()
 endforeach()
 add_library(chutedyn_header_check OBJECT ${header_sources})
-target_link_libraries(chutedyn_header_check PRIVATE chutedyn::chutedyn chutedyn_warnings)
+target_link_libraries(chutedyn_header_check PRIVATE chutedyn::chutedyn chutedyn_warnings
+                      chutedyn_test_build)
 target_include_directories(chutedyn_header_check PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
 # Built by the test below, so a header that does not stand alone fails a test.
 add_test(NAME Headers.EachPublicHeaderCompilesAlone
@@ -198,7 +204,8 @@ add_executable(chutedyn_fused_tests
   integrator_test.cpp
   trig_test.cpp)
 target_link_libraries(chutedyn_fused_tests PRIVATE chutedyn_case GTest::gtest_main
-                      chutedyn_warnings)
+                      chutedyn_warnings chutedyn_test_build)
+target_precompile_headers(chutedyn_fused_tests PRIVATE ${test_pch})
 target_compile_definitions(chutedyn_fused_tests PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=1
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(chutedyn_fused_tests TEST_PREFIX Fused. DISCOVERY_TIMEOUT 60

@@ -9,6 +9,14 @@
 
 #include "test_support.hpp"
 
+// The references are written in long double on purpose: every float or
+// double the stages use is widened into them, exactly (a widening loses
+// nothing). Clang's -Wdouble-promotion, which also flags double to long
+// double, would make each of those a cast; this file alone turns it off.
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wdouble-promotion"
+#endif
+
 namespace chutedyn::test {
 namespace {
 

@@ -4,7 +4,8 @@
 # emulated runs, and QEMU (qemu-system-arm) as the emulator ctest uses.
 #
 # Set before including: CHUTEDYN_CPU_FLAGS, CHUTEDYN_QEMU_MACHINE,
-# CHUTEDYN_QEMU_CPU, CHUTEDYN_TARGET_SCALAR.
+# CHUTEDYN_QEMU_CPU, CHUTEDYN_TARGET_SCALAR; optionally CHUTEDYN_FLASH_SIZE
+# and CHUTEDYN_RAM_SIZE (bytes).
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 set(CMAKE_C_COMPILER arm-none-eabi-gcc)
@@ -17,10 +18,19 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(CMAKE_C_FLAGS_INIT "${CHUTEDYN_CPU_FLAGS} --specs=picolibc.specs -ffunction-sections -fdata-sections")
 set(CMAKE_CXX_FLAGS_INIT
     "${CHUTEDYN_CPU_FLAGS} --specs=picolibcpp.specs -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics")
-# The MPS2 boards' memory (QEMU hw/arm/mps2.c): 4 MiB of SSRAM1 at 0 for
-# code, 4 MiB of SSRAM2/3 at 0x20000000 for data; a 64 KiB stack.
+# The memory map, settable by the toolchain file: by default the MPS2
+# boards' (QEMU hw/arm/mps2.c): 4 MiB of SSRAM1 at 0 for code, 4 MiB of
+# SSRAM2/3 at 0x20000000 for data. The stack region is picolibc's linker
+# script's (its .stack section: 2 KiB with this picolibc, whose script does
+# take no __stack_size from the command line; arm-none-eabi-size -A shows it).
+if(NOT DEFINED CHUTEDYN_FLASH_SIZE)
+  set(CHUTEDYN_FLASH_SIZE 0x00400000)
+endif()
+if(NOT DEFINED CHUTEDYN_RAM_SIZE)
+  set(CHUTEDYN_RAM_SIZE 0x00400000)
+endif()
 set(CMAKE_EXE_LINKER_FLAGS_INIT
-    "--crt0=semihost --oslib=semihost -Wl,--gc-sections -Wl,--defsym=__flash=0x00000000 -Wl,--defsym=__flash_size=0x00400000 -Wl,--defsym=__ram=0x20000000 -Wl,--defsym=__ram_size=0x00400000 -Wl,--defsym=__stack_size=0x00010000")
+    "--crt0=semihost --oslib=semihost -Wl,--gc-sections -Wl,--defsym=__flash=0x00000000 -Wl,--defsym=__flash_size=${CHUTEDYN_FLASH_SIZE} -Wl,--defsym=__ram=0x20000000 -Wl,--defsym=__ram_size=${CHUTEDYN_RAM_SIZE}")
 
 # Eigen is header-only: the host's copy serves the target too.
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)

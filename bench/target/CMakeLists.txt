@@ -14,6 +14,14 @@ set_target_properties(step_costs PROPERTIES SUFFIX .elf)
 target_include_directories(step_costs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
                            ${PROJECT_SOURCE_DIR}/examples/firmware)
 target_link_libraries(step_costs PRIVATE chutedyn::chutedyn chutedyn_port_cortex_m chutedyn_warnings)
+# 2 x 17 simulators do not fit a small part's RAM (toolchains/cortex-m0.cmake).
+if(DEFINED CHUTEDYN_RAM_SIZE)
+  math(EXPR ram_bytes "${CHUTEDYN_RAM_SIZE}")
+  if(ram_bytes LESS 65536)
+    target_compile_definitions(step_costs PRIVATE CHUTEDYN_STEP_COSTS_COPIES=1
+                               CHUTEDYN_STEP_COSTS_GRID=0)
+  endif()
+endif()
 
 # step_profile.elf, read by bench/target_profile.sh (instructions of a step
 # by function and source line).

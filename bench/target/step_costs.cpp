@@ -32,11 +32,24 @@ constexpr S c(double x) {
   return static_cast<S>(x);
 }
 
-constexpr int kCopies = 16;
+// CHUTEDYN_STEP_COSTS_COPIES: fewer copies where the RAM holds fewer
+// simulators (the Cortex-M0's 16 KiB: one copy, at a step's cost of tens
+// of thousands of instructions the tick's resolution does not matter).
+#ifndef CHUTEDYN_STEP_COSTS_COPIES
+#define CHUTEDYN_STEP_COSTS_COPIES 16
+#endif
+constexpr int kCopies = CHUTEDYN_STEP_COSTS_COPIES;
+// CHUTEDYN_STEP_COSTS_GRID = 0 leaves the two-angle grid's figures out (its
+// data and queries take 22 KiB of RAM).
+#ifndef CHUTEDYN_STEP_COSTS_GRID
+#define CHUTEDYN_STEP_COSTS_GRID 1
+#endif
 Sim g_sim;
 Sim g_copies[kCopies];
+#if CHUTEDYN_STEP_COSTS_GRID
 GridSim g_grid_sim;
 GridSim g_grid_copies[kCopies];
+#endif
 chutedyn_systick g_clock;
 volatile S g_sink;
 
@@ -44,7 +57,7 @@ double g_per_tick = 0;  // instructions per SysTick tick, calibrated in main
 
 constexpr std::uint32_t kSpinIterations = 100000;
 __attribute__((noinline)) void spin(std::uint32_t n) {
-  __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
+  __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
 }
 
 // The copies take the steps the checked simulator (g_sim) takes; their
@@ -112,11 +125,13 @@ DropCost fly(Simulator& sim, Simulator (&copies)[kCopies], const chutedyn::Initi
   return r;
 }
 
+chutedyn::AeroTableData<S> g_table;
+#if CHUTEDYN_STEP_COSTS_GRID
 // The two-angle grid of the reference table, 13 azimuths (every 15 deg).
 constexpr std::size_t kAzimuths = 13;
-chutedyn::AeroTableData<S> g_table;
 S g_azimuth[kAzimuths];
 chutedyn::AeroGridPoint<S> g_points[chutedyn::kTableCapacity * kAzimuths];
+#endif
 
 }  // namespace
 
@@ -132,10 +147,12 @@ int main() {
 
   AeroTableData<S>& table = g_table;
   if (drop_case::aero_table(table) != Status::ok) return 2;
+#if CHUTEDYN_STEP_COSTS_GRID
   for (std::size_t j = 0; j < kAzimuths; ++j)
     g_azimuth[j] = kPi<S> * static_cast<S>(j) / static_cast<S>(kAzimuths - 1);
   if (axisymmetric_grid_points(table, g_azimuth, kAzimuths, g_points) != Status::ok) return 2;
   const AeroGrid<S> grid{table.alpha_rad, table.count, g_azimuth, kAzimuths, g_points};
+#endif
   if (g_sim.init(drop_case::parameters<S>(), table, drop_case::initial_state<S>(),
                  c(drop_case::step_s)) != Status::ok)
     return 2;
@@ -184,6 +201,7 @@ int main() {
                  per_tick) -
             empty);
   }
+#if CHUTEDYN_STEP_COSTS_GRID
   {
     // The grid's lookup on four kinds of query (each 1000 varying ones):
     // its cost must not depend on which (aero_grid.hpp).
@@ -217,6 +235,7 @@ int main() {
     std::printf("# op grid lookup max: %.1f\n", hi);
   }
 
+#endif
   // Every step of the reference drop, then of the same drop in 3-D.
   const DropCost planar = fly(g_sim, g_copies, drop_case::initial_state<S>(), table);
   if (!planar.ok) return 3;
@@ -247,11 +266,13 @@ int main() {
   const double hi =
       planar.worst_steady > spatial.worst_steady ? planar.worst_steady : spatial.worst_steady;
   std::printf("# both drops steady max/min: %.4f\n", hi / lo);
+#if CHUTEDYN_STEP_COSTS_GRID
   // The 3-D drop with the two-angle grid in place of the table.
   const DropCost gridded = fly(g_grid_sim, g_grid_copies, x3, grid);
   if (!gridded.ok) return 3;
   std::printf("# grid 3-D step mean: %.1f\n", gridded.mean);
   std::printf("# grid 3-D steady step min: %.1f\n", gridded.best_steady);
   std::printf("# grid 3-D steady step max: %.1f\n", gridded.worst_steady);
+#endif
   return 0;
 }

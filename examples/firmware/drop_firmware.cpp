@@ -70,12 +70,15 @@ void print_row(double t) {
   std::fputc('\n', stdout);
 }
 
-// Stack painting: fill the stack below the current stack pointer with a
-// pattern, run one step, and find the deepest word overwritten. No
-// interrupt uses this stack (SysTick runs without its interrupt).
+// Stack painting: fill the 16 KiB below the current stack pointer with a
+// pattern (or less, down to the end of the program's data and bss, on a
+// part with little RAM: picolibc's linker-script symbol __end), run one
+// step, and find the deepest word overwritten. No interrupt uses this
+// stack (SysTick runs without its interrupt).
 constexpr std::uint32_t kPaint = 0xC0FFEE11u;
-constexpr std::uintptr_t kPaintBytes = 16 * 1024;  // within the 64 KiB stack
-constexpr std::uintptr_t kPaintGap = 64;           // clear of this frame's calls
+constexpr std::uintptr_t kPaintBytes = 16 * 1024;
+constexpr std::uintptr_t kPaintGap = 64;  // clear of this frame's calls
+extern "C" char __end[];                  // NOLINT: the linker script's name
 
 inline std::uintptr_t stack_pointer() {
   std::uintptr_t sp;
@@ -83,15 +86,20 @@ inline std::uintptr_t stack_pointer() {
   return sp;
 }
 
+std::uintptr_t paint_bottom(std::uintptr_t top) {
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(__end) + 3u) & ~std::uintptr_t{3};
+  return top - end > kPaintBytes ? top - kPaintBytes : end;
+}
+
 void paint_stack(std::uintptr_t top) {
-  auto* p = reinterpret_cast<volatile std::uint32_t*>(top - kPaintBytes);
+  auto* p = reinterpret_cast<volatile std::uint32_t*>(paint_bottom(top));
   auto* end = reinterpret_cast<volatile std::uint32_t*>(top - kPaintGap);
   for (; p < end; ++p)
     *p = kPaint;
 }
 
 std::size_t painted_depth_bytes(std::uintptr_t top) {
-  auto* p = reinterpret_cast<volatile std::uint32_t*>(top - kPaintBytes);
+  auto* p = reinterpret_cast<volatile std::uint32_t*>(paint_bottom(top));
   auto* end = reinterpret_cast<volatile std::uint32_t*>(top - kPaintGap);
   while (p < end && *p == kPaint)
     ++p;
@@ -104,10 +112,12 @@ __attribute__((noinline)) chutedyn::StepResult<S> one_step() {
 
 // Calibration of the tick source: a loop of exactly two instructions per
 // iteration (subs, bne), so ticks per known instruction count give the
-// instructions per tick (40 under QEMU -icount shift=0 at 25 MHz).
+// instructions per tick (40 under QEMU -icount shift=0 at 25 MHz). Unified
+// syntax: GCC hands Thumb-1 (ARMv6-M) inline assembly over in divided
+// syntax, where "subs" does not exist.
 constexpr std::uint32_t kSpinIterations = 100000;
 __attribute__((noinline)) void spin(std::uint32_t n) {
-  __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
+  __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
 }
 
 }  // namespace

@@ -86,7 +86,15 @@ static uint32_t crc32_of(const unsigned char* p, size_t n) {
   return ~crc;
 }
 
-static chutedyn_sim sim, other;
+static chutedyn_sim sim;
+/* The second simulator's storage also serves, before it is first used, as
+ * the misaligned storage of test_init_errors: one buffer less, so that the
+ * test fits a 16 KiB part's RAM (the Cortex-M0 target). */
+static union {
+  chutedyn_sim sim;
+  unsigned char raw[sizeof(chutedyn_sim) + 32];
+} spare;
+#define other (spare.sim)
 static unsigned char snap[CHUTEDYN_SNAPSHOT_MAX_BYTES], forged[CHUTEDYN_SNAPSHOT_MAX_BYTES];
 
 /* The number of shared statuses, from their list. */
@@ -119,7 +127,7 @@ static void test_init_errors(void) {
   chutedyn_table t = table_of(6);
   chutedyn_config c = config_of((chutedyn_real)0.01, CHUTEDYN_WIND_RAMP);
   chutedyn_real y[CHUTEDYN_STATE_SIZE], w[3] = {0, 0, 0}, state[CHUTEDYN_STATE_SIZE];
-  static unsigned char raw[sizeof(chutedyn_sim) + 32];
+  unsigned char* raw = spare.raw;
   chutedyn_telemetry tm;
   size_t n = 0;
   initial_of(y);
