@@ -88,8 +88,8 @@ typedef struct CHUTEDYN_SIM_ALIGNED chutedyn_sim {
   X(TABLE_POINTER_NULL, 105, "C API: a table array (alpha_rad, cl, cd, cm_apex) is NULL")
 /* clang-format on */
 
-#define CHUTEDYN_DETAIL_C_STATUS(c_name, name, value, text) CHUTEDYN_STATUS_##c_name = value,
-#define CHUTEDYN_DETAIL_C_ONLY_STATUS(c_name, value, text) CHUTEDYN_STATUS_##c_name = value,
+#define CHUTEDYN_DETAIL_C_STATUS(c_name, name, value, text) CHUTEDYN_STATUS_##c_name = (value),
+#define CHUTEDYN_DETAIL_C_ONLY_STATUS(c_name, value, text) CHUTEDYN_STATUS_##c_name = (value),
 /* clang-format off */
 typedef enum chutedyn_status {
   CHUTEDYN_STATUS_LIST(CHUTEDYN_DETAIL_C_STATUS)

@@ -271,7 +271,7 @@ namespace chutedyn {
 // [[nodiscard]]: a function returning a Status warns when its result is
 // ignored.
 enum class [[nodiscard]] Status : std::uint8_t{
-#define CHUTEDYN_DETAIL_STATUS_ENUMERATOR(c_name, name, value, text) name = value,
+#define CHUTEDYN_DETAIL_STATUS_ENUMERATOR(c_name, name, value, text) name = (value),
     CHUTEDYN_STATUS_LIST(CHUTEDYN_DETAIL_STATUS_ENUMERATOR)
 #undef CHUTEDYN_DETAIL_STATUS_ENUMERATOR
 };
@@ -1639,7 +1639,8 @@ void for_each_parameter(Visitor&& visitor, P&... params) {
 }
 
 // The number of fields.
-#define CHUTEDYN_DETAIL_COUNT_PARAMETER(...) +1
+// A term of the sum below, so not in parentheses.
+#define CHUTEDYN_DETAIL_COUNT_PARAMETER(...) +1  // NOLINT(bugprone-macro-parentheses)
 inline constexpr std::size_t kParameterCount =
     0 CHUTEDYN_PARAMETER_LIST(CHUTEDYN_DETAIL_COUNT_PARAMETER);
 #undef CHUTEDYN_DETAIL_COUNT_PARAMETER

@@ -16,7 +16,7 @@ namespace chutedyn {
 // [[nodiscard]]: a function returning a Status warns when its result is
 // ignored.
 enum class [[nodiscard]] Status : std::uint8_t{
-#define CHUTEDYN_DETAIL_STATUS_ENUMERATOR(c_name, name, value, text) name = value,
+#define CHUTEDYN_DETAIL_STATUS_ENUMERATOR(c_name, name, value, text) name = (value),
     CHUTEDYN_STATUS_LIST(CHUTEDYN_DETAIL_STATUS_ENUMERATOR)
 #undef CHUTEDYN_DETAIL_STATUS_ENUMERATOR
 };

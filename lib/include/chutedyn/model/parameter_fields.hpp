@@ -83,7 +83,8 @@ void for_each_parameter(Visitor&& visitor, P&... params) {
 }
 
 // The number of fields.
-#define CHUTEDYN_DETAIL_COUNT_PARAMETER(...) +1
+// A term of the sum below, so not in parentheses.
+#define CHUTEDYN_DETAIL_COUNT_PARAMETER(...) +1  // NOLINT(bugprone-macro-parentheses)
 inline constexpr std::size_t kParameterCount =
     0 CHUTEDYN_PARAMETER_LIST(CHUTEDYN_DETAIL_COUNT_PARAMETER);
 #undef CHUTEDYN_DETAIL_COUNT_PARAMETER
