@@ -43,12 +43,23 @@ inline host::Case load_case_file(const char* file) {
   return c;
 }
 
+// The reference case's table, for the program's life: the simulators
+// below keep a view of it.
+template <typename S>
+const AeroTableData<S>& reference_table() {
+  static const AeroTableData<S> table = [] {
+    AeroTableData<S> t;
+    REQUIRE(host::make_table<S>(load_case_file("flat-circular-still-air.json"), t) == Status::ok);
+    return t;
+  }();
+  return table;
+}
+
 // The reference drop after 20 s (2000 steps of 0.01 s): its settled swing.
 template <typename S>
 Simulator<S> settled_reference() {
   const host::Case spec = load_case_file("flat-circular-still-air.json");
-  AeroTableData<S> table;
-  REQUIRE(host::make_table<S>(spec, table) == Status::ok);
+  const AeroTableData<S>& table = reference_table<S>();
   Simulator<S> sim;
   REQUIRE(sim.init(host::make_parameters<S>(spec), table, host::make_initial_state<S>(spec),
                    S(0.01)) == Status::ok);
@@ -64,8 +75,7 @@ template <typename S, AttitudeForm Form, class Options = PaperModel>
 Simulator<S, StillAir<S>, Form, Abm4, Options> settled_variant(const Simulator<S>& settled,
                                                                EquationsOfMotion eom) {
   const host::Case spec = load_case_file("flat-circular-still-air.json");
-  AeroTableData<S> table;
-  REQUIRE(host::make_table<S>(spec, table) == Status::ok);
+  const AeroTableData<S>& table = reference_table<S>();
   Parameters<S> p = host::make_parameters<S>(spec);
   p.equations_of_motion = eom;
   Simulator<S, StillAir<S>, Form, Abm4, Options> sim;

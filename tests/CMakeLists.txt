@@ -65,7 +65,9 @@ target_compile_definitions(chutedyn_tests PRIVATE
   CHUTEDYN_TEST_SCRATCH="${scratch}"
   CHUTEDYN_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(chutedyn_tests chutedyn_cli sensor_in_the_loop)
-gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# 600 s: the Monte Carlo tests take 240 s under ASan with the fake stacks CI
+# uses to find a view that outlived its table (.ci/run), 4 s in a plain build.
+gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Allocation counting replaces malloc and operator new for the whole process,
 # which the sanitizers' runtimes also do: only without sanitizers.

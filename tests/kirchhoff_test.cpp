@@ -24,13 +24,17 @@ TYPED_TEST_SUITE(KirchhoffTest, Scalars, );
 
 // No aerodynamic force (an all-zero table to 180 deg, no payload drag) and
 // no gravity: the torque-free, force-free body in an ideal fluid.
+// One for the program's life: a simulator keeps a view of its table.
 template <typename S>
-AeroTableData<S> zero_table() {
-  AeroTableData<S> t;
-  EXPECT_EQ(t.add_point(S(0), S(0), S(0), S(0)), Status::ok);
-  EXPECT_EQ(t.add_point(kPi<S> / S(2), S(0), S(0), S(0)), Status::ok);
-  EXPECT_EQ(t.add_point(kPi<S>, S(0), S(0), S(0)), Status::ok);
-  return t;
+const AeroTableData<S>& zero_table() {
+  static const AeroTableData<S> table = [] {
+    AeroTableData<S> t;
+    EXPECT_EQ(t.add_point(S(0), S(0), S(0), S(0)), Status::ok);
+    EXPECT_EQ(t.add_point(kPi<S> / S(2), S(0), S(0), S(0)), Status::ok);
+    EXPECT_EQ(t.add_point(kPi<S>, S(0), S(0), S(0)), Status::ok);
+    return t;
+  }();
+  return table;
 }
 
 template <typename S>

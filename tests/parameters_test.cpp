@@ -151,8 +151,38 @@ TYPED_TEST(ParametersTest, TableChecks) {
   EXPECT_GE(kTableCapacity, 19u);
   // The model refuses a bad table with its status.
   Model<S> m;
-  EXPECT_EQ(m.init(plain_parameters<S>(), table_from_degrees<S>({0, 50, 45, 90})),
-            Status::table_not_monotonic);
+  const AeroTableData<S> unordered = table_from_degrees<S>({0, 50, 45, 90});
+  EXPECT_EQ(m.init(plain_parameters<S>(), unordered), Status::table_not_monotonic);
+}
+
+// The simulator reads the coefficients add_point derived (AeroTableData is
+// a view): an array written directly afterwards, in any of the four inputs
+// or the count, is refused instead of flown with stale coefficients.
+TYPED_TEST(ParametersTest, TableWrittenOutsideAddPointIsRefused) {
+  using S = TypeParam;
+  const AeroTableData<S> good = table_from_degrees<S>({0, 45, 90});
+  ASSERT_EQ(good.validate(), Status::ok);
+  for (int field = 0; field < 4; ++field) {
+    AeroTableData<S> t = good;
+    S* arrays[] = {t.alpha_rad, t.cl, t.cd, t.cm_apex};
+    arrays[field][1] += S(0.01);
+    EXPECT_EQ(t.validate(), Status::table_changed_outside_add_point) << field;
+    Model<S> m;
+    EXPECT_EQ(m.init(plain_parameters<S>(), t), Status::table_changed_outside_add_point) << field;
+  }
+  // A count raised over points never added (their coefficients all zero).
+  AeroTableData<S> longer = good;
+  longer.alpha_rad[3] = deg_to_rad(S(135));
+  longer.cd[3] = S(0.5);
+  longer.count = 4;
+  EXPECT_EQ(longer.validate(), Status::table_changed_outside_add_point);
+  // A count lowered keeps what add_point derived: still valid.
+  AeroTableData<S> wide = table_from_degrees<S>({0, 90, 120});
+  wide.count = 2;
+  EXPECT_EQ(wide.validate(), Status::ok);
+  // A copy is as good as the original.
+  const AeroTableData<S> copy = good;
+  EXPECT_EQ(copy.validate(), Status::ok);
 }
 
 }  // namespace

@@ -219,8 +219,11 @@ TYPED_TEST(SnapshotTest, EveryRefusalLeavesTheSimulatorUnchanged) {
   Simulator<S> other;
   ASSERT_EQ(other.init(ref.params, ref.table, ref.initial, S(0.02)), Status::ok);
   EXPECT_EQ(other.restore(good.data(), size), Status::snapshot_config_mismatch);
-  AeroTableData<S> table = ref.table;
-  table.cd[3] += S(0.001);
+  AeroTableData<S> table;
+  for (std::size_t i = 0; i < ref.table.count; ++i)
+    ASSERT_EQ(table.add_point(ref.table.alpha_rad[i], ref.table.cl[i],
+                              ref.table.cd[i] + (i == 3 ? S(0.001) : S(0)), ref.table.cm_apex[i]),
+              Status::ok);
   ASSERT_EQ(other.init(ref.params, table, ref.initial, S(0.01)), Status::ok);
   EXPECT_EQ(other.restore(good.data(), size), Status::snapshot_config_mismatch);
   // Another wind type.

@@ -26,7 +26,7 @@ struct Analysed {
 
 template <typename S>
 Analysed<S> analyse(const std::string& file, double guess_deg) {
-  const auto ref = load_reference<S>(file);
+  const auto& ref = lasting_reference<S>(file);  // the model outlives this function
   Analysed<S> a;
   a.status = a.model.init(ref.params, ref.table);
   if (a.status != Status::ok) return a;

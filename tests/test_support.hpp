@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <type_traits>
 
@@ -47,6 +48,17 @@ ReferenceCase<Scalar> load_reference(const std::string& file) {
   return r;
 }
 
+// The same, loaded once for the program's life: for a model or simulator
+// that outlives the function that initialised it (they keep a view of the
+// table).
+template <typename Scalar>
+const ReferenceCase<Scalar>& lasting_reference(const std::string& file) {
+  static std::map<std::string, ReferenceCase<Scalar>> loaded;
+  auto found = loaded.find(file);
+  if (found == loaded.end()) found = loaded.emplace(file, load_reference<Scalar>(file)).first;
+  return found->second;
+}
+
 // A physically plain set of parameters for analytic tests (no file).
 template <typename Scalar>
 Parameters<Scalar> plain_parameters() {
@@ -67,12 +79,16 @@ Parameters<Scalar> plain_parameters() {
 }
 
 // A valid two-point table (for tests where aerodynamics do not matter).
+// One for the program's life: a simulator keeps a view of its table.
 template <typename Scalar>
-AeroTableData<Scalar> plain_table() {
-  AeroTableData<Scalar> t;
-  EXPECT_EQ(t.add_point(Scalar(0), Scalar(0), Scalar(0.8), Scalar(0)), Status::ok);
-  EXPECT_EQ(t.add_point(kPi<Scalar> / Scalar(2), Scalar(0), Scalar(0.3), Scalar(0)), Status::ok);
-  return t;
+const AeroTableData<Scalar>& plain_table() {
+  static const AeroTableData<Scalar> table = [] {
+    AeroTableData<Scalar> t;
+    EXPECT_EQ(t.add_point(Scalar(0), Scalar(0), Scalar(0.8), Scalar(0)), Status::ok);
+    EXPECT_EQ(t.add_point(kPi<Scalar> / Scalar(2), Scalar(0), Scalar(0.3), Scalar(0)), Status::ok);
+    return t;
+  }();
+  return table;
 }
 
 // A simulator that takes any case: every option of the parameters and

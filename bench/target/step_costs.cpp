@@ -240,6 +240,7 @@ int main() {
   const DropCost planar = fly(g_sim, g_copies, drop_case::initial_state<S>(), table);
   if (!planar.ok) return 3;
   std::printf("# scalar %s, %ld steps\n", sizeof(S) == 4 ? "float" : "double", planar.steps);
+  std::printf("# sizeof default simulator: %u bytes\n", static_cast<unsigned>(sizeof(Sim)));
   std::printf("# step mean: %.1f\n", planar.mean);
   std::printf("# step min: %.1f (step %ld)\n", planar.best, planar.best_at);
   std::printf("# step max: %.1f (step %ld)\n", planar.worst, planar.worst_at);

@@ -27,9 +27,14 @@ using Sim = chutedyn::Simulator<Scalar, Wind, chutedyn::AttitudeForm::euler, chu
 
 constexpr std::uint32_t kMagic = 0x43445349u;  // "ISDC": storage holds a live simulator
 
+// The simulator keeps a view of its table (aero/table_lookup.hpp): the
+// handle holds the table it views, and its own address, so that a copy of
+// the storage (which would view the original's table) is no simulator.
 struct Handle {
   std::uint32_t magic;
+  const Handle* self;
   Sim sim;
+  chutedyn::AeroTableData<Scalar> table;
 };
 
 // What the header may assume, checked for the scalar this library is built
@@ -102,7 +107,7 @@ void params_to_c(const chutedyn::Parameters<Scalar>& p, chutedyn_params& c) {
 Handle* live(chutedyn_sim* sim) {
   if (sim == nullptr) return nullptr;
   auto* h = reinterpret_cast<Handle*>(sim->storage.bytes);
-  return h->magic == kMagic ? h : nullptr;
+  return h->magic == kMagic && h->self == h ? h : nullptr;
 }
 const Handle* live(const chutedyn_sim* sim) {
   return live(const_cast<chutedyn_sim*>(sim));
@@ -180,7 +185,9 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
   const chutedyn_status mapped = params_from_c(*params, p);
   if (mapped != CHUTEDYN_STATUS_OK) return mapped;
 
-  chutedyn::AeroTableData<Scalar> t;
+  auto* h = ::new (static_cast<void*>(sim->storage.bytes)) Handle;  // constructed in place
+  h->magic = 0u;
+  h->self = h;
   chutedyn::AeroGrid<Scalar> view;
   if (table != nullptr) {
     if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||
@@ -191,7 +198,7 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
     if (table->count > chutedyn::kTableCapacity) return CHUTEDYN_STATUS_TABLE_TOO_LONG;
     for (size_t i = 0; i < table->count; ++i) {
       const Status added =
-          t.add_point(table->alpha_rad[i], table->cl[i], table->cd[i], table->cm_apex[i]);
+          h->table.add_point(table->alpha_rad[i], table->cl[i], table->cd[i], table->cm_apex[i]);
       if (added != Status::ok) return to_c(added);
     }
   } else {
@@ -221,10 +228,8 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
   const chutedyn_real* w0 = config->initial_wind_earth_m_s;
   wind.set_sample(chutedyn::Vector3<Scalar>(w0[0], w0[1], w0[2]));
 
-  auto* h = ::new (static_cast<void*>(sim->storage.bytes)) Handle;  // constructed in place
-  h->magic = 0u;
   const Status s = table != nullptr
-                       ? h->sim.init(p, t, x, config->step_s, wind, config->start_time_s)
+                       ? h->sim.init(p, h->table, x, config->step_s, wind, config->start_time_s)
                        : h->sim.init(p, view, x, config->step_s, wind, config->start_time_s);
   if (s != Status::ok) {
     h->sim.~Sim();

@@ -296,6 +296,11 @@ static void test_steady_wind_drift(void) {
   CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
   CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, b, sizeof a) == 0);
+  /* A copy of a live storage is no simulator (it would view the original's
+   * table): refused, and the original flies on. */
+  memcpy(&other, &sim, sizeof sim);
+  CHECK_STATUS(chutedyn_step(&other, w, NULL), CHUTEDYN_STATUS_NOT_INITIALISED);
+  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_NOT_INITIALISED);
   /* The last 10 s: the drift rate is the wind's (within 1 %: the attitude
    * oscillation moves the centroid a little). */
   CHECK(fabs((double)(a[CHUTEDYN_X1] - x_at_50) / 10.0 - 5.0) < 0.05);

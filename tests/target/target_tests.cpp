@@ -25,11 +25,14 @@ Parameters<S> plain_parameters() {
   return p;
 }
 
-AeroTableData<S> plain_table() {
-  AeroTableData<S> t;
-  CHECK(t.add_point(S(0), S(0), S(0.80), S(0)) == Status::ok);
-  CHECK(t.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10)) == Status::ok);
-  CHECK(t.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20)) == Status::ok);
+// One for the program's life: a simulator keeps a view of its table.
+const AeroTableData<S>& plain_table() {
+  static AeroTableData<S> t;
+  if (t.count == 0) {
+    CHECK(t.add_point(S(0), S(0), S(0.80), S(0)) == Status::ok);
+    CHECK(t.add_point(deg_to_rad(S(45)), S(-0.32), S(0.53), S(0.10)) == Status::ok);
+    CHECK(t.add_point(deg_to_rad(S(90)), S(-0.08), S(0.31), S(0.20)) == Status::ok);
+  }
   return t;
 }
 

@@ -29,7 +29,7 @@ extern "C" {
 #endif
 
 /* The version of this interface (lib/docs/c_api.md says what each changed). */
-#define CHUTEDYN_C_API_VERSION 6
+#define CHUTEDYN_C_API_VERSION 7
 
 /* Every chutedyn_status a function returns is meant to be looked at: the
  * compiler warns where one is ignored (GCC and clang). */
@@ -53,7 +53,10 @@ typedef float chutedyn_real;
 #define CHUTEDYN_C_ABI_TAG \
   ((uint32_t)((CHUTEDYN_C_API_VERSION << 8) | (uint32_t)sizeof(chutedyn_real)))
 
-/* Storage for one simulator (checked against the library at init). */
+/* Storage for one simulator (checked against the library at init). It holds
+ * the simulator and its copy of the table: do not copy or move a live one
+ * (a copy is refused as not initialised; a snapshot carries a state from one
+ * simulator to another). */
 #define CHUTEDYN_SIM_STORAGE_BYTES (4096u * (unsigned)sizeof(chutedyn_real) / 4u)
 #define CHUTEDYN_SIM_ALIGN 16u
 /* Largest snapshot (chutedyn_snapshot_size() gives the exact size). */
@@ -148,7 +151,8 @@ typedef enum chutedyn_atmosphere {
   CHUTEDYN_ATMOSPHERE_US1976 = 1            /* 1976 US Standard Atmosphere, -5 to 20 km */
 } chutedyn_atmosphere;
 
-/* The canopy's table: count points, caller's arrays (copied at init). */
+/* The canopy's table: count points, caller's arrays (copied into the
+ * chutedyn_sim at init). */
 typedef struct chutedyn_table {
   size_t count;                   /* 2 .. CHUTEDYN_TABLE_MAX_POINTS */
   const chutedyn_real* alpha_rad; /* from 0, strictly increasing, ending in [pi/2, pi] */

@@ -249,7 +249,9 @@ inline constexpr int z1 = 12;
   X(AERO_GRID_NOT_PLANE_SYMMETRIC, aero_grid_not_plane_symmetric, 64, "canopy.aero_grid: cy, cl and cn must be zero at azimuth 0 and 180 deg (symmetry about the x-z plane)") \
   /* The model's compile-time options (model/options.hpp) */ \
   X(EQUATIONS_OF_MOTION_NOT_IN_MODEL, equations_of_motion_not_in_model, 65, "model.equations_of_motion: the simulator's model does not compile these equations in (choose them in its model options, model/options.hpp)") \
-  X(ATMOSPHERE_NOT_IN_MODEL, atmosphere_not_in_model, 66, "environment.atmosphere: the simulator's model does not compile this atmosphere in (choose it in its model options, model/options.hpp)")
+  X(ATMOSPHERE_NOT_IN_MODEL, atmosphere_not_in_model, 66, "environment.atmosphere: the simulator's model does not compile this atmosphere in (choose it in its model options, model/options.hpp)") \
+  /* Single-angle aerodynamic table, continued */ \
+  X(TABLE_CHANGED_OUTSIDE_ADD_POINT, table_changed_outside_add_point, 67, "canopy.aero_table: its arrays were written other than through add_point (the coefficients it derives no longer match)")
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */
 
@@ -2542,13 +2544,21 @@ struct AeroTableData {
   Scalar cd[kTableCapacity] = {};
   Scalar cm_apex[kTableCapacity] = {};
 
-  // Appends one point; table_too_long when the capacity is used up.
+  // Appends one point; table_too_long when the capacity is used up. Also
+  // converts it (MODEL.md section 4, the paper's INITL) to the normal and
+  // tangential coefficients and the slopes of the segment it closes, which
+  // the simulator reads in place: a simulator initialised with a table
+  // keeps a view of it (it must outlive the simulator, unchanged). Fill
+  // the arrays only through add_point (validate() refuses a table whose
+  // arrays were written otherwise: table_changed_outside_add_point).
   Status add_point(Scalar alpha, Scalar lift, Scalar drag, Scalar moment_apex) {
     if (count >= kTableCapacity) return Status::table_too_long;
     alpha_rad[count] = alpha;
     cl[count] = lift;
     cd[count] = drag;
     cm_apex[count] = moment_apex;
+    derive_point(count);
+    if (count > 0) derive_segment(count - 1);
     ++count;
     return Status::ok;
   }
@@ -2566,8 +2576,9 @@ struct AeroTableData {
   }
 
   // At least 2 points, finite, strictly increasing angles from 0 to an end
-  // in [90, 180] deg. (Beyond the last angle the coefficients are mirrored,
-  // which needs the table to reach 90 deg; see AeroCoefficients.)
+  // in [90, 180] deg (beyond the last angle the coefficients are mirrored,
+  // which needs the table to reach 90 deg; see AeroCoefficients), and the
+  // derived coefficients those of the points (table_changed_outside_add_point).
   Status validate() const {
     if (count < 2) return Status::table_too_short;
     if (count > kTableCapacity) return Status::table_too_long;
@@ -2585,8 +2596,53 @@ struct AeroTableData {
     const Scalar last = alpha_rad[count - 1];
     if (last < kPi<Scalar> / Scalar(2) - slack) return Status::table_end_below_90_deg;
     if (last > kPi<Scalar> + slack) return Status::table_end_above_180_deg;
+    // Recomputed by the same functions as add_point's: an unchanged table
+    // matches to the bit.
+    for (std::size_t i = 0; i < count; ++i) {
+      Scalar n = 0, t = 0;
+      node(alpha_rad[i], cl[i], cd[i], n, t);
+      if (!(n == cn_[i] && t == ct_[i])) return Status::table_changed_outside_add_point;
+    }
+    for (std::size_t i = 0; i + 1 < count; ++i) {
+      Scalar dn = 0, dt = 0, dm = 0;
+      segment(i, dn, dt, dm);
+      if (!(dn == dcn_[i] && dt == dct_[i] && dm == dcm_apex_[i]))
+        return Status::table_changed_outside_add_point;
+    }
     return Status::ok;
   }
+
+  // The derived coefficients at point i (valid once validate() is ok):
+  // CN = CL cos(alpha) + CD sin(alpha), CT = CD cos(alpha) - CL sin(alpha),
+  // and the slopes per radian of CN, CT and CM_apex on the segment from
+  // point i to point i + 1 (zero after the last point).
+  Scalar cn(std::size_t i) const { return cn_[i]; }
+  Scalar ct(std::size_t i) const { return ct_[i]; }
+  Scalar cn_slope(std::size_t i) const { return dcn_[i]; }
+  Scalar ct_slope(std::size_t i) const { return dct_[i]; }
+  Scalar cm_apex_slope(std::size_t i) const { return dcm_apex_[i]; }
+
+ private:
+  static void node(Scalar alpha, Scalar lift, Scalar drag, Scalar& cn, Scalar& ct) {
+    Scalar sa = 0, ca = 1;
+    trig::sincos(alpha, sa, ca);  // as the right-hand side's: the same bits on every target
+    cn = lift * ca + drag * sa;
+    ct = drag * ca - lift * sa;
+  }
+  void segment(std::size_t i, Scalar& dcn, Scalar& dct, Scalar& dcm_apex) const {
+    const Scalar inv = Scalar(1) / (alpha_rad[i + 1] - alpha_rad[i]);
+    dcn = (cn_[i + 1] - cn_[i]) * inv;
+    dct = (ct_[i + 1] - ct_[i]) * inv;
+    dcm_apex = (cm_apex[i + 1] - cm_apex[i]) * inv;
+  }
+  void derive_point(std::size_t i) { node(alpha_rad[i], cl[i], cd[i], cn_[i], ct_[i]); }
+  void derive_segment(std::size_t i) { segment(i, dcn_[i], dct_[i], dcm_apex_[i]); }
+
+  Scalar cn_[kTableCapacity] = {};
+  Scalar ct_[kTableCapacity] = {};
+  Scalar dcn_[kTableCapacity] = {};
+  Scalar dct_[kTableCapacity] = {};
+  Scalar dcm_apex_[kTableCapacity] = {};
 };
 
 }  // namespace chutedyn
@@ -2773,10 +2829,7 @@ Status axisymmetric_grid_points(const AeroTableData<Scalar>& table, const Scalar
   if (s != Status::ok) return s;
   if (azimuth_rad == nullptr || points == nullptr) return Status::aero_grid_shape_invalid;
   for (std::size_t i = 0; i < table.count; ++i) {
-    Scalar sa = 0, ca = 1;
-    trig::sincos(table.alpha_rad[i], sa, ca);
-    const Scalar cn = table.cl[i] * ca + table.cd[i] * sa;
-    const Scalar ct = table.cd[i] * ca - table.cl[i] * sa;
+    const Scalar cn = table.cn(i), ct = table.ct(i);
     for (std::size_t j = 0; j < azimuth_count; ++j) {
       Scalar sz = 0, cz = 1;
       trig::sincos(azimuth_rad[j], sz, cz);
@@ -2919,9 +2972,10 @@ class AeroGridLookup {
 #endif  // CHUTEDYN_AERO_GRID_HPP
 
 // ---- chutedyn/aero/table_lookup.hpp ----
-// Canopy coefficients about the centroid (the paper's INITL, CNF, CTF, CMF):
-// converted once from the supplied table, then interpolated linearly in
-// alpha at a cost that does not depend on alpha.
+// Canopy coefficients about the centroid (the paper's CNF, CTF, CMF): read
+// from the table's points and the coefficients add_point converted them to
+// (the paper's INITL), interpolated linearly in alpha at a cost that does not
+// depend on alpha.
 #ifndef CHUTEDYN_AERO_COEFFICIENTS_HPP
 #define CHUTEDYN_AERO_COEFFICIENTS_HPP
 
@@ -2942,69 +2996,60 @@ struct AeroSample {
 template <typename Scalar>
 class AeroCoefficients {
  public:
-  // INITL: CN = CL cos(a) + CD sin(a), CT = CD cos(a) - CL sin(a),
-  // CM = CM_apex - (d / D0) CN. d_over_d0: apex-to-centroid distance over the
-  // nominal diameter.
+  // A view of the table (its arrays and the coefficients add_point derived,
+  // aero/table.hpp): the table must outlive this object, unchanged. CM about
+  // C is CM_apex - (d / D0) CN (MODEL.md section 4), d_over_d0 the
+  // apex-to-centroid distance over the nominal diameter.
   Status build(const AeroTableData<Scalar>& table, Scalar d_over_d0) {
     const Status s = table.validate();
     if (s != Status::ok) return s;
-    count_ = table.count;
-    for (std::size_t i = 0; i < count_; ++i) {
-      const Scalar a = table.alpha_rad[i];
-      Scalar sa = 0, ca = 1;
-      trig::sincos(a, sa, ca);  // as the right-hand side's: the same bits on every target
-      alpha_[i] = a;
-      cn_[i] = table.cl[i] * ca + table.cd[i] * sa;
-      ct_[i] = table.cd[i] * ca - table.cl[i] * sa;
-      cm_[i] = table.cm_apex[i] - d_over_d0 * cn_[i];
-    }
-    alpha_[0] = Scalar(0);  // validate() allowed rounding slack here
-    for (std::size_t i = 0; i + 1 < count_; ++i) {
-      const Scalar inv = Scalar(1) / (alpha_[i + 1] - alpha_[i]);
-      dcn_[i] = (cn_[i + 1] - cn_[i]) * inv;
-      dct_[i] = (ct_[i + 1] - ct_[i]) * inv;
-      dcm_[i] = (cm_[i + 1] - cm_[i]) * inv;
-    }
-    last_alpha_ = alpha_[count_ - 1];
-    last_segment_ = count_ - 2;
+    table_ = &table;
+    d_over_d0_ = d_over_d0;
+    last_segment_ = table.count - 2;
+    last_alpha_ = table.alpha_rad[table.count - 1];
     // A uniform grid (the usual case: every 5 deg) is indexed in O(1).
-    const Scalar spacing = last_alpha_ / static_cast<Scalar>(count_ - 1);
+    const Scalar spacing = last_alpha_ / static_cast<Scalar>(table.count - 1);
     uniform_ = true;
-    for (std::size_t i = 0; i < count_; ++i) {
+    for (std::size_t i = 0; i < table.count; ++i) {
       const Scalar expected = spacing * static_cast<Scalar>(i);
-      if (std::abs(alpha_[i] - expected) > Scalar(1e-4) * spacing) uniform_ = false;
+      if (std::abs(table.alpha_rad[i] - expected) > Scalar(1e-4) * spacing) uniform_ = false;
     }
     inv_spacing_ = Scalar(1) / spacing;
     return Status::ok;
   }
+  // The table lives on: a temporary would not.
+  Status build(const AeroTableData<Scalar>&& table, Scalar d_over_d0) = delete;
 
   // alpha in [0, pi]. Past the last table angle L the canopy is moving
   // backwards relative to the air; the table is then mirrored as for a body
   // symmetric under z -> -z about C: CN(a) = CN(pi - a), CT(a) = -CT(pi - a),
   // CM(a) = -CM(pi - a) (MODEL.md section 4 leaves this to us; derivation in
   // lib/docs/implementation.md), and beyond_table is set. Branch-free apart from the
-  // choice of index method, which is fixed per table.
+  // choice of index method, which is fixed per table. Requires build() ok.
   AeroSample<Scalar> lookup(Scalar alpha) const {
+    const AeroTableData<Scalar>& t = *table_;
     const bool beyond = alpha > last_alpha_;
     const Scalar a = beyond ? kPi<Scalar> - alpha : alpha;
     const Scalar sign = beyond ? Scalar(-1) : Scalar(1);
     const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
-    const Scalar da = a - alpha_[i];
+    const Scalar da = a - t.alpha_rad[i];
     AeroSample<Scalar> out;
-    out.cn = mul_add(dcn_[i], da, cn_[i]);  // fused where the target fuses (detail/fused.hpp)
-    out.ct = sign * mul_add(dct_[i], da, ct_[i]);
-    out.cm = sign * mul_add(dcm_[i], da, cm_[i]);
+    // fused where the target fuses (detail/fused.hpp)
+    out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
+    out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
+    out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
     out.beyond_table = beyond;
     return out;
   }
 
-  std::size_t size() const { return count_; }
+  std::size_t size() const { return table_ == nullptr ? 0 : table_->count; }
   bool uniform() const { return uniform_; }
   Scalar last_alpha_rad() const { return last_alpha_; }
-  Scalar alpha_rad(std::size_t i) const { return alpha_[i]; }
-  Scalar cn(std::size_t i) const { return cn_[i]; }
-  Scalar ct(std::size_t i) const { return ct_[i]; }
-  Scalar cm(std::size_t i) const { return cm_[i]; }
+  // The table's points, as the lookup reads them (CM about C).
+  Scalar alpha_rad(std::size_t i) const { return table_->alpha_rad[i]; }
+  Scalar cn(std::size_t i) const { return table_->cn(i); }
+  Scalar ct(std::size_t i) const { return table_->ct(i); }
+  Scalar cm(std::size_t i) const { return table_->cm_apex[i] - d_over_d0_ * table_->cn(i); }
 
  private:
   std::size_t uniform_index(Scalar a) const {
@@ -3017,20 +3062,16 @@ class AeroCoefficients {
     return static_cast<std::size_t>(x);
   }
 
-  std::size_t searched_index(Scalar a) const { return detail::segment_index(alpha_, count_, a); }
+  std::size_t searched_index(Scalar a) const {
+    return detail::segment_index(table_->alpha_rad, table_->count, a);
+  }
 
-  std::size_t count_ = 0;
+  const AeroTableData<Scalar>* table_ = nullptr;
   std::size_t last_segment_ = 0;
   bool uniform_ = false;
   Scalar inv_spacing_ = 0;
   Scalar last_alpha_ = 0;
-  Scalar alpha_[kTableCapacity] = {};
-  Scalar cn_[kTableCapacity] = {};
-  Scalar ct_[kTableCapacity] = {};
-  Scalar cm_[kTableCapacity] = {};
-  Scalar dcn_[kTableCapacity] = {};
-  Scalar dct_[kTableCapacity] = {};
-  Scalar dcm_[kTableCapacity] = {};
+  Scalar d_over_d0_ = 0;
 };
 
 }  // namespace chutedyn
@@ -3106,11 +3147,14 @@ class TableCanopy {
  public:
   using Data = AeroTableData<Scalar>;
 
+  // The table is a view (aero/table_lookup.hpp): it must outlive the model
+  // and not change.
   Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>& table) {
     const auto& c = p.canopy;
     d0_ = c.nominal_diameter_m;
     return aero_.build(table, c.apex_to_centroid_m / c.nominal_diameter_m);
   }
+  Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>&& table) = delete;
   // F_c = -q_c S0 (CN e_lat + CT e_z), M_c = q_c S0 D0 CM (e_lat x e_z), with
   // e_lat = (u_c, v_c) / s_c, taken as zero when s_c = 0 (the force is then
   // axial and the moment zero). Past the last table angle:
@@ -3180,6 +3224,7 @@ class SelectableCanopy {
     two_angle_ = false;
     return table_.init(p, table);
   }
+  Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>&& table) = delete;
   Status init(const Parameters<Scalar>& p, const AeroGrid<Scalar>& grid) {
     two_angle_ = true;
     return grid_.init(p, grid);
@@ -3703,7 +3748,8 @@ class Model {
   // Validates the parameters and the aerodynamic data (AeroTableData or
   // AeroGrid, as the canopy policy takes), computes the mass properties and
   // everything else the stages hold. Nothing of this is repeated per
-  // evaluation. On failure the model is left uninitialised.
+  // evaluation. Either data is a view: it must outlive the model (and every
+  // copy of it) unchanged. On failure the model is left uninitialised.
   template <class AeroData>
   Status init(const Parameters<Scalar>& params, const AeroData& data) {
     initialised_ = false;
@@ -3731,6 +3777,8 @@ class Model {
     initialised_ = true;
     return Status::ok;
   }
+  // A temporary table would not outlive the model.
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table) = delete;
 
   // The interval of the wind's rate along the path (Kirchhoff's equations,
   // AirDataStage); the simulator sets it to its step.
@@ -4845,15 +4893,16 @@ class DerivativeHistory {
   }
 
  private:
-  // One spare, rounded up to a power of two so that the index is a mask.
-  static constexpr int slots() {
-    int n = 1;
-    while (n < Capacity + 1)
-      n *= 2;
-    return n;
+  // Capacity entries and the spare: no slot more (a simulator's size is a
+  // budget). back is in [-1, Capacity - 1] and, in the steppers, a constant
+  // once inlined: one of the two wraps below remains, a compare and a
+  // conditional add.
+  static constexpr int kSlots = Capacity + 1;
+  int index(int back) const {
+    const int i = head_ - back;
+    if (back < 0) return i >= kSlots ? i - kSlots : i;
+    return i < 0 ? i + kSlots : i;
   }
-  static constexpr int kSlots = slots();
-  int index(int back) const { return (head_ - back) & (kSlots - 1); }
 
   std::array<Vector, kSlots> f_{};
   int head_ = 0;
@@ -5929,9 +5978,10 @@ class Simulator {
 
   // Validates everything, computes the model and evaluates the derivatives
   // at the initial state (which gives the outputs at t0). step_s > 0 is the
-  // fixed step. AeroData: AeroTableData (copied) or AeroGrid (a view: its
-  // arrays must outlive the simulator unchanged), as the model's canopy
-  // policy takes. On failure the simulator is left uninitialised.
+  // fixed step. AeroData: AeroTableData or AeroGrid, as the model's canopy
+  // policy takes; both are views: the table (or the grid's arrays) must
+  // outlive the simulator and every copy of it, unchanged. On failure the
+  // simulator is left uninitialised.
   template <class AeroData>
   Status init(const Parameters<Scalar>& params, const AeroData& aero,
               const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
@@ -5957,6 +6007,11 @@ class Simulator {
     if (s != Status::ok) initialised_ = false;
     return s;
   }
+
+  // A temporary table would not outlive the simulator.
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table,
+              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
+              Scalar t0_s = Scalar(0)) = delete;
 
   // Back to the initial state and time, and the wind source to its start
   // (its reset(), if it has one); restarts the history.

@@ -152,10 +152,7 @@ Status axisymmetric_grid_points(const AeroTableData<Scalar>& table, const Scalar
   if (s != Status::ok) return s;
   if (azimuth_rad == nullptr || points == nullptr) return Status::aero_grid_shape_invalid;
   for (std::size_t i = 0; i < table.count; ++i) {
-    Scalar sa = 0, ca = 1;
-    trig::sincos(table.alpha_rad[i], sa, ca);
-    const Scalar cn = table.cl[i] * ca + table.cd[i] * sa;
-    const Scalar ct = table.cd[i] * ca - table.cl[i] * sa;
+    const Scalar cn = table.cn(i), ct = table.ct(i);
     for (std::size_t j = 0; j < azimuth_count; ++j) {
       Scalar sz = 0, cz = 1;
       trig::sincos(azimuth_rad[j], sz, cz);

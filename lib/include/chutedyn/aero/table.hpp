@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "chutedyn/core/status.hpp"
+#include "chutedyn/math/trig.hpp"
 #include "chutedyn/math/units.hpp"
 #include "chutedyn/profile.hpp"
 
@@ -22,13 +23,21 @@ struct AeroTableData {
   Scalar cd[kTableCapacity] = {};
   Scalar cm_apex[kTableCapacity] = {};
 
-  // Appends one point; table_too_long when the capacity is used up.
+  // Appends one point; table_too_long when the capacity is used up. Also
+  // converts it (MODEL.md section 4, the paper's INITL) to the normal and
+  // tangential coefficients and the slopes of the segment it closes, which
+  // the simulator reads in place: a simulator initialised with a table
+  // keeps a view of it (it must outlive the simulator, unchanged). Fill
+  // the arrays only through add_point (validate() refuses a table whose
+  // arrays were written otherwise: table_changed_outside_add_point).
   Status add_point(Scalar alpha, Scalar lift, Scalar drag, Scalar moment_apex) {
     if (count >= kTableCapacity) return Status::table_too_long;
     alpha_rad[count] = alpha;
     cl[count] = lift;
     cd[count] = drag;
     cm_apex[count] = moment_apex;
+    derive_point(count);
+    if (count > 0) derive_segment(count - 1);
     ++count;
     return Status::ok;
   }
@@ -46,8 +55,9 @@ struct AeroTableData {
   }
 
   // At least 2 points, finite, strictly increasing angles from 0 to an end
-  // in [90, 180] deg. (Beyond the last angle the coefficients are mirrored,
-  // which needs the table to reach 90 deg; see AeroCoefficients.)
+  // in [90, 180] deg (beyond the last angle the coefficients are mirrored,
+  // which needs the table to reach 90 deg; see AeroCoefficients), and the
+  // derived coefficients those of the points (table_changed_outside_add_point).
   Status validate() const {
     if (count < 2) return Status::table_too_short;
     if (count > kTableCapacity) return Status::table_too_long;
@@ -65,8 +75,53 @@ struct AeroTableData {
     const Scalar last = alpha_rad[count - 1];
     if (last < kPi<Scalar> / Scalar(2) - slack) return Status::table_end_below_90_deg;
     if (last > kPi<Scalar> + slack) return Status::table_end_above_180_deg;
+    // Recomputed by the same functions as add_point's: an unchanged table
+    // matches to the bit.
+    for (std::size_t i = 0; i < count; ++i) {
+      Scalar n = 0, t = 0;
+      node(alpha_rad[i], cl[i], cd[i], n, t);
+      if (!(n == cn_[i] && t == ct_[i])) return Status::table_changed_outside_add_point;
+    }
+    for (std::size_t i = 0; i + 1 < count; ++i) {
+      Scalar dn = 0, dt = 0, dm = 0;
+      segment(i, dn, dt, dm);
+      if (!(dn == dcn_[i] && dt == dct_[i] && dm == dcm_apex_[i]))
+        return Status::table_changed_outside_add_point;
+    }
     return Status::ok;
   }
+
+  // The derived coefficients at point i (valid once validate() is ok):
+  // CN = CL cos(alpha) + CD sin(alpha), CT = CD cos(alpha) - CL sin(alpha),
+  // and the slopes per radian of CN, CT and CM_apex on the segment from
+  // point i to point i + 1 (zero after the last point).
+  Scalar cn(std::size_t i) const { return cn_[i]; }
+  Scalar ct(std::size_t i) const { return ct_[i]; }
+  Scalar cn_slope(std::size_t i) const { return dcn_[i]; }
+  Scalar ct_slope(std::size_t i) const { return dct_[i]; }
+  Scalar cm_apex_slope(std::size_t i) const { return dcm_apex_[i]; }
+
+ private:
+  static void node(Scalar alpha, Scalar lift, Scalar drag, Scalar& cn, Scalar& ct) {
+    Scalar sa = 0, ca = 1;
+    trig::sincos(alpha, sa, ca);  // as the right-hand side's: the same bits on every target
+    cn = lift * ca + drag * sa;
+    ct = drag * ca - lift * sa;
+  }
+  void segment(std::size_t i, Scalar& dcn, Scalar& dct, Scalar& dcm_apex) const {
+    const Scalar inv = Scalar(1) / (alpha_rad[i + 1] - alpha_rad[i]);
+    dcn = (cn_[i + 1] - cn_[i]) * inv;
+    dct = (ct_[i + 1] - ct_[i]) * inv;
+    dcm_apex = (cm_apex[i + 1] - cm_apex[i]) * inv;
+  }
+  void derive_point(std::size_t i) { node(alpha_rad[i], cl[i], cd[i], cn_[i], ct_[i]); }
+  void derive_segment(std::size_t i) { segment(i, dcn_[i], dct_[i], dcm_apex_[i]); }
+
+  Scalar cn_[kTableCapacity] = {};
+  Scalar ct_[kTableCapacity] = {};
+  Scalar dcn_[kTableCapacity] = {};
+  Scalar dct_[kTableCapacity] = {};
+  Scalar dcm_apex_[kTableCapacity] = {};
 };
 
 }  // namespace chutedyn

@@ -1,6 +1,7 @@
-// Canopy coefficients about the centroid (the paper's INITL, CNF, CTF, CMF):
-// converted once from the supplied table, then interpolated linearly in
-// alpha at a cost that does not depend on alpha.
+// Canopy coefficients about the centroid (the paper's CNF, CTF, CMF): read
+// from the table's points and the coefficients add_point converted them to
+// (the paper's INITL), interpolated linearly in alpha at a cost that does not
+// depend on alpha.
 #ifndef CHUTEDYN_AERO_COEFFICIENTS_HPP
 #define CHUTEDYN_AERO_COEFFICIENTS_HPP
 
@@ -28,69 +29,60 @@ struct AeroSample {
 template <typename Scalar>
 class AeroCoefficients {
  public:
-  // INITL: CN = CL cos(a) + CD sin(a), CT = CD cos(a) - CL sin(a),
-  // CM = CM_apex - (d / D0) CN. d_over_d0: apex-to-centroid distance over the
-  // nominal diameter.
+  // A view of the table (its arrays and the coefficients add_point derived,
+  // aero/table.hpp): the table must outlive this object, unchanged. CM about
+  // C is CM_apex - (d / D0) CN (MODEL.md section 4), d_over_d0 the
+  // apex-to-centroid distance over the nominal diameter.
   Status build(const AeroTableData<Scalar>& table, Scalar d_over_d0) {
     const Status s = table.validate();
     if (s != Status::ok) return s;
-    count_ = table.count;
-    for (std::size_t i = 0; i < count_; ++i) {
-      const Scalar a = table.alpha_rad[i];
-      Scalar sa = 0, ca = 1;
-      trig::sincos(a, sa, ca);  // as the right-hand side's: the same bits on every target
-      alpha_[i] = a;
-      cn_[i] = table.cl[i] * ca + table.cd[i] * sa;
-      ct_[i] = table.cd[i] * ca - table.cl[i] * sa;
-      cm_[i] = table.cm_apex[i] - d_over_d0 * cn_[i];
-    }
-    alpha_[0] = Scalar(0);  // validate() allowed rounding slack here
-    for (std::size_t i = 0; i + 1 < count_; ++i) {
-      const Scalar inv = Scalar(1) / (alpha_[i + 1] - alpha_[i]);
-      dcn_[i] = (cn_[i + 1] - cn_[i]) * inv;
-      dct_[i] = (ct_[i + 1] - ct_[i]) * inv;
-      dcm_[i] = (cm_[i + 1] - cm_[i]) * inv;
-    }
-    last_alpha_ = alpha_[count_ - 1];
-    last_segment_ = count_ - 2;
+    table_ = &table;
+    d_over_d0_ = d_over_d0;
+    last_segment_ = table.count - 2;
+    last_alpha_ = table.alpha_rad[table.count - 1];
     // A uniform grid (the usual case: every 5 deg) is indexed in O(1).
-    const Scalar spacing = last_alpha_ / static_cast<Scalar>(count_ - 1);
+    const Scalar spacing = last_alpha_ / static_cast<Scalar>(table.count - 1);
     uniform_ = true;
-    for (std::size_t i = 0; i < count_; ++i) {
+    for (std::size_t i = 0; i < table.count; ++i) {
       const Scalar expected = spacing * static_cast<Scalar>(i);
-      if (std::abs(alpha_[i] - expected) > Scalar(1e-4) * spacing) uniform_ = false;
+      if (std::abs(table.alpha_rad[i] - expected) > Scalar(1e-4) * spacing) uniform_ = false;
     }
     inv_spacing_ = Scalar(1) / spacing;
     return Status::ok;
   }
+  // The table lives on: a temporary would not.
+  Status build(const AeroTableData<Scalar>&& table, Scalar d_over_d0) = delete;
 
   // alpha in [0, pi]. Past the last table angle L the canopy is moving
   // backwards relative to the air; the table is then mirrored as for a body
   // symmetric under z -> -z about C: CN(a) = CN(pi - a), CT(a) = -CT(pi - a),
   // CM(a) = -CM(pi - a) (MODEL.md section 4 leaves this to us; derivation in
   // lib/docs/implementation.md), and beyond_table is set. Branch-free apart from the
-  // choice of index method, which is fixed per table.
+  // choice of index method, which is fixed per table. Requires build() ok.
   AeroSample<Scalar> lookup(Scalar alpha) const {
+    const AeroTableData<Scalar>& t = *table_;
     const bool beyond = alpha > last_alpha_;
     const Scalar a = beyond ? kPi<Scalar> - alpha : alpha;
     const Scalar sign = beyond ? Scalar(-1) : Scalar(1);
     const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
-    const Scalar da = a - alpha_[i];
+    const Scalar da = a - t.alpha_rad[i];
     AeroSample<Scalar> out;
-    out.cn = mul_add(dcn_[i], da, cn_[i]);  // fused where the target fuses (detail/fused.hpp)
-    out.ct = sign * mul_add(dct_[i], da, ct_[i]);
-    out.cm = sign * mul_add(dcm_[i], da, cm_[i]);
+    // fused where the target fuses (detail/fused.hpp)
+    out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
+    out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
+    out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
     out.beyond_table = beyond;
     return out;
   }
 
-  std::size_t size() const { return count_; }
+  std::size_t size() const { return table_ == nullptr ? 0 : table_->count; }
   bool uniform() const { return uniform_; }
   Scalar last_alpha_rad() const { return last_alpha_; }
-  Scalar alpha_rad(std::size_t i) const { return alpha_[i]; }
-  Scalar cn(std::size_t i) const { return cn_[i]; }
-  Scalar ct(std::size_t i) const { return ct_[i]; }
-  Scalar cm(std::size_t i) const { return cm_[i]; }
+  // The table's points, as the lookup reads them (CM about C).
+  Scalar alpha_rad(std::size_t i) const { return table_->alpha_rad[i]; }
+  Scalar cn(std::size_t i) const { return table_->cn(i); }
+  Scalar ct(std::size_t i) const { return table_->ct(i); }
+  Scalar cm(std::size_t i) const { return table_->cm_apex[i] - d_over_d0_ * table_->cn(i); }
 
  private:
   std::size_t uniform_index(Scalar a) const {
@@ -103,20 +95,16 @@ class AeroCoefficients {
     return static_cast<std::size_t>(x);
   }
 
-  std::size_t searched_index(Scalar a) const { return detail::segment_index(alpha_, count_, a); }
+  std::size_t searched_index(Scalar a) const {
+    return detail::segment_index(table_->alpha_rad, table_->count, a);
+  }
 
-  std::size_t count_ = 0;
+  const AeroTableData<Scalar>* table_ = nullptr;
   std::size_t last_segment_ = 0;
   bool uniform_ = false;
   Scalar inv_spacing_ = 0;
   Scalar last_alpha_ = 0;
-  Scalar alpha_[kTableCapacity] = {};
-  Scalar cn_[kTableCapacity] = {};
-  Scalar ct_[kTableCapacity] = {};
-  Scalar cm_[kTableCapacity] = {};
-  Scalar dcn_[kTableCapacity] = {};
-  Scalar dct_[kTableCapacity] = {};
-  Scalar dcm_[kTableCapacity] = {};
+  Scalar d_over_d0_ = 0;
 };
 
 }  // namespace chutedyn

@@ -43,7 +43,9 @@ class StabilityModel {
   Status init(const Parameters<Scalar>& p, const AeroData& aero) {
     params_ = p;
     return model_.init(p, aero);
-  }
+  }  // The data are viewed (Model::init): a temporary table would not outlive it.
+  Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>&& table) = delete;
+
   bool initialised() const { return model_.initialised(); }
   const Parameters<Scalar>& parameters() const { return params_; }
   const Model<Scalar, SelectableModel>& model() const { return model_; }

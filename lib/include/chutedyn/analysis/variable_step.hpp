@@ -218,8 +218,9 @@ class VariableStepSimulator {
  public:
   using State = StateVector<Scalar>;
 
-  // AeroData: the single-angle AeroTableData or the two-angle AeroGrid
-  // (whose arrays must outlive the simulator unchanged).
+  // AeroData: the single-angle AeroTableData or the two-angle AeroGrid,
+  // both views: the table (or the grid's arrays) must outlive the
+  // simulator unchanged.
   template <class AeroData>
   Status init(const Parameters<Scalar>& params, const AeroData& table,
               const InitialState<Scalar>& initial, const VariableStepOptions<Scalar>& options,
@@ -241,6 +242,10 @@ class VariableStepSimulator {
     initialised_ = true;
     return Status::ok;
   }
+  // A temporary table would not outlive the simulator.
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table,
+              const InitialState<Scalar>& initial, const VariableStepOptions<Scalar>& options,
+              const Wind& wind = Wind(), Scalar t0_s = Scalar(0)) = delete;
 
   // Steps to t_target_s (a multiple of max_step from t0). On failure the
   // state and time are those of the last accepted step.

@@ -91,7 +91,9 @@
   X(AERO_GRID_NOT_PLANE_SYMMETRIC, aero_grid_not_plane_symmetric, 64, "canopy.aero_grid: cy, cl and cn must be zero at azimuth 0 and 180 deg (symmetry about the x-z plane)") \
   /* The model's compile-time options (model/options.hpp) */ \
   X(EQUATIONS_OF_MOTION_NOT_IN_MODEL, equations_of_motion_not_in_model, 65, "model.equations_of_motion: the simulator's model does not compile these equations in (choose them in its model options, model/options.hpp)") \
-  X(ATMOSPHERE_NOT_IN_MODEL, atmosphere_not_in_model, 66, "environment.atmosphere: the simulator's model does not compile this atmosphere in (choose it in its model options, model/options.hpp)")
+  X(ATMOSPHERE_NOT_IN_MODEL, atmosphere_not_in_model, 66, "environment.atmosphere: the simulator's model does not compile this atmosphere in (choose it in its model options, model/options.hpp)") \
+  /* Single-angle aerodynamic table, continued */ \
+  X(TABLE_CHANGED_OUTSIDE_ADD_POINT, table_changed_outside_add_point, 67, "canopy.aero_table: its arrays were written other than through add_point (the coefficients it derives no longer match)")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

@@ -66,15 +66,16 @@ class DerivativeHistory {
   }
 
  private:
-  // One spare, rounded up to a power of two so that the index is a mask.
-  static constexpr int slots() {
-    int n = 1;
-    while (n < Capacity + 1)
-      n *= 2;
-    return n;
+  // Capacity entries and the spare: no slot more (a simulator's size is a
+  // budget). back is in [-1, Capacity - 1] and, in the steppers, a constant
+  // once inlined: one of the two wraps below remains, a compare and a
+  // conditional add.
+  static constexpr int kSlots = Capacity + 1;
+  int index(int back) const {
+    const int i = head_ - back;
+    if (back < 0) return i >= kSlots ? i - kSlots : i;
+    return i < 0 ? i + kSlots : i;
   }
-  static constexpr int kSlots = slots();
-  int index(int back) const { return (head_ - back) & (kSlots - 1); }
 
   std::array<Vector, kSlots> f_{};
   int head_ = 0;

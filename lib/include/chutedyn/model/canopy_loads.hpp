@@ -57,11 +57,14 @@ class TableCanopy {
  public:
   using Data = AeroTableData<Scalar>;
 
+  // The table is a view (aero/table_lookup.hpp): it must outlive the model
+  // and not change.
   Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>& table) {
     const auto& c = p.canopy;
     d0_ = c.nominal_diameter_m;
     return aero_.build(table, c.apex_to_centroid_m / c.nominal_diameter_m);
   }
+  Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>&& table) = delete;
   // F_c = -q_c S0 (CN e_lat + CT e_z), M_c = q_c S0 D0 CM (e_lat x e_z), with
   // e_lat = (u_c, v_c) / s_c, taken as zero when s_c = 0 (the force is then
   // axial and the moment zero). Past the last table angle:
@@ -131,6 +134,7 @@ class SelectableCanopy {
     two_angle_ = false;
     return table_.init(p, table);
   }
+  Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>&& table) = delete;
   Status init(const Parameters<Scalar>& p, const AeroGrid<Scalar>& grid) {
     two_angle_ = true;
     return grid_.init(p, grid);

@@ -46,7 +46,8 @@ class Model {
   // Validates the parameters and the aerodynamic data (AeroTableData or
   // AeroGrid, as the canopy policy takes), computes the mass properties and
   // everything else the stages hold. Nothing of this is repeated per
-  // evaluation. On failure the model is left uninitialised.
+  // evaluation. Either data is a view: it must outlive the model (and every
+  // copy of it) unchanged. On failure the model is left uninitialised.
   template <class AeroData>
   Status init(const Parameters<Scalar>& params, const AeroData& data) {
     initialised_ = false;
@@ -74,6 +75,8 @@ class Model {
     initialised_ = true;
     return Status::ok;
   }
+  // A temporary table would not outlive the model.
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table) = delete;
 
   // The interval of the wind's rate along the path (Kirchhoff's equations,
   // AirDataStage); the simulator sets it to its step.

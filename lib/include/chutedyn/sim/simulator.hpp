@@ -90,9 +90,10 @@ class Simulator {
 
   // Validates everything, computes the model and evaluates the derivatives
   // at the initial state (which gives the outputs at t0). step_s > 0 is the
-  // fixed step. AeroData: AeroTableData (copied) or AeroGrid (a view: its
-  // arrays must outlive the simulator unchanged), as the model's canopy
-  // policy takes. On failure the simulator is left uninitialised.
+  // fixed step. AeroData: AeroTableData or AeroGrid, as the model's canopy
+  // policy takes; both are views: the table (or the grid's arrays) must
+  // outlive the simulator and every copy of it, unchanged. On failure the
+  // simulator is left uninitialised.
   template <class AeroData>
   Status init(const Parameters<Scalar>& params, const AeroData& aero,
               const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
@@ -118,6 +119,11 @@ class Simulator {
     if (s != Status::ok) initialised_ = false;
     return s;
   }
+
+  // A temporary table would not outlive the simulator.
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table,
+              const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
+              Scalar t0_s = Scalar(0)) = delete;
 
   // Back to the initial state and time, and the wind source to its start
   // (its reset(), if it has one); restarts the history.
