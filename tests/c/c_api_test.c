@@ -94,7 +94,7 @@ static union {
   chutedyn_sim sim;
   unsigned char raw[sizeof(chutedyn_sim) + 32];
 } spare;
-#define other (spare.sim)
+static chutedyn_sim* const other = &spare.sim;
 static unsigned char snap[CHUTEDYN_SNAPSHOT_MAX_BYTES], forged[CHUTEDYN_SNAPSHOT_MAX_BYTES];
 
 /* The number of shared statuses, from their list. */
@@ -270,11 +270,11 @@ static void test_steady_wind_drift(void) {
   initial_of(y);
   ramp.initial_wind_earth_m_s[0] = hold.initial_wind_earth_m_s[0] = 5.0f;
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &ramp), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &hold), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &hold), CHUTEDYN_STATUS_OK);
   for (i = 0; i < 6000; ++i) {
     if (chutedyn_step(&sim, w, &r) != CHUTEDYN_STATUS_OK || r.status != CHUTEDYN_STATUS_OK)
       ++failed;
-    if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
+    if (chutedyn_step(other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
     if (i == 4999) {
       CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
       x_at_50 = a[CHUTEDYN_X1];
@@ -294,13 +294,13 @@ static void test_steady_wind_drift(void) {
                  CHUTEDYN_STATUS_NULL_ARGUMENT);
   }
   CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(other, b), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, b, sizeof a) == 0);
   /* A copy of a live storage is no simulator (it would view the original's
    * table): refused, and the original flies on. */
-  memcpy(&other, &sim, sizeof sim);
-  CHECK_STATUS(chutedyn_step(&other, w, NULL), CHUTEDYN_STATUS_NOT_INITIALISED);
-  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_NOT_INITIALISED);
+  memcpy(other, &sim, sizeof sim);
+  CHECK_STATUS(chutedyn_step(other, w, NULL), CHUTEDYN_STATUS_NOT_INITIALISED);
+  CHECK_STATUS(chutedyn_get_state(other, b), CHUTEDYN_STATUS_NOT_INITIALISED);
   /* The last 10 s: the drift rate is the wind's (within 1 %: the attitude
    * oscillation moves the centroid a little). */
   CHECK(fabs((double)(a[CHUTEDYN_X1] - x_at_50) / 10.0 - 5.0) < 0.05);
@@ -336,11 +336,11 @@ static void test_failed_steps_keep_everything(void) {
   int i;
   initial_of(y);
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   for (i = 0; i < 300; ++i) {
     w[0] = (chutedyn_real)(1.0 + 0.5 * sin(0.05 * i)); /* a live, varying wind */
     CHECK_STATUS(chutedyn_step(&sim, w, NULL), CHUTEDYN_STATUS_OK);
-    CHECK_STATUS(chutedyn_step(&other, w, NULL), CHUTEDYN_STATUS_OK);
+    CHECK_STATUS(chutedyn_step(other, w, NULL), CHUTEDYN_STATUS_OK);
     if (i == 150) {
       CHECK_STATUS(chutedyn_get_state(&sim, before), CHUTEDYN_STATUS_OK);
       CHECK_STATUS(chutedyn_step(&sim, bad, &r), CHUTEDYN_STATUS_WIND_NOT_FINITE);
@@ -353,7 +353,7 @@ static void test_failed_steps_keep_everything(void) {
     }
   }
   CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(other, b), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(a, b, sizeof a) == 0);
 
   /* Just short of theta = 90 deg and pitching up fast: the step crosses it. */
@@ -428,19 +428,19 @@ static void test_snapshots(void) {
 
   /* Into a second simulator initialised the same way (a restart after a
    * reboot): the same bits too. */
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_restore(&other, snap, size), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_restore(other, snap, size), CHUTEDYN_STATUS_OK);
   for (i = 100; i < 300; ++i) {
     w[0] = (chutedyn_real)(3.0 * sin(0.1 * i));
-    CHECK_STATUS(chutedyn_step(&other, w, NULL), CHUTEDYN_STATUS_OK);
+    CHECK_STATUS(chutedyn_step(other, w, NULL), CHUTEDYN_STATUS_OK);
   }
-  CHECK_STATUS(chutedyn_get_state(&other, again), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(other, again), CHUTEDYN_STATUS_OK);
   CHECK(memcmp(first, again, sizeof first) == 0);
 
   /* Refusals: each leaves the simulator as it was. */
   CHECK_STATUS(chutedyn_get_state(&sim, now), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c2), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_restore(&other, snap, size), CHUTEDYN_STATUS_SNAPSHOT_CONFIG_MISMATCH);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c2), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_restore(other, snap, size), CHUTEDYN_STATUS_SNAPSHOT_CONFIG_MISMATCH);
   CHECK_STATUS(chutedyn_restore(&sim, NULL, size), CHUTEDYN_STATUS_NULL_ARGUMENT);
   CHECK_STATUS(chutedyn_restore(&sim, snap, 10), CHUTEDYN_STATUS_SNAPSHOT_NOT_A_SNAPSHOT);
   CHECK_STATUS(chutedyn_restore(&sim, snap, size - 4), CHUTEDYN_STATUS_SNAPSHOT_CORRUPT);
@@ -490,18 +490,18 @@ static void test_standard_atmosphere(void) {
   initial_of(y);
   y[CHUTEDYN_THETA] = 0;
   y[CHUTEDYN_W] = 7.0f;
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK); /* sea level */
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK); /* sea level */
   p.atmosphere = CHUTEDYN_ATMOSPHERE_US1976;
   p.origin_altitude_msl_m = 10000.0f;
   y[CHUTEDYN_W] = 12.0f;
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   for (i = 0; i < 6000; ++i) {
     if (chutedyn_step(&sim, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
-    if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
+    if (chutedyn_step(other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
   }
   CHECK(failed == 0);
   CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(other, b), CHUTEDYN_STATUS_OK);
   ratio = (double)a[CHUTEDYN_W] / (double)b[CHUTEDYN_W];
   CHECK(ratio > 1.7212 / 1.05 && ratio < 1.7212);
   CHECK((double)a[CHUTEDYN_Z1] > 600 && (double)a[CHUTEDYN_Z1] < 800);
@@ -524,11 +524,11 @@ static void fly_both(int steps, chutedyn_real a[CHUTEDYN_STATE_SIZE],
   int i, failed = 0;
   for (i = 0; i < steps; ++i) {
     if (chutedyn_step(&sim, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
-    if (chutedyn_step(&other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
+    if (chutedyn_step(other, w, NULL) != CHUTEDYN_STATUS_OK) ++failed;
   }
   CHECK(failed == 0);
   CHECK_STATUS(chutedyn_get_state(&sim, a), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_get_state(&other, b), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_get_state(other, b), CHUTEDYN_STATUS_OK);
 }
 
 static void test_equations_and_plane_symmetry(void) {
@@ -545,7 +545,7 @@ static void test_equations_and_plane_symmetry(void) {
   p.k1 = p.k3 = 0.7f;
   p.k1p = 0.34f;
   p.k3p = 0;
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   p.equations_of_motion = CHUTEDYN_EQUATIONS_KIRCHHOFF;
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   fly_both(1000, a, b);
@@ -555,7 +555,7 @@ static void test_equations_and_plane_symmetry(void) {
   p.override_apparent_mass = 0;
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   p.equations_of_motion = CHUTEDYN_EQUATIONS_PAPER;
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   fly_both(1000, a, b);
   CHECK(fabs((double)a[CHUTEDYN_THETA] - (double)b[CHUTEDYN_THETA]) > 0.01);
   p.equations_of_motion = 2;
@@ -563,7 +563,7 @@ static void test_equations_and_plane_symmetry(void) {
   p.equations_of_motion = CHUTEDYN_EQUATIONS_PAPER;
   /* Plane symmetry with the x axis's values: the axisymmetric drop. */
   y[CHUTEDYN_PHI] = 0.2f;
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   p.plane_symmetric = 1;
   p.canopy_inertia_y_kg_m2 = p.canopy_inertia_equatorial_kg_m2;
   p.override_apparent_mass = 1;
@@ -572,7 +572,7 @@ static void test_equations_and_plane_symmetry(void) {
   p.k3 = 1.115f;
   CHECK_STATUS(chutedyn_init(&sim, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   p.plane_symmetric = 0;
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   fly_both(500, a, b);
   CHECK(memcmp(a, b, sizeof a) == 0);
   p.plane_symmetric = 1;
@@ -624,7 +624,7 @@ static void test_two_angle_grid(void) {
   g.azimuth_count = 5;
   g.points = grid_points;
   initial_of(y);
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_OK);
   fly_both(1000, a, b);
   for (i = 0; i < CHUTEDYN_STATE_SIZE; ++i)
@@ -634,7 +634,7 @@ static void test_two_angle_grid(void) {
   for (i = 0; i < 6 * 5; ++i)
     grid_points[i].cx += (chutedyn_real)0.05;
   CHECK_STATUS(chutedyn_init_grid(&sim, &p, &g, y, &c), CHUTEDYN_STATUS_OK);
-  CHECK_STATUS(chutedyn_init(&other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
+  CHECK_STATUS(chutedyn_init(other, &p, &t, y, &c), CHUTEDYN_STATUS_OK);
   fly_both(1000, a, b);
   CHECK(fabs((double)a[CHUTEDYN_X1] - (double)b[CHUTEDYN_X1]) > 1.0);
   /* The checks, named (and the simulator left uninitialised). */

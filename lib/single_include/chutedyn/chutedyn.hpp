@@ -2557,8 +2557,8 @@ struct AeroTableData {
     cl[count] = lift;
     cd[count] = drag;
     cm_apex[count] = moment_apex;
-    derive_point(count);
-    if (count > 0) derive_segment(count - 1);
+    node(alpha, lift, drag, cn_[count], ct_[count]);
+    if (count > 0) segment(count - 1, dcn_[count - 1], dct_[count - 1], dcm_apex_[count - 1]);
     ++count;
     return Status::ok;
   }
@@ -2635,8 +2635,6 @@ struct AeroTableData {
     dct = (ct_[i + 1] - ct_[i]) * inv;
     dcm_apex = (cm_apex[i + 1] - cm_apex[i]) * inv;
   }
-  void derive_point(std::size_t i) { node(alpha_rad[i], cl[i], cd[i], cn_[i], ct_[i]); }
-  void derive_segment(std::size_t i) { segment(i, dcn_[i], dct_[i], dcm_apex_[i]); }
 
   Scalar cn_[kTableCapacity] = {};
   Scalar ct_[kTableCapacity] = {};

@@ -43,7 +43,8 @@ class StabilityModel {
   Status init(const Parameters<Scalar>& p, const AeroData& aero) {
     params_ = p;
     return model_.init(p, aero);
-  }  // The data are viewed (Model::init): a temporary table would not outlive it.
+  }
+  // The data are viewed (Model::init): a temporary table would not outlive it.
   Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>&& table) = delete;
 
   bool initialised() const { return model_.initialised(); }
