@@ -40,16 +40,16 @@ bool quick() {
 }
 
 template <typename S>
-struct Setup {
+struct ReferenceDrop {
   Parameters<S> params;
   AeroTableData<S> table;
   InitialState<S> initial;
 };
 
 template <typename S>
-Setup<S> reference() {
+ReferenceDrop<S> reference() {
   const host::Case c = bench::load_case_file("flat-circular-still-air.json");
-  Setup<S> s;
+  ReferenceDrop<S> s;
   s.params = host::make_parameters<S>(c);
   REQUIRE(host::make_table<S>(c, s.table) == Status::ok);
   s.initial = host::make_initial_state<S>(c);
@@ -59,7 +59,8 @@ Setup<S> reference() {
 // Times every step of `steps` steps of the reference drop, restarted every
 // 40 s, on `cpu`. Writes the per-step times (ns) into out.
 template <typename S>
-void timed_run(const Setup<S>& s, int cpu, long steps, std::vector<double>& out, bool& pinned) {
+void timed_run(const ReferenceDrop<S>& s, int cpu, long steps, std::vector<double>& out,
+               bool& pinned) {
   pinned = pin_to_cpu(cpu);
   Simulator<S> sim;
   if (sim.init(s.params, s.table, s.initial, S(0.01)) != Status::ok) return;
@@ -75,7 +76,7 @@ void timed_run(const Setup<S>& s, int cpu, long steps, std::vector<double>& out,
 
 // Drop k of the batch: 2 s (200 steps) from varied initial conditions.
 template <typename S>
-S fly_drop(const Setup<S>& s, int k) {
+S fly_drop(const ReferenceDrop<S>& s, int k) {
   InitialState<S> x = s.initial;
   x.w_m_s = S(20) + S(k % 21);                         // 20..40 m/s
   x.theta_rad = deg_to_rad(S(-45) + S((k * 7) % 91));  // -45..45 deg
@@ -89,7 +90,8 @@ S fly_drop(const Setup<S>& s, int k) {
 }
 
 template <typename S>
-void batch(const Setup<S>& s, int first, int last, int cpu, std::vector<S>& z, bool& pinned) {
+void batch(const ReferenceDrop<S>& s, int first, int last, int cpu, std::vector<S>& z,
+           bool& pinned) {
   pinned = pin_to_cpu(cpu);
   for (int k = first; k < last; ++k)
     z[static_cast<std::size_t>(k)] = fly_drop(s, k);
@@ -97,7 +99,7 @@ void batch(const Setup<S>& s, int first, int last, int cpu, std::vector<S>& z, b
 
 template <typename S>
 void run_scalar(const char* name) {
-  const Setup<S> s = reference<S>();
+  const ReferenceDrop<S> s = reference<S>();
   const long steps = quick() ? 20000 : 200000;
   std::printf("%s, %ld steps per simulator, reference drop restarted every 40 s:\n", name, steps);
   std::vector<double> alone, a, b;

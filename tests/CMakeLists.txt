@@ -13,6 +13,29 @@ find_package(nlohmann_json 3 REQUIRED)
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${scratch})
 
+# How the GoogleTest programs are compiled in the default (RelWithDebInfo)
+# build: -O1, which compiles them in 30 % less time than -O2 and runs the
+# suite in the same time (34 s against 37 s, ctest -j2), and in unity
+# batches of six files, so the simulators that several files fly are
+# instantiated and optimised once per batch instead of once per file (the
+# suite's compile time 575 s -> 234 s of CPU with -O1; bench/RESULTS.md).
+# Results do not depend on it: x86-64 without contraction
+# (-ffp-contract=off) rounds the same at every -O, and the golden and
+# host-versus-CLI comparisons are bit for bit at both levels. Each test
+# file's helpers are in its own anonymous namespace, which a batch merges:
+# two files of one program may not define the same helper name (the
+# compiler says so).
+add_library(chutedyn_test_program INTERFACE)
+target_link_libraries(chutedyn_test_program INTERFACE chutedyn_test_build)
+target_compile_options(chutedyn_test_program INTERFACE $<$<CONFIG:RelWithDebInfo>:-O1>)
+# GCC at -O1 does not follow the error return after the start-up's RK4
+# increment in Abm4Stepper::step and warns that the increment may be used
+# unset (a false positive: -O2, -Os and clang follow it). Zeroing it in the
+# core would cost the Cortex-M4F's start-up step 200 instructions, so the
+# warning is off here instead.
+target_compile_options(chutedyn_test_program INTERFACE
+  $<$<AND:$<CONFIG:RelWithDebInfo>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
+
 # Everything that needs the case reader, the CLI or both scalars.
 add_executable(chutedyn_tests
   aero_grid_test.cpp
@@ -53,7 +76,8 @@ add_executable(chutedyn_tests
   wind_models_test.cpp)
 target_link_libraries(chutedyn_tests PRIVATE
   chutedyn_case chutedyn_port_host chutedyn_realtime chutedyn::c nlohmann_json::nlohmann_json
-  GTest::gtest_main chutedyn_warnings chutedyn_test_build)
+  GTest::gtest_main chutedyn_warnings chutedyn_test_program)
+set_target_properties(chutedyn_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 # The headers every test file reads, parsed once per target.
 set(test_pch <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <chutedyn/chutedyn.hpp>
     <cmath> <string> <vector>)
@@ -74,7 +98,7 @@ gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 if(NOT CHUTEDYN_SANITIZE)
   add_executable(chutedyn_alloc_tests no_allocation_test.cpp)
   target_link_libraries(chutedyn_alloc_tests PRIVATE chutedyn_case chutedyn_port chutedyn::c
-                        GTest::gtest_main chutedyn_warnings chutedyn_test_build)
+                        GTest::gtest_main chutedyn_warnings chutedyn_test_program)
   target_compile_definitions(chutedyn_alloc_tests PRIVATE
     CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(chutedyn_alloc_tests DISCOVERY_TIMEOUT 60)
@@ -206,7 +230,8 @@ add_executable(chutedyn_fused_tests
   integrator_test.cpp
   trig_test.cpp)
 target_link_libraries(chutedyn_fused_tests PRIVATE chutedyn_case GTest::gtest_main
-                      chutedyn_warnings chutedyn_test_build)
+                      chutedyn_warnings chutedyn_test_program)
+set_target_properties(chutedyn_fused_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_precompile_headers(chutedyn_fused_tests PRIVATE ${test_pch})
 target_compile_definitions(chutedyn_fused_tests PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=1
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -214,16 +239,17 @@ gtest_discover_tests(chutedyn_fused_tests TEST_PREFIX Fused. DISCOVERY_TIMEOUT 6
                      PROPERTIES TIMEOUT 300)
 
 # The target suite (tests/target) also runs on the host, with the build's
-# default scalar, so a failure there is seen before the emulator.
+# default scalar, so a failure there is seen before the emulator. -O2, as the
+# firmware is built.
 add_executable(chutedyn_target_tests_host target/target_tests.cpp)
 target_link_libraries(chutedyn_target_tests_host PRIVATE chutedyn::chutedyn chutedyn_port
-                      chutedyn_warnings)
+                      chutedyn_warnings chutedyn_test_build)
 add_test(NAME TargetSuite.OnTheHost COMMAND chutedyn_target_tests_host)
 set_tests_properties(TargetSuite.OnTheHost PROPERTIES
   PASS_REGULAR_EXPRESSION "\n14 tests run, 0 failed" FAIL_REGULAR_EXPRESSION "FAIL")
 add_executable(chutedyn_target_tests_host_fused target/target_tests.cpp)
 target_link_libraries(chutedyn_target_tests_host_fused PRIVATE chutedyn::chutedyn chutedyn_port
-                      chutedyn_warnings)
+                      chutedyn_warnings chutedyn_test_build)
 target_compile_definitions(chutedyn_target_tests_host_fused PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=1)
 add_test(NAME TargetSuite.OnTheHostFused COMMAND chutedyn_target_tests_host_fused)
 set_tests_properties(TargetSuite.OnTheHostFused PROPERTIES

@@ -1,10 +1,14 @@
 // The small eigen-solver (eigen_small.hpp) against matrices whose
-// eigenvalues are known by construction, against Eigen's EigenSolver (here,
-// in a test, its heap fallback does not matter), and by the residual
-// |A x - lambda x| of every eigenvector.
+// eigenvalues are known by construction, against the trace identities of
+// general matrices (sum_i lambda_i^k = tr(A^k) for k = 1..8, which fix the
+// characteristic polynomial and so the whole spectrum with its
+// multiplicities), and by the residual |A x - lambda x| of every
+// eigenvector. Eigen's EigenSolver is not the reference: instantiating it
+// for a fixed 8 x 8 matrix costs 30 s of compile time per scalar, and the
+// identities are exact where it is only another approximation.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <complex>
 #include <vector>
@@ -90,23 +94,43 @@ TYPED_TEST(SmallEigenTest, KnownSpectrumThroughASimilarity) {
   }
 }
 
-// General random matrices: the same spectrum as Eigen's solver, exact
-// conjugate pairs, real eigenvalues exactly real, small residuals.
-TYPED_TEST(SmallEigenTest, AgreesWithEigensSolverOnRandomMatrices) {
+// The largest |sum_i lambda_i^k - tr(A^k)| over k = 1..8, each relative to
+// 1 + sum_i |lambda_i|^k (the size of the terms summed), in double from the
+// scalar's own matrix.
+template <typename S>
+double power_sum_mismatch(const Mat8<S>& a, const SmallEigen<S, 8>& e) {
+  using C = std::complex<double>;
+  const Eigen::Matrix<double, 8, 8> ad = a.template cast<double>();
+  Eigen::Matrix<double, 8, 8> a_k = ad;
+  C lambda[8], lambda_k[8];
+  for (int i = 0; i < 8; ++i)
+    lambda[i] = lambda_k[i] =
+        C(static_cast<double>(e.values[i].real()), static_cast<double>(e.values[i].imag()));
+  double worst = 0;
+  for (int k = 1; k <= 8; ++k) {
+    C sum = 0;
+    double size = 1;
+    for (int i = 0; i < 8; ++i) {
+      sum += lambda_k[i];
+      size += std::abs(lambda_k[i]);
+      lambda_k[i] *= lambda[i];
+    }
+    worst = std::max(worst, std::abs(sum - a_k.trace()) / size);
+    a_k = a_k * ad;
+  }
+  return worst;
+}
+
+// General random matrices: the trace identities, exact conjugate pairs, real
+// eigenvalues exactly real, small residuals.
+TYPED_TEST(SmallEigenTest, SatisfiesTheTraceIdentitiesOnRandomMatrices) {
   using S = TypeParam;
   const double tol = is_float<S> ? 1e-4 : 1e-12;
   for (std::uint64_t seed = 100; seed < 200; ++seed) {
     const Mat8<S> a = random_matrix<S>(seed);
     SmallEigen<S, 8> e;
     ASSERT_EQ(small_eigen(a, e), Status::ok) << seed;
-    const Eigen::EigenSolver<Mat8<S>> ref(a, false);
-    std::complex<S> rv[8];
-    for (int i = 0; i < 8; ++i)
-      rv[i] = ref.eigenvalues()(i);
-    const auto got = sorted(e.values, 8), want = sorted(rv, 8);
-    for (int i = 0; i < 8; ++i)
-      EXPECT_LT(std::abs(got[static_cast<size_t>(i)] - want[static_cast<size_t>(i)]), tol * 10)
-          << seed << " " << i;
+    EXPECT_LT(power_sum_mismatch(a, e), tol) << seed;
     for (int i = 0; i < 8; ++i) {
       if (e.values[i].imag() == S(0)) continue;
       int conjugates = 0;
@@ -117,6 +141,19 @@ TYPED_TEST(SmallEigenTest, AgreesWithEigensSolverOnRandomMatrices) {
     for (int k = 0; k < 8; ++k)
       EXPECT_LT(relative_residual(a, e, k), 10 * tol) << seed << " " << k;
   }
+}
+
+// The identities are a real check: one eigenvalue moved by ten times the
+// tolerance of its size (1e-3 in float, 1e-11 in double) fails them.
+TYPED_TEST(SmallEigenTest, TraceIdentitiesSeeAMovedEigenvalue) {
+  using S = TypeParam;
+  const double tol = is_float<S> ? 1e-4 : 1e-12;
+  const Mat8<S> a = random_matrix<S>(100);
+  SmallEigen<S, 8> e;
+  ASSERT_EQ(small_eigen(a, e), Status::ok);
+  ASSERT_LT(power_sum_mismatch(a, e), tol);
+  e.values[0] *= S(1) + S(10) * S(tol);
+  EXPECT_GT(power_sum_mismatch(a, e), tol);
 }
 
 // Repeated eigenvalues with a full eigenspace (the axisymmetric canopy's
