@@ -5250,11 +5250,11 @@ class Abm4Stepper {
       // the predictor's increment and the part of the corrector's that does
       // not depend on the predicted derivative.
       const Coefficients k(h);
-      Vector y_pred, corrector_rest;
       Vector& f_pred = to.estimate_basis;
       if constexpr (kWholeVectors) {
         // Whole-vector Eigen expressions (SIMD on the host), the same
         // operations in the same order as the loops below.
+        Vector y_pred, corrector_rest;
         y_pred = from.y + predictor_increment(k, f0, f1, f2, f3);
         corrector_rest = corrector_part(k, f0, f1, f2);
         flags |= sys(t + h, y_pred, f_pred);
@@ -5265,21 +5265,25 @@ class Abm4Stepper {
         state_sum = to.y.sum();
       } else {
         // Plain loops over the components (no SIMD: whole-vector expressions
-        // would store every temporary).
+        // would store every temporary). The prediction and the corrector's
+        // rest are kept in to.y and to.compensation, which the loop after
+        // the evaluation overwrites component by component after reading.
+        Vector& y_p = to.y;
+        Vector& rest = to.compensation;
 #pragma GCC unroll 12
         for (int i = 0; i < N; ++i) {
           const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);
-          y_pred(i) = from.y(i) + predictor_increment(k, a, b, c, d);
-          corrector_rest(i) = corrector_part(k, a, b, c);
+          y_p(i) = from.y(i) + predictor_increment(k, a, b, c, d);
+          rest(i) = corrector_part(k, a, b, c);
         }
-        flags |= sys(t + h, y_pred, f_pred);
+        flags |= sys(t + h, y_p, f_pred);
         if ((flags & step_flag::error_mask) != 0u) return fail(flags);
 #pragma GCC unroll 12
         for (int i = 0; i < N; ++i) {
           Scalar next, comp_next;
           detail::compensated_add<Scalar>(from.y(i), from.compensation(i),
-                                          corrector_increment(k, f_pred(i), corrector_rest(i)),
-                                          next, comp_next);
+                                          corrector_increment(k, f_pred(i), rest(i)), next,
+                                          comp_next);
           to.compensation(i) = comp_next;
           to.y(i) = next;
           state_sum += next;
