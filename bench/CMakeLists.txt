@@ -22,7 +22,7 @@ target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2:
                       Boost::headers Threads::Threads chutedyn_warnings chutedyn_test_build)
 target_compile_definitions(chutedyn_bench PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # One translation unit: Catch2's and odeint's headers and the simulators the
-# five files share are compiled once (113 s -> 28 s of CPU; bench/RESULTS.md).
+# five files share are compiled once (113 s -> 83 s of CPU; bench/RESULTS.md).
 # The deterministic counts come from chutedyn_step_count, built on its own.
 set_target_properties(chutedyn_bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # odeint copies steppers whose scratch std::arrays are not initialised until

@@ -28,13 +28,6 @@ file(MAKE_DIRECTORY ${scratch})
 add_library(chutedyn_test_program INTERFACE)
 target_link_libraries(chutedyn_test_program INTERFACE chutedyn_test_build)
 target_compile_options(chutedyn_test_program INTERFACE $<$<CONFIG:RelWithDebInfo>:-O1>)
-# GCC at -O1 does not follow the error return after the start-up's RK4
-# increment in Abm4Stepper::step and warns that the increment may be used
-# unset (a false positive: -O2, -Os and clang follow it). Zeroing it in the
-# core would cost the Cortex-M4F's start-up step 200 instructions, so the
-# warning is off here instead.
-target_compile_options(chutedyn_test_program INTERFACE
-  $<$<AND:$<CONFIG:RelWithDebInfo>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 
 # Everything that needs the case reader, the CLI or both scalars.
 add_executable(chutedyn_tests

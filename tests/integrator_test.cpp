@@ -198,20 +198,23 @@ TYPED_TEST(StepperTest, EstimateOnRequestIsMilnesFromTheFourthDifference) {
   }
 }
 
+// The oscillator, with one evaluation (counted from 0 since calls was last
+// zeroed) that reports an error.
+struct FailingAt {
+  Oscillator<double> inner;
+  int fail_at = -1;
+  int calls = 0;
+  std::uint32_t operator()(double t, const Eigen::Vector2d& y, Eigen::Vector2d& dydt) {
+    inner(t, y, dydt);
+    return calls++ == fail_at ? step_flag::state_not_finite : 0u;
+  }
+};
+
 // The estimate is of the last successful step: a failed step, which writes
 // the ring's spare and its own basis, changes neither what the kept basis
 // and history give.
 TEST(IntegratorTest, AFailedStepKeepsTheLastEstimate) {
   using V = Eigen::Vector2d;
-  struct FailingAt {
-    Oscillator<double> inner;
-    int fail_at = -1;
-    int calls = 0;
-    std::uint32_t operator()(double t, const V& y, V& dydt) {
-      inner(t, y, dydt);
-      return calls++ == fail_at ? step_flag::state_not_finite : 0u;
-    }
-  };
   const double h = 0.05;
   for (int fail_at : {0, 1}) {  // at the predicted state, at f(y_next)
     FailingAt sys;
@@ -274,54 +277,81 @@ TYPED_TEST(StepperTest, OverflowIsAnErrorAndNothingIsCommitted) {
   EXPECT_EQ(stepper.history_size(), 0);  // as before the call: nothing committed
 }
 
+// Two copies of a stepper on the oscillator, stepped alike; the first can
+// be made to fail one evaluation of a step.
+template <class Stepper>
+struct Twins {
+  using V = Eigen::Vector2d;
+  static constexpr double h = 0.05;
+  FailingAt a, b;
+  Stepper sa, sb;
+  V ya{1, 0.5}, yb{1, 0.5}, ca = V::Zero(), cb = V::Zero(), ea, eb;
+
+  // Steps [from, to) on both; the first's flags or-ed.
+  std::uint32_t step_both(int from, int to) {
+    std::uint32_t flags = 0;
+    for (int i = from; i < to; ++i) {
+      flags |= do_step(sa, a, i * h, h, ya, ca, ea);
+      do_step(sb, b, i * h, h, yb, cb, eb);
+    }
+    return flags;
+  }
+  // Step i on the first only, restarted, its evaluation fail_at failing: it
+  // reports the failure and changes neither the state nor the compensation.
+  void failed_restart(int i, int fail_at) {
+    a.calls = 0;
+    a.fail_at = fail_at;
+    const V y_before = ya, c_before = ca;
+    const std::uint32_t flags = do_step(sa, a, i * h, h, ya, ca, ea, true);
+    EXPECT_NE(flags & step_flag::state_not_finite, 0u);
+    EXPECT_EQ(ya, y_before);
+    EXPECT_EQ(ca, c_before);
+    a.fail_at = -1;
+  }
+};
+
 // A step asked to restart the history (a wind discontinuity) that fails
 // keeps the old history: the steps after it are exactly those of a stepper
 // that never saw it.
 TEST(IntegratorTest, AFailedRestartedStepKeepsTheHistory) {
-  using V = Eigen::Vector2d;
-  struct FailingAt {
-    Oscillator<double> inner;
-    int fail_at = -1;  // evaluation number that reports an error
-    int calls = 0;
-    std::uint32_t operator()(double t, const V& y, V& dydt) {
-      inner(t, y, dydt);
-      return calls++ == fail_at ? step_flag::state_not_finite : 0u;
-    }
-  };
-  const double h = 0.05;
   for (int fail_at : {0, 2, 4}) {  // in the start, in RK4, at f(y_next)
-    FailingAt a, b;
-    Abm4Stepper<double, 2> sa, sb;
-    V ya(1, 0.5), yb = ya, ca = V::Zero(), cb = V::Zero(), ea, eb;
-    for (int i = 0; i < 10; ++i) {
-      do_step(sa, a, i * h, h, ya, ca, ea);
-      do_step(sb, b, i * h, h, yb, cb, eb);
-    }
-    ASSERT_FALSE(sa.in_startup());
-    a.calls = 0;
-    a.fail_at = fail_at;
-    const V before = ya;
-    const std::uint32_t flags = do_step(sa, a, 10 * h, h, ya, ca, ea, true);
-    EXPECT_NE(flags & step_flag::state_not_finite, 0u);
-    EXPECT_EQ(ya, before);
-    EXPECT_EQ(sa.history_size(), 5) << "fail at " << fail_at;
-    a.fail_at = -1;
-    for (int i = 10; i < 20; ++i) {
-      EXPECT_EQ(do_step(sa, a, i * h, h, ya, ca, ea) & step_flag::startup, 0u);
-      do_step(sb, b, i * h, h, yb, cb, eb);
-    }
-    EXPECT_EQ(ya, yb) << "fail at " << fail_at;
+    Twins<Abm4Stepper<double, 2>> t;
+    t.step_both(0, 10);
+    ASSERT_FALSE(t.sa.in_startup());
+    t.failed_restart(10, fail_at);
+    EXPECT_EQ(t.sa.history_size(), 5) << "fail at " << fail_at;
+    EXPECT_EQ(t.step_both(10, 20) & step_flag::startup, 0u);
+    EXPECT_EQ(t.ya, t.yb) << "fail at " << fail_at;
   }
   // And one that succeeds is a start-up step with a new history.
   FailingAt c;
   Abm4Stepper<double, 2> sc;
-  V y(1, 0.5), comp = V::Zero(), err;
+  Eigen::Vector2d y(1, 0.5), comp = Eigen::Vector2d::Zero(), err;
+  const double h = 0.05;
   for (int i = 0; i < 10; ++i)
     do_step(sc, c, i * h, h, y, comp, err);
   const std::uint32_t flags = do_step(sc, c, 10 * h, h, y, comp, err, true);
   EXPECT_NE(flags & step_flag::startup, 0u);
   EXPECT_NE(flags & step_flag::history_restarted, 0u);
   EXPECT_EQ(sc.history_size(), 2);
+}
+
+// The same for Rk4Stepper, which keeps one derivative: a restart within the
+// step puts the new k1 in the spare slot, so the last evaluation must not
+// go into the slot that holds the old one. Evaluations: k1, k2, k3, k4,
+// f(y_next).
+TEST(IntegratorTest, AFailedRestartedRk4StepKeepsTheHistory) {
+  for (int fail_at : {0, 2, 4}) {
+    Twins<Rk4Stepper<double, 2>> t;
+    ASSERT_EQ(t.sa.start(t.a, 0.0, t.ya), 0u);
+    ASSERT_EQ(t.sb.start(t.b, 0.0, t.yb), 0u);
+    t.step_both(0, 5);
+    t.failed_restart(5, fail_at);
+    // Without a restart the next steps take the kept derivative as k1.
+    t.step_both(5, 10);
+    EXPECT_EQ(t.ya, t.yb) << "fail at " << fail_at;
+    EXPECT_EQ(t.ca, t.cb) << "fail at " << fail_at;
+  }
 }
 
 TEST(IntegratorTest, MilneEstimateTracksTheLocalError) {

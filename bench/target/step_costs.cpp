@@ -55,10 +55,7 @@ volatile S g_sink;
 
 double g_per_tick = 0;  // instructions per SysTick tick, calibrated in main
 
-constexpr std::uint32_t kSpinIterations = 100000;
-__attribute__((noinline)) void spin(std::uint32_t n) {
-  __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-}
+constexpr std::uint32_t kSpinIterations = 100000;  // the tick's calibration
 
 // The copies take the steps the checked simulator (g_sim) takes; their
 // results are its own, so they are not looked at inside the measured window.
@@ -138,10 +135,9 @@ chutedyn::AeroGridPoint<S> g_points[chutedyn::kTableCapacity * kAzimuths];
 int main() {
   using namespace chutedyn;
   chutedyn_systick_start(&g_clock);
-  const std::uint64_t c0 = chutedyn_systick_now(&g_clock);
-  spin(kSpinIterations);
-  const std::uint64_t c1 = chutedyn_systick_now(&g_clock);
-  const double per_tick = 2.0 * kSpinIterations / static_cast<double>(c1 - c0);
+  const double per_tick =
+      2.0 * kSpinIterations /
+      static_cast<double>(chutedyn_systick_calibration_ticks(&g_clock, kSpinIterations));
   std::printf("# calibration: %.3f instructions per tick\n", per_tick);
   g_per_tick = per_tick;
 

@@ -72,7 +72,7 @@ void print_row(double t) {
 
 // Stack painting: fill the 16 KiB below the current stack pointer with a
 // pattern (or less, down to the end of the program's data and bss, on a
-// part with little RAM: picolibc's linker-script symbol __end), run one
+// part with little RAM: picolibc's linker-script symbol __end), run a
 // step, and find the deepest word overwritten. No interrupt uses this
 // stack (SysTick runs without its interrupt).
 constexpr std::uint32_t kPaint = 0xC0FFEE11u;
@@ -110,15 +110,8 @@ __attribute__((noinline)) chutedyn::StepResult<S> one_step() {
   return g_sim.step();
 }
 
-// Calibration of the tick source: a loop of exactly two instructions per
-// iteration (subs, bne), so ticks per known instruction count give the
-// instructions per tick (40 under QEMU -icount shift=0 at 25 MHz). Unified
-// syntax: GCC hands Thumb-1 (ARMv6-M) inline assembly over in divided
-// syntax, where "subs" does not exist.
+// Calibration of the tick source (the port's loop of known length).
 constexpr std::uint32_t kSpinIterations = 100000;
-__attribute__((noinline)) void spin(std::uint32_t n) {
-  __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-}
 
 }  // namespace
 
@@ -163,12 +156,18 @@ int main() {
     const std::size_t got = chutedyn_sim_uart_receive(&g_uart, bytes, sizeof bytes, step_us);
     chutedyn_nmea_wind_sensor_feed(&g_anemometer, bytes, got,
                                    static_cast<std::uint64_t>(n - 1) * step_us);
+    // The stack of the first step (an RK4 start-up step) and of one in
+    // mid-run (an Adams step): the deeper of the two.
     const std::uintptr_t top = stack_pointer();
-    if (n == steps / 2) paint_stack(top);
+    const bool painted = n == 1 || n == steps / 2;
+    if (painted) paint_stack(top);
     const std::uint64_t t0 = chutedyn_systick_now(&clock);
     const StepResult<S> r = one_step();
     const std::uint64_t dt = chutedyn_systick_now(&clock) - t0;
-    if (n == steps / 2) stack_bytes = painted_depth_bytes(top);
+    if (painted) {
+      const std::size_t depth = painted_depth_bytes(top);
+      stack_bytes = depth > stack_bytes ? depth : stack_bytes;
+    }
     if (!r.ok()) {
       std::printf("# step %ld failed: %s\n", n, status_name(r.status));
       return 3;
@@ -184,12 +183,10 @@ int main() {
               static_cast<double>(total) / static_cast<double>(steps),
               static_cast<unsigned long long>(best), static_cast<unsigned long long>(worst));
   std::printf("# stack of one step (painted): %u bytes\n", static_cast<unsigned>(stack_bytes));
-  const std::uint64_t c0 = chutedyn_systick_now(&clock);
-  spin(kSpinIterations);
-  const std::uint64_t c1 = chutedyn_systick_now(&clock);
+  const std::uint64_t calibration = chutedyn_systick_calibration_ticks(&clock, kSpinIterations);
   std::printf("# calibration: %lu instructions in %llu ticks\n",
               static_cast<unsigned long>(2 * kSpinIterations),
-              static_cast<unsigned long long>(c1 - c0));
+              static_cast<unsigned long long>(calibration));
   std::printf("# NMEA sentences %lu, wind samples accepted %lu\n",
               static_cast<unsigned long>(g_anemometer.parser.counters.mwv),
               static_cast<unsigned long>(g_sim.wind().health().samples_accepted));

@@ -25,3 +25,16 @@ uint64_t chutedyn_systick_now(chutedyn_systick* clock) {
   clock->last = now;
   return clock->ticks;
 }
+
+/* Unified syntax: GCC hands Thumb-1 (ARMv6-M) inline assembly over in
+ * divided syntax, where "subs" does not exist. noinline: the loop is the
+ * only code between the readings. */
+__attribute__((noinline)) static void spin(uint32_t n) {
+  __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
+}
+
+uint64_t chutedyn_systick_calibration_ticks(chutedyn_systick* clock, uint32_t iterations) {
+  const uint64_t before = chutedyn_systick_now(clock);
+  spin(iterations);
+  return chutedyn_systick_now(clock) - before;
+}

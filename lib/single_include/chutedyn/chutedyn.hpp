@@ -899,10 +899,15 @@ inline constexpr Scalar sincos_direct_limit = std::is_same_v<Scalar, float> ? Sc
 namespace detail {
 // Beyond the direct range (and NaN): the C library's, out of line so that
 // sincos() itself stays small enough to be inlined into the model.
+// The pair comes back by value (in registers), so that the caller's
+// variables need no address and can stay out of memory.
 template <typename Scalar>
-[[gnu::noinline, gnu::cold]] void sincos_library(Scalar x, Scalar& sin_x, Scalar& cos_x) {
-  sin_x = std::sin(x);
-  cos_x = std::cos(x);
+struct SinCos {
+  Scalar sin_x, cos_x;
+};
+template <typename Scalar>
+[[gnu::noinline, gnu::cold]] SinCos<Scalar> sincos_library(Scalar x) {
+  return {std::sin(x), std::cos(x)};
 }
 }  // namespace detail
 
@@ -989,7 +994,9 @@ inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   if (detail::in_sincos_direct_range(x)) {
     detail::sincos_direct(x, sin_x, cos_x);
   } else {
-    detail::sincos_library(x, sin_x, cos_x);
+    const detail::SinCos<Scalar> r = detail::sincos_library(x);
+    sin_x = r.sin_x;
+    cos_x = r.cos_x;
   }
 }
 
@@ -2146,7 +2153,13 @@ struct EulerKinematics {
     f.c22 = e.cf * e.ct;
     f.position_m = Vector3<Scalar>(y(kPosition), y(kPosition + 1), y(kPosition + 2));
     f.cos_theta = e.ct;
-    f.e = e;
+    // Field by field: a copy of the whole struct keeps the frame in memory.
+    f.e.st = e.st;
+    f.e.ct = e.ct;
+    f.e.sf = e.sf;
+    f.e.cf = e.cf;
+    f.e.sp = e.sp;
+    f.e.cp = e.cp;
     return f;
   }
 
@@ -4809,13 +4822,28 @@ namespace chutedyn::detail {
 // sum_next = sum + increment, with compensation what sum holds in excess of
 // the exact sum and comp_next what sum_next does. T: a scalar, or a
 // fixed-size Eigen vector (the same operations on every component).
-// sum_next and comp_next must not be sum or compensation.
+// sum_next and comp_next must not be sum or compensation; increment may be
+// either of them (it is read first).
 template <class T>
 inline void compensated_add(const T& sum, const T& compensation, const T& increment, T& sum_next,
                             T& comp_next) {
   const T corrected = increment - compensation;
   sum_next = sum + corrected;
   comp_next = (sum_next - sum) - corrected;
+}
+
+// The same, component by component, for fixed-size vectors, without a
+// vector temporary: increment may be sum_next's or comp_next's storage
+// (each component is read before it is written).
+template <class V>
+inline void compensated_add_components(const V& sum, const V& compensation, const V& increment,
+                                       V& sum_next, V& comp_next) {
+  for (int i = 0; i < V::RowsAtCompileTime; ++i) {
+    typename V::Scalar next, comp_next_i;
+    compensated_add(sum(i), compensation(i), increment(i), next, comp_next_i);
+    sum_next(i) = next;
+    comp_next(i) = comp_next_i;
+  }
 }
 
 }  // namespace chutedyn::detail
@@ -5032,23 +5060,37 @@ std::uint32_t step_in_place(Stepper& stepper, System& sys, Scalar t, Scalar h, P
 
 namespace chutedyn {
 
-// Given k1 = f(t, y): the increment h/6 (k1 + 2 k2 + 2 k3 + k4) and k4.
-// Stops at the first evaluation with an error bit and returns its flags.
+// The storage of an RK4 increment, the caller's: four distinct vectors,
+// none of them the state or k1 (a stepper lends its result point's, which
+// is scratch until the step succeeds, so a step needs no vector of its own
+// for the stages).
+template <class Vector>
+struct Rk4Scratch {
+  Vector& stage;      // the stages' states
+  Vector& increment;  // k2, then k2 + k3, then the increment
+  Vector& k3;
+  Vector& k4;
+};
+
+// Given k1 = f(t, y): s.increment = h/6 (k1 + 2 (k2 + k3) + k4) and s.k4.
+// Stops at the first evaluation with an error bit and returns its flags
+// (the scratch then holds partial results).
 template <class System, class Vector, typename Scalar>
-std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y, const Vector& k1, Scalar h,
-                            Vector& increment, Vector& k4) {
+[[gnu::always_inline]] inline std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y,
+                                                          const Vector& k1, Scalar h,
+                                                          const Rk4Scratch<Vector>& s) {
   const Scalar half = h / Scalar(2);
-  Vector k2, k3, stage;
-  stage = y + half * k1;
-  std::uint32_t flags = sys(t + half, stage, k2);
+  s.stage = y + half * k1;
+  std::uint32_t flags = sys(t + half, s.stage, s.increment);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  stage = y + half * k2;
-  flags |= sys(t + half, stage, k3);
+  s.stage = y + half * s.increment;
+  flags |= sys(t + half, s.stage, s.k3);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  stage = y + h * k3;
-  flags |= sys(t + h, stage, k4);
+  s.stage = y + h * s.k3;
+  s.increment += s.k3;  // k2 + k3 (component-wise: aliasing is safe)
+  flags |= sys(t + h, s.stage, s.k4);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  increment = (h / Scalar(6)) * (k1 + Scalar(2) * (k2 + k3) + k4);
+  s.increment = (h / Scalar(6)) * (k1 + Scalar(2) * s.increment + s.k4);
   return flags;
 }
 
@@ -5056,10 +5098,10 @@ std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y, const Vector
 // an evaluation reports an error bit.
 template <class System, class Vector, typename Scalar>
 std::uint32_t rk4_step(System& sys, Scalar t, Scalar h, Vector& y) {
-  Vector k1, k4, increment;
+  Vector k1, stage, increment, k3, k4;
   std::uint32_t flags = sys(t, y, k1);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  flags |= rk4_increment(sys, t, y, k1, h, increment, k4);
+  flags |= rk4_increment(sys, t, y, k1, h, Rk4Scratch<Vector>{stage, increment, k3, k4});
   if ((flags & step_flag::error_mask) != 0u) return flags;
   y += increment;
   return flags;
@@ -5109,13 +5151,21 @@ class Rk4Stepper {
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
       newest_.advance();
     }
-    Vector increment;
-    flags |= rk4_increment(sys, t, from.y, newest_.f(0), h, increment, to.estimate_basis);
+    // RK4's k3, then the derivative at the new state if the history
+    // restarted in this step: the spare slot then holds the old history's
+    // newest entry, which a failure must keep.
+    Vector k3;
+    flags |= rk4_increment(sys, t, from.y, newest_.f(0), h,
+                           Rk4Scratch<Vector>{to.y, to.compensation, k3, to.estimate_basis});
     if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-    detail::compensated_add<Vector>(from.y, from.compensation, increment, to.y, to.compensation);
+    detail::compensated_add_components(from.y, from.compensation, to.compensation, to.y,
+                                       to.compensation);
     if (!std::isfinite(to.y.sum())) return fail(flags | step_flag::state_not_finite);
-    flags |= detail::evaluate_checked(sys, t + h, to.y, newest_.spare());
+    const bool restarted = (flags & step_flag::history_restarted) != 0u;
+    Vector& f_next = restarted ? k3 : newest_.spare();
+    flags |= detail::evaluate_checked(sys, t + h, to.y, f_next);
     if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+    if (restarted) newest_.spare() = f_next;
     newest_.advance();
     last_h_ = h;
     estimated_ = true;
@@ -5217,8 +5267,8 @@ class Abm4Stepper {
   // history (the predicted derivative of a PECE step, RK4's k4 in
   // start-up), and error_estimate() computes it from that when asked.
   template <class System>
-  std::uint32_t step(System& sys, Scalar t, Scalar h, const Point& from, Point& to,
-                     bool restart_history = false) {
+  [[gnu::always_inline]] std::uint32_t step(System& sys, Scalar t, Scalar h, const Point& from,
+                                            Point& to, bool restart_history = false) {
     std::uint32_t flags = 0;
     const typename HistoryRing::Mark mark = history_.mark();
     const auto fail = [&](std::uint32_t f) {
@@ -5232,14 +5282,17 @@ class Abm4Stepper {
       history_.advance();
     }
     const bool startup = history_.size() < 4;
-    Vector startup_f_next;  // start-up only
-    Scalar state_sum = 0;   // of to.y: finite if and only if every component is
+    // Start-up only: RK4's k3, then the derivative at the new state.
+    Vector startup_f_next;
+    Scalar state_sum = 0;  // of to.y: finite if and only if every component is
     if (startup) {
       flags |= step_flag::startup;
-      Vector increment;
-      flags |= rk4_increment(sys, t, from.y, history_.f(0), h, increment, to.estimate_basis);
+      flags |= rk4_increment(
+          sys, t, from.y, history_.f(0), h,
+          Rk4Scratch<Vector>{to.y, to.compensation, startup_f_next, to.estimate_basis});
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-      detail::compensated_add<Vector>(from.y, from.compensation, increment, to.y, to.compensation);
+      detail::compensated_add_components(from.y, from.compensation, to.compensation, to.y,
+                                         to.compensation);
       state_sum = to.y.sum();
     } else {
       const Vector& f0 = history_.f(0);
@@ -5251,25 +5304,25 @@ class Abm4Stepper {
       // not depend on the predicted derivative.
       const Coefficients k(h);
       Vector& f_pred = to.estimate_basis;
+      // The prediction and the corrector's rest are kept in to.y and
+      // to.compensation (scratch until the step succeeds), which the
+      // corrector then overwrites component by component after reading.
+      Vector& y_p = to.y;
+      Vector& rest = to.compensation;
       if constexpr (kWholeVectors) {
         // Whole-vector Eigen expressions (SIMD on the host), the same
-        // operations in the same order as the loops below.
-        Vector y_pred, corrector_rest;
-        y_pred = from.y + predictor_increment(k, f0, f1, f2, f3);
-        corrector_rest = corrector_part(k, f0, f1, f2);
-        flags |= sys(t + h, y_pred, f_pred);
+        // operations in the same order as the loops below (component-wise:
+        // the aliasing is safe).
+        y_p = from.y + predictor_increment(k, f0, f1, f2, f3);
+        rest = corrector_part(k, f0, f1, f2);
+        flags |= sys(t + h, y_p, f_pred);
         if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-        const Vector increment = corrector_increment(k, f_pred, corrector_rest);
-        detail::compensated_add<Vector>(from.y, from.compensation, increment, to.y,
-                                        to.compensation);
+        rest = corrector_increment(k, f_pred, rest);
+        detail::compensated_add<Vector>(from.y, from.compensation, rest, to.y, to.compensation);
         state_sum = to.y.sum();
       } else {
         // Plain loops over the components (no SIMD: whole-vector expressions
-        // would store every temporary). The prediction and the corrector's
-        // rest are kept in to.y and to.compensation, which the loop after
-        // the evaluation overwrites component by component after reading.
-        Vector& y_p = to.y;
-        Vector& rest = to.compensation;
+        // would store every temporary).
 #pragma GCC unroll 12
         for (int i = 0; i < N; ++i) {
           const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);

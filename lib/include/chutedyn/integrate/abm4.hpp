@@ -66,8 +66,8 @@ class Abm4Stepper {
   // history (the predicted derivative of a PECE step, RK4's k4 in
   // start-up), and error_estimate() computes it from that when asked.
   template <class System>
-  std::uint32_t step(System& sys, Scalar t, Scalar h, const Point& from, Point& to,
-                     bool restart_history = false) {
+  [[gnu::always_inline]] std::uint32_t step(System& sys, Scalar t, Scalar h, const Point& from,
+                                            Point& to, bool restart_history = false) {
     std::uint32_t flags = 0;
     const typename HistoryRing::Mark mark = history_.mark();
     const auto fail = [&](std::uint32_t f) {
@@ -81,14 +81,17 @@ class Abm4Stepper {
       history_.advance();
     }
     const bool startup = history_.size() < 4;
-    Vector startup_f_next;  // start-up only
-    Scalar state_sum = 0;   // of to.y: finite if and only if every component is
+    // Start-up only: RK4's k3, then the derivative at the new state.
+    Vector startup_f_next;
+    Scalar state_sum = 0;  // of to.y: finite if and only if every component is
     if (startup) {
       flags |= step_flag::startup;
-      Vector increment;
-      flags |= rk4_increment(sys, t, from.y, history_.f(0), h, increment, to.estimate_basis);
+      flags |= rk4_increment(
+          sys, t, from.y, history_.f(0), h,
+          Rk4Scratch<Vector>{to.y, to.compensation, startup_f_next, to.estimate_basis});
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-      detail::compensated_add<Vector>(from.y, from.compensation, increment, to.y, to.compensation);
+      detail::compensated_add_components(from.y, from.compensation, to.compensation, to.y,
+                                         to.compensation);
       state_sum = to.y.sum();
     } else {
       const Vector& f0 = history_.f(0);
@@ -100,25 +103,25 @@ class Abm4Stepper {
       // not depend on the predicted derivative.
       const Coefficients k(h);
       Vector& f_pred = to.estimate_basis;
+      // The prediction and the corrector's rest are kept in to.y and
+      // to.compensation (scratch until the step succeeds), which the
+      // corrector then overwrites component by component after reading.
+      Vector& y_p = to.y;
+      Vector& rest = to.compensation;
       if constexpr (kWholeVectors) {
         // Whole-vector Eigen expressions (SIMD on the host), the same
-        // operations in the same order as the loops below.
-        Vector y_pred, corrector_rest;
-        y_pred = from.y + predictor_increment(k, f0, f1, f2, f3);
-        corrector_rest = corrector_part(k, f0, f1, f2);
-        flags |= sys(t + h, y_pred, f_pred);
+        // operations in the same order as the loops below (component-wise:
+        // the aliasing is safe).
+        y_p = from.y + predictor_increment(k, f0, f1, f2, f3);
+        rest = corrector_part(k, f0, f1, f2);
+        flags |= sys(t + h, y_p, f_pred);
         if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-        const Vector increment = corrector_increment(k, f_pred, corrector_rest);
-        detail::compensated_add<Vector>(from.y, from.compensation, increment, to.y,
-                                        to.compensation);
+        rest = corrector_increment(k, f_pred, rest);
+        detail::compensated_add<Vector>(from.y, from.compensation, rest, to.y, to.compensation);
         state_sum = to.y.sum();
       } else {
         // Plain loops over the components (no SIMD: whole-vector expressions
-        // would store every temporary). The prediction and the corrector's
-        // rest are kept in to.y and to.compensation, which the loop after
-        // the evaluation overwrites component by component after reading.
-        Vector& y_p = to.y;
-        Vector& rest = to.compensation;
+        // would store every temporary).
 #pragma GCC unroll 12
         for (int i = 0; i < N; ++i) {
           const Scalar a = f0(i), b = f1(i), c = f2(i), d = f3(i);

@@ -16,23 +16,37 @@
 
 namespace chutedyn {
 
-// Given k1 = f(t, y): the increment h/6 (k1 + 2 k2 + 2 k3 + k4) and k4.
-// Stops at the first evaluation with an error bit and returns its flags.
+// The storage of an RK4 increment, the caller's: four distinct vectors,
+// none of them the state or k1 (a stepper lends its result point's, which
+// is scratch until the step succeeds, so a step needs no vector of its own
+// for the stages).
+template <class Vector>
+struct Rk4Scratch {
+  Vector& stage;      // the stages' states
+  Vector& increment;  // k2, then k2 + k3, then the increment
+  Vector& k3;
+  Vector& k4;
+};
+
+// Given k1 = f(t, y): s.increment = h/6 (k1 + 2 (k2 + k3) + k4) and s.k4.
+// Stops at the first evaluation with an error bit and returns its flags
+// (the scratch then holds partial results).
 template <class System, class Vector, typename Scalar>
-std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y, const Vector& k1, Scalar h,
-                            Vector& increment, Vector& k4) {
+[[gnu::always_inline]] inline std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y,
+                                                          const Vector& k1, Scalar h,
+                                                          const Rk4Scratch<Vector>& s) {
   const Scalar half = h / Scalar(2);
-  Vector k2, k3, stage;
-  stage = y + half * k1;
-  std::uint32_t flags = sys(t + half, stage, k2);
+  s.stage = y + half * k1;
+  std::uint32_t flags = sys(t + half, s.stage, s.increment);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  stage = y + half * k2;
-  flags |= sys(t + half, stage, k3);
+  s.stage = y + half * s.increment;
+  flags |= sys(t + half, s.stage, s.k3);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  stage = y + h * k3;
-  flags |= sys(t + h, stage, k4);
+  s.stage = y + h * s.k3;
+  s.increment += s.k3;  // k2 + k3 (component-wise: aliasing is safe)
+  flags |= sys(t + h, s.stage, s.k4);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  increment = (h / Scalar(6)) * (k1 + Scalar(2) * (k2 + k3) + k4);
+  s.increment = (h / Scalar(6)) * (k1 + Scalar(2) * s.increment + s.k4);
   return flags;
 }
 
@@ -40,10 +54,10 @@ std::uint32_t rk4_increment(System& sys, Scalar t, const Vector& y, const Vector
 // an evaluation reports an error bit.
 template <class System, class Vector, typename Scalar>
 std::uint32_t rk4_step(System& sys, Scalar t, Scalar h, Vector& y) {
-  Vector k1, k4, increment;
+  Vector k1, stage, increment, k3, k4;
   std::uint32_t flags = sys(t, y, k1);
   if ((flags & step_flag::error_mask) != 0u) return flags;
-  flags |= rk4_increment(sys, t, y, k1, h, increment, k4);
+  flags |= rk4_increment(sys, t, y, k1, h, Rk4Scratch<Vector>{stage, increment, k3, k4});
   if ((flags & step_flag::error_mask) != 0u) return flags;
   y += increment;
   return flags;
@@ -93,13 +107,21 @@ class Rk4Stepper {
       if ((flags & step_flag::error_mask) != 0u) return fail(flags);
       newest_.advance();
     }
-    Vector increment;
-    flags |= rk4_increment(sys, t, from.y, newest_.f(0), h, increment, to.estimate_basis);
+    // RK4's k3, then the derivative at the new state if the history
+    // restarted in this step: the spare slot then holds the old history's
+    // newest entry, which a failure must keep.
+    Vector k3;
+    flags |= rk4_increment(sys, t, from.y, newest_.f(0), h,
+                           Rk4Scratch<Vector>{to.y, to.compensation, k3, to.estimate_basis});
     if ((flags & step_flag::error_mask) != 0u) return fail(flags);
-    detail::compensated_add<Vector>(from.y, from.compensation, increment, to.y, to.compensation);
+    detail::compensated_add_components(from.y, from.compensation, to.compensation, to.y,
+                                       to.compensation);
     if (!std::isfinite(to.y.sum())) return fail(flags | step_flag::state_not_finite);
-    flags |= detail::evaluate_checked(sys, t + h, to.y, newest_.spare());
+    const bool restarted = (flags & step_flag::history_restarted) != 0u;
+    Vector& f_next = restarted ? k3 : newest_.spare();
+    flags |= detail::evaluate_checked(sys, t + h, to.y, f_next);
     if ((flags & step_flag::error_mask) != 0u) return fail(flags);
+    if (restarted) newest_.spare() = f_next;
     newest_.advance();
     last_h_ = h;
     estimated_ = true;

@@ -71,10 +71,15 @@ inline constexpr Scalar sincos_direct_limit = std::is_same_v<Scalar, float> ? Sc
 namespace detail {
 // Beyond the direct range (and NaN): the C library's, out of line so that
 // sincos() itself stays small enough to be inlined into the model.
+// The pair comes back by value (in registers), so that the caller's
+// variables need no address and can stay out of memory.
 template <typename Scalar>
-[[gnu::noinline, gnu::cold]] void sincos_library(Scalar x, Scalar& sin_x, Scalar& cos_x) {
-  sin_x = std::sin(x);
-  cos_x = std::cos(x);
+struct SinCos {
+  Scalar sin_x, cos_x;
+};
+template <typename Scalar>
+[[gnu::noinline, gnu::cold]] SinCos<Scalar> sincos_library(Scalar x) {
+  return {std::sin(x), std::cos(x)};
 }
 }  // namespace detail
 
@@ -161,7 +166,9 @@ inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   if (detail::in_sincos_direct_range(x)) {
     detail::sincos_direct(x, sin_x, cos_x);
   } else {
-    detail::sincos_library(x, sin_x, cos_x);
+    const detail::SinCos<Scalar> r = detail::sincos_library(x);
+    sin_x = r.sin_x;
+    cos_x = r.cos_x;
   }
 }
 

@@ -104,7 +104,13 @@ struct EulerKinematics {
     f.c22 = e.cf * e.ct;
     f.position_m = Vector3<Scalar>(y(kPosition), y(kPosition + 1), y(kPosition + 2));
     f.cos_theta = e.ct;
-    f.e = e;
+    // Field by field: a copy of the whole struct keeps the frame in memory.
+    f.e.st = e.st;
+    f.e.ct = e.ct;
+    f.e.sf = e.sf;
+    f.e.cf = e.cf;
+    f.e.sp = e.sp;
+    f.e.cp = e.cp;
     return f;
   }
 

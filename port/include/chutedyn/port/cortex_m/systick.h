@@ -24,6 +24,11 @@ typedef struct chutedyn_systick {
 void chutedyn_systick_start(chutedyn_systick* clock);
 /* Ticks since start, monotonic. */
 uint64_t chutedyn_systick_now(chutedyn_systick* clock);
+/* Ticks taken by a loop of exactly 2 * iterations instructions (iterations
+ * >= 1; subs and bne per iteration), for calibrating the tick against an
+ * instruction count: instructions per tick = 2 * iterations / ticks. The
+ * figure includes the two readings of the clock (a few instructions). */
+uint64_t chutedyn_systick_calibration_ticks(chutedyn_systick* clock, uint32_t iterations);
 
 #ifdef __cplusplus
 }
