@@ -56,6 +56,7 @@ add_executable(chutedyn_tests
   parameters_test.cpp
   quaternion_test.cpp
   plane_symmetry_test.cpp
+  cli_hostile_input_test.cpp
   random_test.cpp
   reference_cases_test.cpp
   sensor_wind_test.cpp

@@ -181,6 +181,9 @@ TYPED_TEST(SnapshotTest, EveryRefusalLeavesTheSimulatorUnchanged) {
   refused([](Buf&, std::size_t& n) { n -= 1; }, Status::snapshot_corrupt);
   refused([](Buf&, std::size_t& n) { n += 1; }, Status::snapshot_corrupt);
   refused([](Buf& b, std::size_t& n) { b[n / 2] ^= 0x80u; }, Status::snapshot_corrupt);
+  // The header's reserved bytes (24 to 31, outside the CRC) must be zero.
+  for (std::size_t at : {24u, 31u})
+    refused([at](Buf& b, std::size_t&) { b[at] = 1u; }, Status::snapshot_corrupt);
   // Right CRC, wrong values: an infinite state and a history count of 9.
   const auto recrc = [](Buf& b, std::size_t n) {
     const std::uint32_t crc = snapshot_format::crc32(b.data() + 32, n - 32);

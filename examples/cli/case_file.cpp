@@ -695,16 +695,33 @@ bool load_case(const std::string& path, Case& out, std::string& error) {
   std::string text;
   if (!read_file(path, text, error)) return false;
   json root;
+  // Every error of the parser is caught, not only a syntax error: a number
+  // beyond double's range (1e400, a 400-digit integer) is its out_of_range,
+  // anywhere in the file.
   try {
     root = json::parse(text);
   } catch (const json::parse_error& e) {
     error = path + ": not valid JSON: " + e.what();
     return false;
+  } catch (const json::out_of_range& e) {
+    error = path + ": a number out of range (beyond a double's): " + e.what();
+    return false;
+  } catch (const json::exception& e) {
+    error = path + ": cannot read the JSON: " + e.what();
+    return false;
   }
   Case c;
   c.path = path;
   std::string err;
-  if (!read_case_json(root, c, err)) {
+  // The reader checks each value's type before it takes it; a library
+  // error it did not foresee is still a reader's error, not an abort.
+  bool read = false;
+  try {
+    read = read_case_json(root, c, err);
+  } catch (const json::exception& e) {
+    err = std::string("cannot read the case: ") + e.what();
+  }
+  if (!read) {
     error = path + ": " + err;
     return false;
   }

@@ -475,24 +475,34 @@ bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarlo
       script +=
           fmt("%.6g", run.metrics.landing_y_m) + " " + fmt("%.6g", run.metrics.landing_x_m) + "\n";
   script += "EOD\n";
-  script += "set output '" + prefix + "-footprint.png'\n";
-  script += "set title '" + c.name + ": landing footprint, " + std::to_string(r.runs.size()) +
-            " runs'\nset xlabel 'y1 east (m)'\nset ylabel 'x1 north (m)'\nset size ratio -1\n";
+  script += "set output " + gnuplot_string(prefix + "-footprint.png") + "\n";
+  script +=
+      "set title " +
+      gnuplot_string(c.name + ": landing footprint, " + std::to_string(r.runs.size()) + " runs") +
+      "\nset xlabel 'y1 east (m)'\nset ylabel 'x1 north (m)'\nset size ratio -1\n";
   script += "set grid\nplot $land using 1:2 with points pt 7 ps 0.5 title 'landing points'\n";
   script += "set output\nset size noratio\nset size 1,1\n";
+  // The inputs' names as an array of string literals (gnuplot_string), the
+  // data block numbers only.
   const std::vector<Importance> im = importance(r);
+  script += "array names[" + std::to_string(im.empty() ? 1 : im.size()) + "]\n";
+  for (size_t i = 0; i < im.size(); ++i)
+    script += "names[" + std::to_string(i + 1) + "] = " + gnuplot_string(im[i].name) + "\n";
   script += "$imp << EOD\n";
   for (size_t i = 0; i < im.size(); ++i)
-    script += std::to_string(i) + " \"" + im[i].name + "\" " + fmt("%.6g", im[i].with_drift) + " " +
+    script += std::to_string(i) + " " + fmt("%.6g", im[i].with_drift) + " " +
               fmt("%.6g", im[i].with_descent) + "\n";
   script += "EOD\n";
-  script += "set output '" + prefix + "-importance.png'\n";
-  script += "set title '" + c.name + ": correlation of each input with the results'\n";
+  script += "set output " + gnuplot_string(prefix + "-importance.png") + "\n";
+  script +=
+      "set title " + gnuplot_string(c.name + ": correlation of each input with the results") + "\n";
   script += "set xlabel ''\nset ylabel 'correlation'\nset yrange [-1:1]\nset grid y\n";
   script += "set style data histograms\nset style histogram clustered gap 1\n";
   script += "set style fill solid 0.8\nset xtics rotate by -40 left\nset key top right\n";
   script += "set bmargin 12\n";
-  script += "plot $imp using 3:xtic(2) title 'with drift', '' using 4 title 'with descent rate'\n";
+  script +=
+      "plot $imp using 2:xtic(names[int($1) + 1]) title 'with drift', '' using 3 title 'with "
+      "descent rate'\n";
   script += "set output\n";
   return run_gnuplot(script, error);
 }

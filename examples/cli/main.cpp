@@ -287,6 +287,20 @@ int montecarlo(int argc, char** argv) {
   return 0;
 }
 
+// A case's name as a part of a file name: ASCII letters, digits, '.', '_'
+// and '-' as they are, every other byte '_' (so never a path separator or a
+// control character), at most 64 of them (a file name's limit is 255).
+std::string file_name_part(const std::string& name) {
+  constexpr std::size_t kMaxPart = 64;
+  std::string part = name.substr(0, kMaxPart);
+  for (char& c : part) {
+    const bool kept = (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                      c == '.' || c == '_' || c == '-';
+    if (!kept) c = '_';
+  }
+  return part;
+}
+
 int compare(int argc, char** argv, bool use_float) {
   using namespace chutedyn::host;
   std::vector<std::string> paths;
@@ -311,12 +325,21 @@ int compare(int argc, char** argv, bool use_float) {
   if (prefix.empty()) return usage_error("compare: --plot PREFIX is required");
   std::vector<Case> cases(paths.size());
   std::vector<RunOutput> runs(paths.size());
+  std::vector<std::string> csv_paths(paths.size());
   std::string error;
   for (size_t i = 0; i < paths.size(); ++i) {
     if (!load_case(paths[i], cases[i], error)) {
       std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
       return kExitUsage;
     }
+    csv_paths[i] = prefix + "-" + file_name_part(cases[i].name) + ".csv";
+    for (size_t j = 0; j < i; ++j)
+      if (csv_paths[j] == csv_paths[i])
+        return usage_error("compare: " + paths[j] + " and " + paths[i] + " would both write " +
+                           csv_paths[i] +
+                           " (their cases' names give the same file name): rename one");
+  }
+  for (size_t i = 0; i < paths.size(); ++i) {
     const RunStatus rs = run_case(cases[i], options, runs[i], error);
     if (rs != RunStatus::ok) {
       std::fprintf(stderr, "chutedyn: %s: %s\n", paths[i].c_str(), error.c_str());
@@ -325,8 +348,7 @@ int compare(int argc, char** argv, bool use_float) {
   }
   std::vector<PlotSeries> series;
   for (size_t i = 0; i < paths.size(); ++i) {
-    if (!write_file_atomically(prefix + "-" + cases[i].name + ".csv",
-                               format_csv(runs[i], options.use_float), error)) {
+    if (!write_file_atomically(csv_paths[i], format_csv(runs[i], options.use_float), error)) {
       std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
       return kExitOutput;
     }
@@ -339,9 +361,7 @@ int compare(int argc, char** argv, bool use_float) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int dispatch(int argc, char** argv) {
   using namespace chutedyn::host;
   if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
     std::fputs(kUsage, stdout);
@@ -439,4 +459,23 @@ int main(int argc, char** argv) {
   }
   if (std::fflush(stdout) != 0) return kExitOutput;
   return 0;
+}
+
+// Every write to stdout is checked here: the stream's error flag is
+// sticky, so a failed write at any point shows, and the flush and the close
+// report what was still buffered (a full disk, /dev/full, a closed pipe).
+// Then exit 4 with a message, whatever the command's own result was.
+int finish_stdout(int code) {
+  const bool flushed = std::fflush(stdout) == 0;
+  const bool clean = std::ferror(stdout) == 0;
+  const bool closed = std::fclose(stdout) == 0;
+  if (flushed && clean && closed) return code;
+  std::fprintf(stderr, "chutedyn: cannot write the standard output: %s\n", std::strerror(errno));
+  return kExitOutput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return finish_stdout(dispatch(argc, argv));
 }

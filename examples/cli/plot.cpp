@@ -8,15 +8,6 @@
 namespace chutedyn::host {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
-
 // Data blocks inline in the script, so gnuplot reads no file of ours.
 std::string data_block(size_t index, const RunOutput& run) {
   std::string s = "$run" + std::to_string(index) + " << EOD\n";
@@ -32,30 +23,48 @@ std::string data_block(size_t index, const RunOutput& run) {
 
 }  // namespace
 
+std::string gnuplot_string(const std::string& s) {
+  std::string q = "\"";
+  for (const char c : s) {
+    const auto byte = static_cast<unsigned char>(c);
+    const bool plain = (byte >= '0' && byte <= '9') || (byte >= 'A' && byte <= 'Z') ||
+                       (byte >= 'a' && byte <= 'z');
+    if (plain) {
+      q += c;
+    } else {
+      const char octal[5] = {'\\', static_cast<char>('0' + (byte >> 6)),
+                             static_cast<char>('0' + ((byte >> 3) & 7u)),
+                             static_cast<char>('0' + (byte & 7u)), '\0'};
+      q += octal;
+    }
+  }
+  return q + "\"";
+}
+
 bool write_plots(const std::string& prefix, const std::string& title,
                  const std::vector<PlotSeries>& series, std::string& error) {
   std::string script;
   for (size_t i = 0; i < series.size(); ++i)
     script += data_block(i, *series[i].run);
   script +=
-      "set terminal pngcairo size 960,640 font 'Sans,11'\n"
+      "set terminal pngcairo size 960,640 font 'Sans,11' noenhanced\n"
       "set grid\n"
       "set key top right\n";
   // Trajectory (Fig. 5): horizontal distance against height.
-  script += "set output " + quoted(prefix + "-trajectory.png") + "\n";
-  script += "set title " + quoted(title + ": trajectory") + "\n";
+  script += "set output " + gnuplot_string(prefix + "-trajectory.png") + "\n";
+  script += "set title " + gnuplot_string(title + ": trajectory") + "\n";
   script += "set xlabel 'horizontal distance from the start (m)'\n";
   script += "set ylabel 'height relative to the start (m)'\n";
   script += "plot ";
   for (size_t i = 0; i < series.size(); ++i) {
     if (i > 0) script += ", ";
-    script +=
-        "$run" + std::to_string(i) + " using 2:3 with lines lw 2 title " + quoted(series[i].label);
+    script += "$run" + std::to_string(i) + " using 2:3 with lines lw 2 title " +
+              gnuplot_string(series[i].label);
   }
   script += "\n";
   // Attitude (Fig. 6 and 7) against time.
-  script += "set output " + quoted(prefix + "-attitude.png") + "\n";
-  script += "set title " + quoted(title + ": attitude") + "\n";
+  script += "set output " + gnuplot_string(prefix + "-attitude.png") + "\n";
+  script += "set title " + gnuplot_string(title + ": attitude") + "\n";
   script += "set xlabel 'time (s)'\nset ylabel 'angle (deg)'\n";
   script += "plot ";
   for (size_t i = 0; i < series.size(); ++i) {
@@ -63,8 +72,8 @@ bool write_plots(const std::string& prefix, const std::string& title,
     const std::string who = series.size() > 1 ? series[i].label + ": " : "";
     if (i > 0) script += ", ";
     if (series.size() == 1) script += d + " using 1:4 with lines lw 2 title 'theta', ";
-    script += d + " using 1:5 with lines lw 2 title " + quoted(who + "phi") + ", ";
-    script += d + " using 1:6 with lines lw 2 title " + quoted(who + "attitude");
+    script += d + " using 1:5 with lines lw 2 title " + gnuplot_string(who + "phi") + ", ";
+    script += d + " using 1:6 with lines lw 2 title " + gnuplot_string(who + "attitude");
   }
   script += "\nset output\n";
 
@@ -77,9 +86,9 @@ bool run_gnuplot(const std::string& script, std::string& error) {
     error = "cannot start gnuplot";
     return false;
   }
-  std::fwrite(script.data(), 1, script.size(), gp);
+  const bool written = std::fwrite(script.data(), 1, script.size(), gp) == script.size();
   const int status = pclose(gp);
-  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+  if (!written || !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
     error = "gnuplot failed (is it installed? apt-get install gnuplot-nox)";
     return false;
   }

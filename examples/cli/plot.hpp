@@ -21,6 +21,16 @@ struct PlotSeries {
 bool write_plots(const std::string& prefix, const std::string& title,
                  const std::vector<PlotSeries>& series, std::string& error);
 
+// A gnuplot string literal whose value is s, byte for byte, in which
+// gnuplot's command language sees no character of s: every byte but an
+// ASCII letter or digit is a three-digit octal escape inside double quotes.
+// gnuplot substitutes `commands` and @macros in the raw line, before it
+// decodes a string's escapes, so no text can run a command or end the
+// string or the line. Every text from an input (a case's name, a path)
+// reaches a script only through this; with a terminal's `noenhanced` it
+// is also drawn as written.
+std::string gnuplot_string(const std::string& s);
+
 // Feeds a gnuplot script to gnuplot; false with a message if it cannot be
 // started or fails.
 bool run_gnuplot(const std::string& script, std::string& error);

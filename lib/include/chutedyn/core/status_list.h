@@ -68,7 +68,7 @@
   X(SNAPSHOT_VERSION_UNSUPPORTED, snapshot_version_unsupported, 47, "snapshot: written by another snapshot format version") \
   X(SNAPSHOT_PLATFORM_MISMATCH, snapshot_platform_mismatch, 48, "snapshot: written with another scalar type or byte order") \
   X(SNAPSHOT_CONFIG_MISMATCH, snapshot_config_mismatch, 49, "snapshot: written by a simulator with other parameters, table, step, start time or wind type; nothing restored") \
-  X(SNAPSHOT_CORRUPT, snapshot_corrupt, 50, "snapshot: size or CRC-32 does not match (damaged or truncated); nothing restored") \
+  X(SNAPSHOT_CORRUPT, snapshot_corrupt, 50, "snapshot: size, CRC-32 or a reserved header byte does not match (damaged or truncated); nothing restored") \
   X(SNAPSHOT_VALUE_INVALID, snapshot_value_invalid, 51, "snapshot: holds a non-finite or out-of-range value; nothing restored") \
   /* Inputs at run time */ \
   X(WIND_MODE_INVALID, wind_mode_invalid, 52, "wind input mode must be hold or ramp") \

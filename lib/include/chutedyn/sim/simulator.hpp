@@ -220,7 +220,8 @@ class Simulator {
       return Status::snapshot_platform_mismatch;
     if (header.config_fingerprint != config_hash_) return Status::snapshot_config_mismatch;
     const std::size_t payload_size = size - snapshot_format::kHeaderBytes;
-    if (header.payload_bytes != payload_size || size != snapshot_size())
+    // The reserved bytes are outside the CRC: zero, or the header is damaged.
+    if (header.payload_bytes != payload_size || size != snapshot_size() || header.reserved != 0u)
       return Status::snapshot_corrupt;
     const unsigned char* payload = in + snapshot_format::kHeaderBytes;
     if (snapshot_format::crc32(payload, payload_size) != header.crc32)
