@@ -216,5 +216,27 @@ TEST(StandardOutput, AFailedWriteIsExitFourInEveryCommand) {
   }
 }
 
+TEST(MonteCarloFailures, EveryRunFailedIsExitThreeWithTheFirstError) {
+  // Vacuum, no gravity, pitching through 90 deg: every run meets the Euler
+  // singularity whatever its dispersed inputs.
+  const std::string dir = scratch_dir("montecarlo");
+  std::ifstream in(case_path("flat-circular-still-air.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["canopy"]["aero_table"] = case_path("flat-circular.csv");
+  j["environment"] = {{"rho", 0.0}, {"g", 0.0}};
+  j["initial"] = {{"theta_deg", 80.0}, {"q_deg_s", 60.0}};
+  const std::string path = dir + "/singular.json";
+  std::ofstream(path) << j.dump(2);
+  const CliResult r = run_cli("montecarlo '" + path + "' --runs 4 --sigma-theta-deg 0.1 -o '" +
+                                  dir + "/mc.csv' --plot '" + dir + "/mc'",
+                              dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("all 4 runs failed; run 0:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Euler-angle singularity"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(exists(dir + "/mc.csv"));
+  EXPECT_FALSE(exists(dir + "/mc-footprint.png"));
+}
+
 }  // namespace
 }  // namespace chutedyn::test

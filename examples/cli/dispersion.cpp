@@ -428,6 +428,11 @@ std::string format_monte_carlo_report(const Case& c, const MonteCarloResult& r) 
                   " runs on " + std::to_string(r.threads_used) + " threads, " +
                   std::to_string(failed) + " failed, " + std::to_string(landed) +
                   " reached the ground\n";
+  for (size_t i = 0; i < r.runs.size(); ++i) {
+    if (r.runs[i].ok) continue;
+    s += "# the first failed run, " + std::to_string(i) + ": " + r.runs[i].error + "\n";
+    break;
+  }
   char buf[256];
   const auto line = [&](const char* name, const std::vector<double>& v, const char* unit) {
     const Spread sp = spread(v);

@@ -275,6 +275,16 @@ int montecarlo(int argc, char** argv) {
     return kExitUsage;
   }
   if (!monte_carlo(c, o, r, error)) return usage_error(error);
+  // Means over no run would be zeros: when every run failed that is the
+  // result, exit 3 with the first run's error, and nothing is written.
+  std::size_t ok_runs = 0;
+  for (const MonteCarloRun& run : r.runs)
+    ok_runs += run.ok ? 1u : 0u;
+  if (ok_runs == 0 && !r.runs.empty()) {
+    std::fprintf(stderr, "chutedyn: montecarlo: all %zu runs failed; run 0: %s\n", r.runs.size(),
+                 r.runs.front().error.c_str());
+    return kExitRun;
+  }
   if (!out.empty() && !write_file_atomically(out, format_monte_carlo_csv(r), error)) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitOutput;
