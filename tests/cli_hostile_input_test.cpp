@@ -37,14 +37,23 @@ void expect_no_mark(const std::string& mark) {
     EXPECT_FALSE(exists(mark + how)) << "gnuplot ran a command from the input: " << mark << how;
 }
 
-std::string write_case(const std::string& dir, const std::string& file, const std::string& name) {
+// The reference still-air case with the given name, its table's path made
+// absolute, and `edit` applied, written to dir/file.
+template <typename Edit>
+std::string write_case(const std::string& dir, const std::string& file, const std::string& name,
+                       Edit edit) {
   std::ifstream in(case_path("flat-circular-still-air.json"));
   nlohmann::json j = nlohmann::json::parse(in);
   j["name"] = name;
   j["canopy"]["aero_table"] = case_path("flat-circular.csv");  // relative to the case
+  edit(j);
   const std::string path = dir + "/" + file;
   std::ofstream(path) << j.dump(2);
   return path;
+}
+
+std::string write_case(const std::string& dir, const std::string& file, const std::string& name) {
+  return write_case(dir, file, name, [](nlohmann::json&) {});
 }
 
 TEST(PlotInjection, GnuplotStringHoldsNoCharacterOfItsText) {
@@ -76,18 +85,6 @@ TEST(PlotInjection, GnuplotReadsTheTextBackByteForByte) {
   expect_no_mark(mark);
 }
 
-// `chutedyn ARGS` run from the folder cwd.
-CliResult run_cli_in(const std::string& cwd, const std::string& args) {
-  CliResult r;
-  const std::string out = cwd + "/cli.stdout", err = cwd + "/cli.stderr";
-  const std::string cmd =
-      "cd '" + cwd + "' && '" + CHUTEDYN_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read_text(err);
-  return r;
-}
-
 // The CLI's three plotting commands, with such a case name and a prefix
 // holding characters gnuplot would interpret (its commands would touch
 // files in the folder the CLI runs in).
@@ -98,17 +95,18 @@ TEST(PlotInjection, PlotCommandsDrawHostileNamesAndPrefixes) {
   const std::string b = write_case(dir, "b.json", "second " + hostile_text(mark));
   // Inside the shell's single quotes these reach the CLI as written.
   const std::string prefix = "p`touch mark-backtick`\"@x$(touch mark-dollar)";
+  const CliHow from_dir{dir, "", ""};
 
-  CliResult r = run_cli_in(dir, "run '" + a + "' -o a.csv --plot '" + prefix + "-run'");
+  CliResult r = run_cli("run '" + a + "' -o a.csv --plot '" + prefix + "-run'", dir, from_dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(read_text(dir + "/" + prefix + "-run-trajectory.png").size(), 1000u);
   EXPECT_GT(read_text(dir + "/" + prefix + "-run-attitude.png").size(), 1000u);
 
-  r = run_cli_in(dir, "compare '" + a + "' '" + b + "' --plot '" + prefix + "-compare'");
+  r = run_cli("compare '" + a + "' '" + b + "' --plot '" + prefix + "-compare'", dir, from_dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(read_text(dir + "/" + prefix + "-compare-trajectory.png").size(), 1000u);
 
-  r = run_cli_in(dir, "montecarlo '" + a + "' --runs 4 --seed 1 --plot '" + prefix + "-mc'");
+  r = run_cli("montecarlo '" + a + "' --runs 4 --seed 1 --plot '" + prefix + "-mc'", dir, from_dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(read_text(dir + "/" + prefix + "-mc-footprint.png").size(), 1000u);
   EXPECT_GT(read_text(dir + "/" + prefix + "-mc-importance.png").size(), 1000u);
@@ -169,21 +167,15 @@ TEST(CaseNumbers, BeyondADoublesRangeAreAReadersErrorInEverySubcommand) {
   }
 }
 
-// `chutedyn ARGS` with its standard output into `sink`: a file the shell
-// limits to 512 bytes (ulimit -f 1, with SIGXFSZ ignored so that a write
-// beyond fails with EFBIG instead of killing the program), an ordinary file
-// standing for a full device; or the given device.
-CliResult run_cli_to(const std::string& args, const std::string& dir, const std::string& sink) {
-  CliResult r;
-  const std::string err = dir + "/cli.stderr";
-  const std::string limit = sink.empty() ? "trap '' XFSZ; ulimit -f 1; " : "";
-  const std::string target = sink.empty() ? dir + "/limited.stdout" : sink;
-  const std::string cmd =
-      limit + "exec '" + CHUTEDYN_CLI + "' " + args + " >'" + target + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read_text(err);
-  return r;
+// Standard output into a file the shell limits to 512 bytes (ulimit -f 1,
+// with SIGXFSZ ignored so that a write beyond fails with EFBIG instead of
+// killing the program): an ordinary file standing for a full device.
+CliHow into_limited_file(const std::string& dir) {
+  return {"", "trap '' XFSZ; ulimit -f 1; ", dir + "/limited.stdout"};
+}
+
+CliHow into_device(const std::string& device) {
+  return {"", "", device};
 }
 
 TEST(StandardOutput, AFailedWriteIsExitFourInEveryCommand) {
@@ -201,18 +193,18 @@ TEST(StandardOutput, AFailedWriteIsExitFourInEveryCommand) {
   struct stat st {};
   const bool dev_full = stat("/dev/full", &st) == 0 && S_ISCHR(st.st_mode);
   for (const std::string& command : commands) {
-    const CliResult limited = run_cli_to(command, dir, "");
+    const CliResult limited = run_cli(command, dir, into_limited_file(dir));
     EXPECT_EQ(limited.exit_code, 4) << command << "\n" << limited.err;
     // (With -o the limit stops the file's write too: "cannot write" either.)
     EXPECT_NE(limited.err.find("cannot write"), std::string::npos) << command << "\n"
                                                                    << limited.err;
     if (dev_full) {
-      EXPECT_EQ(run_cli_to(command, dir, "/dev/full").exit_code, 4) << command;
+      EXPECT_EQ(run_cli(command, dir, into_device("/dev/full")).exit_code, 4) << command;
     }
   }
   // A short output too, which only the last flush writes.
   if (dev_full) {
-    EXPECT_EQ(run_cli_to("--version", dir, "/dev/full").exit_code, 4);
+    EXPECT_EQ(run_cli("--version", dir, into_device("/dev/full")).exit_code, 4);
   }
 }
 
@@ -220,13 +212,10 @@ TEST(MonteCarloFailures, EveryRunFailedIsExitThreeWithTheFirstError) {
   // Vacuum, no gravity, pitching through 90 deg: every run meets the Euler
   // singularity whatever its dispersed inputs.
   const std::string dir = scratch_dir("montecarlo");
-  std::ifstream in(case_path("flat-circular-still-air.json"));
-  nlohmann::json j = nlohmann::json::parse(in);
-  j["canopy"]["aero_table"] = case_path("flat-circular.csv");
-  j["environment"] = {{"rho", 0.0}, {"g", 0.0}};
-  j["initial"] = {{"theta_deg", 80.0}, {"q_deg_s", 60.0}};
-  const std::string path = dir + "/singular.json";
-  std::ofstream(path) << j.dump(2);
+  const std::string path = write_case(dir, "singular.json", "singular", [](nlohmann::json& j) {
+    j["environment"] = {{"rho", 0.0}, {"g", 0.0}};
+    j["initial"] = {{"theta_deg", 80.0}, {"q_deg_s", 60.0}};
+  });
   const CliResult r = run_cli("montecarlo '" + path + "' --runs 4 --sigma-theta-deg 0.1 -o '" +
                                   dir + "/mc.csv' --plot '" + dir + "/mc'",
                               dir);

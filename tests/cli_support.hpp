@@ -47,15 +47,27 @@ inline bool exists(const std::string& path) {
   return access(path.c_str(), F_OK) == 0;
 }
 
-// Runs `chutedyn ARGS` through the shell; stdout and stderr captured.
-inline CliResult run_cli(const std::string& args, const std::string& dir) {
+// How run_cli runs the tool: from which folder (empty: the test's), after
+// which shell commands (a `ulimit`, a `trap`), and with its standard output
+// into which file (empty: captured in CliResult::out).
+struct CliHow {
+  std::string cwd;
+  std::string shell_prefix;
+  std::string stdout_path;
+};
+
+// Runs `chutedyn ARGS` through the shell; stderr captured, and stdout unless
+// `how` sends it elsewhere.
+inline CliResult run_cli(const std::string& args, const std::string& dir, const CliHow& how = {}) {
   CliResult r;
-  const std::string out = dir + "/cli.stdout", err = dir + "/cli.stderr";
-  const std::string cmd =
-      std::string("'") + CHUTEDYN_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const std::string out = how.stdout_path.empty() ? dir + "/cli.stdout" : how.stdout_path;
+  const std::string err = dir + "/cli.stderr";
+  const std::string cd = how.cwd.empty() ? "" : "cd '" + how.cwd + "' && ";
+  const std::string cmd = cd + how.shell_prefix + "exec '" + CHUTEDYN_CLI + "' " + args + " >'" +
+                          out + "' 2>'" + err + "'";
   const int status = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
+  if (how.stdout_path.empty()) r.out = read_text(out);
   r.err = read_text(err);
   return r;
 }

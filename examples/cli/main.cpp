@@ -467,7 +467,6 @@ int dispatch(int argc, char** argv) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitOutput;
   }
-  if (std::fflush(stdout) != 0) return kExitOutput;
   return 0;
 }
 
@@ -476,11 +475,18 @@ int dispatch(int argc, char** argv) {
 // report what was still buffered (a full disk, /dev/full, a closed pipe).
 // Then exit 4 with a message, whatever the command's own result was.
 int finish_stdout(int code) {
-  const bool flushed = std::fflush(stdout) == 0;
-  const bool clean = std::ferror(stdout) == 0;
-  const bool closed = std::fclose(stdout) == 0;
+  int first_errno = 0;
+  const auto check = [&first_errno](bool ok) {
+    if (!ok && first_errno == 0) first_errno = errno != 0 ? errno : EIO;
+    return ok;
+  };
+  errno = 0;
+  const bool flushed = check(std::fflush(stdout) == 0);
+  const bool clean = check(std::ferror(stdout) == 0);
+  const bool closed = check(std::fclose(stdout) == 0);
   if (flushed && clean && closed) return code;
-  std::fprintf(stderr, "chutedyn: cannot write the standard output: %s\n", std::strerror(errno));
+  std::fprintf(stderr, "chutedyn: cannot write the standard output: %s\n",
+               std::strerror(first_errno));
   return kExitOutput;
 }
 
