@@ -26,9 +26,11 @@ void wind_benchmarks(const char* name) {
   dc.origin_altitude_m = S(100);
   DrydenTurbulence<S> dryden(dc);
   S t = 0;
-  BENCHMARK(std::string("Dryden begin_step ") + name) {
+  BENCHMARK(std::string("Dryden begin_step and end_step ") + name) {
     t += S(0.01);
-    return dryden.begin_step(t, S(0.01), ctx);
+    const std::uint32_t flags = dryden.begin_step(t, S(0.01), ctx);
+    dryden.end_step(true);
+    return flags;
   };
   BENCHMARK(std::string("Dryden evaluation ") + name) {
     return dryden(t + S(0.005), Vector3<S>::Zero()).x();
@@ -50,10 +52,12 @@ void wind_benchmarks(const char* name) {
   port::SensorWind<S> sensor(chutedyn_nmea_wind_sensor_hook(&nmea), port::SensorWindConfig<S>());
   sensor.reset();
   std::uint64_t k = 0;
-  BENCHMARK(std::string("sensor adapter begin_step (new sample every 10th) ") + name) {
+  BENCHMARK(std::string("sensor adapter begin_step and end_step (new sample every 10th) ") + name) {
     ++k;
     if (k % 10 == 0) nmea.latest.timestamp_us = k * 10000u;
-    return sensor.begin_step(static_cast<S>(k) * S(0.01), S(0.01), ctx);
+    const std::uint32_t sensor_flags = sensor.begin_step(static_cast<S>(k) * S(0.01), S(0.01), ctx);
+    sensor.end_step(true);
+    return sensor_flags;
   };
   chutedyn_nmea_parser parser;
   chutedyn_nmea_init(&parser);

@@ -41,6 +41,7 @@ add_executable(chutedyn_tests
   dispersion_test.cpp
   dryden_test.cpp
   eigen_small_test.cpp
+  failed_step_test.cpp
   faults_test.cpp
   forces_test.cpp
   free_fall_test.cpp

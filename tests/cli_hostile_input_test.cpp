@@ -9,11 +9,14 @@
 // Standard output that cannot be written: exit 4 and a message, never 0.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -64,19 +67,28 @@ TEST(PlotInjection, GnuplotStringHoldsNoCharacterOfItsText) {
   ASSERT_GE(literal.size(), 2u);
   EXPECT_EQ(literal.front(), '"');
   EXPECT_EQ(literal.back(), '"');
-  for (size_t i = 1; i + 1 < literal.size(); ++i) {
-    const char c = literal[i];
-    const bool allowed =
-        (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '\\';
-    EXPECT_TRUE(allowed) << "byte " << static_cast<int>(static_cast<unsigned char>(c)) << " at "
-                         << i;
+  // Letters, and escapes of exactly three octal digits that no digit
+  // follows (gnuplot would read it as part of the escape).
+  const auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); };
+  const auto octal = [](char c) { return c >= '0' && c <= '7'; };
+  for (size_t i = 1; i + 1 < literal.size();) {
+    if (letter(literal[i])) {
+      ++i;
+      continue;
+    }
+    ASSERT_EQ(literal[i], '\\') << "at " << i;
+    ASSERT_LT(i + 4, literal.size());
+    EXPECT_TRUE(octal(literal[i + 1]) && octal(literal[i + 2]) && octal(literal[i + 3])) << i;
+    i += 4;
+    EXPECT_FALSE(literal[i] >= '0' && literal[i] <= '9') << "a digit after the escape at " << i;
   }
 }
 
 TEST(PlotInjection, GnuplotReadsTheTextBackByteForByte) {
   const std::string dir = scratch_dir("round-trip");
   const std::string mark = dir + "/mark";
-  const std::string text = hostile_text(mark) + " \xc3\xa9 end";  // and UTF-8
+  // UTF-8 too, and digits after a character that is escaped.
+  const std::string text = hostile_text(mark) + " \xc3\xa9 end -4183-1 .0554 7";
   const std::string script_path = dir + "/print.gp", printed = dir + "/printed.txt";
   std::ofstream(script_path) << "set print " << host::gnuplot_string(printed) << "\n"
                              << "print " << host::gnuplot_string(text) << "\n";
@@ -225,6 +237,133 @@ TEST(MonteCarloFailures, EveryRunFailedIsExitThreeWithTheFirstError) {
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_FALSE(exists(dir + "/mc.csv"));
   EXPECT_FALSE(exists(dir + "/mc-footprint.png"));
+}
+
+// Outputs (examples/cli/output_set.hpp): a target that is not a regular
+// file, read-only, hard-linked, a dangling link or an input is refused
+// before any work (exit 4, named) and is left as it was; a link's target is
+// written and keeps its mode; nothing is left half-written or staged.
+struct TargetCase {
+  std::string name;     // for messages
+  std::string target;   // the -o argument, relative to the test's folder
+  std::string message;  // expected in the error
+};
+
+// Every file in dir whose name starts with '.' (a staged output).
+std::vector<std::string> staged_leftovers(const std::string& dir) {
+  const std::string list = dir + "/leftovers.txt";
+  EXPECT_EQ(std::system(("ls -A '" + dir + "' | grep '^\\.' > '" + list + "'; true").c_str()), 0);
+  std::vector<std::string> names;
+  std::istringstream in(read_text(list));
+  for (std::string line; std::getline(in, line);)
+    names.push_back(line);
+  return names;
+}
+
+TEST(OutputTargets, SpecialReadOnlyLinkedAndInputFilesAreRefusedUntouched) {
+  const std::string dir = scratch_dir("targets");
+  const std::string c = write_case(dir, "c.json", "targets");
+  ASSERT_EQ(mkfifo((dir + "/fifo").c_str(), 0644), 0);
+  ASSERT_EQ(mkdir((dir + "/folder").c_str(), 0755), 0);
+  std::ofstream(dir + "/read-only.csv") << "old";
+  ASSERT_EQ(chmod((dir + "/read-only.csv").c_str(), 0444), 0);
+  std::ofstream(dir + "/linked.csv") << "old";
+  ASSERT_EQ(link((dir + "/linked.csv").c_str(), (dir + "/other-name.csv").c_str()), 0);
+  ASSERT_EQ(symlink("missing-folder/x.csv", (dir + "/dangling.csv").c_str()), 0);
+  std::vector<TargetCase> targets = {
+      {"a fifo", "fifo", "not a regular file"},
+      {"a folder", "folder", "not a regular file"},
+      {"a read-only file", "read-only.csv", "is read-only"},
+      {"a hard-linked file", "linked.csv", "hard links"},
+      {"a dangling link", "dangling.csv", "symbolic link"},
+      {"the case itself", "c.json", "is an input"},
+      {"the case's table", case_path("flat-circular.csv"), "is an input"},
+      {"a missing folder", "no-such-folder/a.csv", "cannot write"},
+  };
+  // A character device of our own (as /dev/full is; never the real one,
+  // which a rename would replace): only where mknod is allowed (root).
+  const bool device = mknod((dir + "/device").c_str(), S_IFCHR | 0644, makedev(1, 7)) == 0;
+  if (device) targets.push_back({"a device", "device", "not a regular file"});
+  const CliHow from_dir{dir, "", ""};
+  for (const TargetCase& t : targets) {
+    for (const std::string& command :
+         {"run '" + c + "' -o '" + t.target + "'", "sensitivity '" + c + "' -o '" + t.target + "'",
+          "montecarlo '" + c + "' --runs 2 -o '" + t.target + "'"}) {
+      const CliResult r = run_cli(command, dir, from_dir);
+      EXPECT_EQ(r.exit_code, 4) << t.name << ": " << command << "\n" << r.err;
+      EXPECT_NE(r.err.find(t.message), std::string::npos) << t.name << "\n" << r.err;
+      EXPECT_TRUE(r.out.empty()) << t.name << ": refused before any work";
+    }
+  }
+  EXPECT_EQ(read_text(dir + "/read-only.csv"), "old");
+  EXPECT_EQ(read_text(dir + "/other-name.csv"), "old");
+  struct stat st {};
+  ASSERT_EQ(lstat((dir + "/fifo").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  if (device) {
+    ASSERT_EQ(lstat((dir + "/device").c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode));
+  }
+  EXPECT_TRUE(staged_leftovers(dir).empty());
+  // animate's input as its output; compare's plot prefix onto a fifo.
+  ASSERT_EQ(run_cli("run '" + c + "' -o run.csv", dir, from_dir).exit_code, 0);
+  CliResult r = run_cli("animate run.csv -o run.csv", dir, from_dir);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(parse_csv(read_text(dir + "/run.csv")).rows.size(), 401u);
+  ASSERT_EQ(mkfifo((dir + "/p-trajectory.png").c_str(), 0644), 0);
+  r = run_cli("compare '" + c + "' '" + write_case(dir, "d.json", "d") + "' --plot p", dir,
+              from_dir);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_FALSE(exists(dir + "/p-targets.csv"));
+}
+
+TEST(OutputTargets, ALinkIsFollowedAndAReplacedFileKeepsItsMode) {
+  const std::string dir = scratch_dir("link");
+  const std::string c = write_case(dir, "c.json", "link");
+  std::ofstream(dir + "/real.csv") << "old";
+  ASSERT_EQ(chmod((dir + "/real.csv").c_str(), 0640), 0);
+  ASSERT_EQ(symlink("real.csv", (dir + "/link.csv").c_str()), 0);
+  const CliResult r = run_cli("run '" + c + "' -o link.csv", dir, {dir, "", ""});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  struct stat st {};
+  ASSERT_EQ(lstat((dir + "/link.csv").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link stays a link";
+  ASSERT_EQ(stat((dir + "/real.csv").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);
+  EXPECT_EQ(parse_csv(read_text(dir + "/real.csv")).rows.size(), 401u);
+  EXPECT_TRUE(staged_leftovers(dir).empty());
+}
+
+// Item 12: a command whose plots fail (gnuplot missing: PATH empty of it)
+// or whose input is bad writes none of its files and leaves none staged.
+TEST(OutputTargets, AFailedCommandWritesNothing) {
+  const std::string dir = scratch_dir("partial");
+  const std::string c = write_case(dir, "c.json", "partial");
+  const std::string d = write_case(dir, "d.json", "second");
+  const CliHow no_gnuplot{dir, "export PATH=/nonexistent; ", ""};
+  CliResult r = run_cli("run '" + c + "' -o run.csv --plot run", dir, no_gnuplot);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("gnuplot"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir + "/run.csv"));
+  EXPECT_FALSE(exists(dir + "/run-trajectory.png"));
+  r = run_cli("compare '" + c + "' '" + d + "' --plot cmp", dir, no_gnuplot);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_FALSE(exists(dir + "/cmp-partial.csv"));
+  EXPECT_FALSE(exists(dir + "/cmp-second.csv"));
+  r = run_cli("montecarlo '" + c + "' --runs 2 -o mc.csv --plot mc", dir, no_gnuplot);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_FALSE(exists(dir + "/mc.csv"));
+  // An existing output stays as it was.
+  std::ofstream(dir + "/kept.csv") << "old";
+  r = run_cli("run '" + c + "' -o kept.csv --plot kept", dir, no_gnuplot);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(read_text(dir + "/kept.csv"), "old");
+  // animate of a CSV it cannot read: no SVG, not even an empty one.
+  std::ofstream(dir + "/bad.csv") << "t,x\n";
+  r = run_cli("animate bad.csv -o a.svg", dir, {dir, "", ""});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(exists(dir + "/a.svg"));
+  EXPECT_TRUE(staged_leftovers(dir).empty());
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ Vector3<S> dryden_scenario() {
     y(state::z1) = static_cast<S>(i) * S(0.05);
     d.begin_step(static_cast<S>(i) * S(0.01), S(0.01),
                  WindStepContext<S>{&y, S(7) + static_cast<S>(i % 7)});
+    d.end_step(true);
   }
   return d.latest_m_s();
 }

@@ -88,6 +88,7 @@ TYPED_TEST(DrydenTest, LongRunHasTheDrydenVarianceAndCorrelation) {
   for (int i = -warmup; i < n; ++i) {
     const S t = static_cast<S>(i + warmup) * h;
     const std::uint32_t flags = dryden.begin_step(t, h, ctx);
+    dryden.end_step(true);
     ASSERT_EQ(flags, 0u);
     if (i < 0) continue;
     const Vector3<S> g = dryden.latest_m_s();
@@ -149,6 +150,7 @@ TYPED_TEST(DrydenTest, StepLongerThanTheTimeConstantStaysStationary) {
   const int n = 200000;
   for (int i = 0; i < n; ++i) {
     dryden.begin_step(static_cast<S>(i) * S(0.5), S(0.5), ctx);
+    dryden.end_step(true);
     const double z = d(dryden.latest_m_s().z());
     ASSERT_TRUE(std::isfinite(z));
     m2 += z * z;
@@ -165,8 +167,10 @@ TYPED_TEST(DrydenTest, InterpolatesAcrossTheStepAndReportsItsLimits) {
   DrydenTurbulence<S> dryden(c);
   StateVector<S> y = StateVector<S>::Zero();
   EXPECT_EQ(dryden.begin_step(S(0), S(0.01), {&y, S(10)}), 0u);
+  dryden.end_step(true);
   const Vector3<S> a = dryden.latest_m_s();
   EXPECT_EQ(dryden.begin_step(S(0.01), S(0.01), {&y, S(10)}), 0u);
+  dryden.end_step(true);
   const Vector3<S> b = dryden.latest_m_s();
   const Vector3<S> x = Vector3<S>::Zero();
   EXPECT_NEAR(d((dryden(S(0.01), x) - a).norm()), 0.0, 1e-6);
@@ -176,6 +180,7 @@ TYPED_TEST(DrydenTest, InterpolatesAcrossTheStepAndReportsItsLimits) {
   y(state::z1) = S(98);  // 2 m above ground
   EXPECT_EQ(dryden.begin_step(S(0.02), S(0.01), {&y, S(10)}),
             wind_flag::turbulence_altitude_limited);
+  dryden.end_step(true);
   y(state::z1) = S(-300);  // 400 m
   EXPECT_EQ(dryden.begin_step(S(0.03), S(0.01), {&y, S(0)}),
             wind_flag::turbulence_altitude_limited | wind_flag::turbulence_airspeed_floored);
@@ -184,6 +189,7 @@ TYPED_TEST(DrydenTest, InterpolatesAcrossTheStepAndReportsItsLimits) {
   dryden.reset();
   y(state::z1) = 0;
   dryden.begin_step(S(0), S(0.01), {&y, S(10)});
+  dryden.end_step(true);
   EXPECT_EQ(d(dryden.latest_m_s().x()), d(a.x()));
   c.seed = 2;
   DrydenTurbulence<S> other(c);

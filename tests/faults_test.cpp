@@ -184,6 +184,7 @@ struct HeldWind {
     jump_next = false;
     return jump ? step_flag::wind_discontinuity : 0u;
   }
+  void end_step(bool /*step_succeeded*/) {}  // its state is the test's record of the calls
   Vector3<S> operator()(S /*t*/, const Vector3<S>& /*x*/) const {
     ++evaluations;
     return Vector3<S>(held, 0, 0);

@@ -320,6 +320,9 @@ struct CountingSource {
     ++steps;
     return 0u;
   }
+  void end_step(bool step_succeeded) {
+    if (!step_succeeded) --steps;
+  }
   template <class Archive>
   void serialize_state(Archive& a) {
     a(steps);

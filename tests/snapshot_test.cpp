@@ -276,19 +276,23 @@ TYPED_TEST(SnapshotTest, WindInputHoldAndRamp) {
   const WindStepContext<S> c{};
   EXPECT_EQ(w.begin_step(S(1), S(0.5), c), 0u);  // first step: constant at the sample
   EXPECT_EQ(w(S(1.25), Vector3<S>::Zero()).x(), S(2));
+  w.end_step(true);
   w.set_sample(Vector3<S>(4, 0, 0));
   EXPECT_EQ(w.begin_step(S(1.5), S(0.5), c), 0u);
   EXPECT_EQ(w(S(1.5), Vector3<S>::Zero()).x(), S(2));
   EXPECT_EQ(w(S(1.75), Vector3<S>::Zero()).x(), S(3));
   EXPECT_EQ(w(S(2.0), Vector3<S>::Zero()).x(), S(4));
-  // The same step tried again (it failed) with another sample: still from 2.
+  // The step failed; tried again with another sample it still starts from 2.
+  w.end_step(false);
   w.set_sample(Vector3<S>(6, 0, 0));
   EXPECT_EQ(w.begin_step(S(1.5), S(0.5), c), 0u);
   EXPECT_EQ(w(S(1.5), Vector3<S>::Zero()).x(), S(2));
   EXPECT_EQ(w(S(2.0), Vector3<S>::Zero()).x(), S(6));
+  w.end_step(true);
   // A NaN sample is refused and changes nothing.
   w.set_sample(Vector3<S>(std::numeric_limits<S>::quiet_NaN(), 0, 0));
   EXPECT_EQ(w.begin_step(S(2.0), S(0.5), c), step_flag::wind_not_finite);
+  w.end_step(false);
   EXPECT_EQ(w(S(2.0), Vector3<S>::Zero()).x(), S(6));
   InputWind<S> bad(static_cast<WindInputMode>(5));
   EXPECT_EQ(bad.validate(), Status::wind_mode_invalid);

@@ -228,6 +228,8 @@ TYPED_TEST(WindModelsTest, SumsAddTheirPartsAndPassTheHooks) {
   for (int k = 0; k < 300; ++k) {
     const S t = static_cast<S>(k) * S(0.01);
     EXPECT_EQ(sum.begin_step(t, S(0.01), ctx), mix.begin_step(t, S(0.01), ctx));
+    sum.end_step(true);
+    mix.end_step(true);
     const Vector3<S> x(0, 0, S(-100));
     std::uint32_t f1 = 0, f2 = 0;
     const Vector3<S> a = sum(t + S(0.005), x, f1), b = mix(t + S(0.005), x, f2);

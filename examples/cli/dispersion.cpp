@@ -471,8 +471,8 @@ std::string format_monte_carlo_report(const Case& c, const MonteCarloResult& r) 
   return s;
 }
 
-bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarloResult& r,
-                      std::string& error) {
+bool plot_monte_carlo(const std::string& footprint_png, const std::string& importance_png,
+                      const Case& c, const MonteCarloResult& r, std::string& error) {
   std::string script = "set terminal pngcairo size 900,700 noenhanced\n";
   script += "$land << EOD\n";
   for (const MonteCarloRun& run : r.runs)
@@ -480,7 +480,7 @@ bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarlo
       script +=
           fmt("%.6g", run.metrics.landing_y_m) + " " + fmt("%.6g", run.metrics.landing_x_m) + "\n";
   script += "EOD\n";
-  script += "set output " + gnuplot_string(prefix + "-footprint.png") + "\n";
+  script += "set output " + gnuplot_string(footprint_png) + "\n";
   script +=
       "set title " +
       gnuplot_string(c.name + ": landing footprint, " + std::to_string(r.runs.size()) + " runs") +
@@ -498,7 +498,7 @@ bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarlo
     script += std::to_string(i) + " " + fmt("%.6g", im[i].with_drift) + " " +
               fmt("%.6g", im[i].with_descent) + "\n";
   script += "EOD\n";
-  script += "set output " + gnuplot_string(prefix + "-importance.png") + "\n";
+  script += "set output " + gnuplot_string(importance_png) + "\n";
   script +=
       "set title " + gnuplot_string(c.name + ": correlation of each input with the results") + "\n";
   script += "set xlabel ''\nset ylabel 'correlation'\nset yrange [-1:1]\nset grid y\n";

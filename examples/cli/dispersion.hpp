@@ -94,9 +94,10 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
 std::string format_monte_carlo_csv(const MonteCarloResult& r);
 // Means, spreads, the footprint and the correlations, most important first.
 std::string format_monte_carlo_report(const Case& c, const MonteCarloResult& r);
-// PREFIX-footprint.png and PREFIX-importance.png with gnuplot.
-bool plot_monte_carlo(const std::string& prefix, const Case& c, const MonteCarloResult& r,
-                      std::string& error);
+// The landing footprint and the inputs' importance as PNGs, with gnuplot
+// (the CLI's PREFIX-footprint.png and PREFIX-importance.png).
+bool plot_monte_carlo(const std::string& footprint_png, const std::string& importance_png,
+                      const Case& c, const MonteCarloResult& r, std::string& error);
 
 // Pearson's correlation of two equal-length series; 0 if either is constant.
 double correlation(const std::vector<double>& a, const std::vector<double>& b);

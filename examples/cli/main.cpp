@@ -11,8 +11,10 @@
 //   chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F] [--sigma-theta-deg D]
 //                       [--threads T] [--duration T] [-o OUT.csv] [--plot PREFIX]
 //
-// Nothing is written unless the whole run succeeded: the CSV is built in
-// memory and written to a temporary file that is renamed into place.
+// A command's files are written whole or not at all: each is checked
+// before any work starts, staged next to its target and renamed into
+// place only when every one of them is ready (output_set.hpp says which
+// targets are refused and what happens to links and permissions).
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,6 +30,7 @@
 #include "csv_diff.hpp"
 #include "dispersion.hpp"
 #include "modes.hpp"
+#include "output_set.hpp"
 #include "plot.hpp"
 #include "run_case.hpp"
 
@@ -35,7 +38,7 @@ namespace {
 
 constexpr int kExitUsage = 2;   // bad command line or case file
 constexpr int kExitRun = 3;     // the simulation stopped with a status
-constexpr int kExitOutput = 4;  // writing the CSV or the plots failed
+constexpr int kExitOutput = 4;  // an output refused or not written, or stdout failed
 
 const char* const kUsage =
     "usage: chutedyn run CASE.json [options]\n"
@@ -85,22 +88,41 @@ bool parse_number(const char* text, double& out) {
   return end != text && *end == '\0' && errno == 0;
 }
 
-bool write_file_atomically(const std::string& path, const std::string& content,
-                           std::string& error) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    error = path + ": cannot write: " + std::strerror(errno);
-    return false;
-  }
-  const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = path + ": cannot write: " + std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+// Adds an output to the set; false (its message printed) if it is refused.
+bool stage(chutedyn::host::OutputSet& outputs, const std::string& target, std::string& staged) {
+  std::string error;
+  if (outputs.add(target, staged, error)) return true;
+  std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+  return false;
+}
+
+// The files a case reads (itself, its table or grid): never an output.
+void add_case_inputs(chutedyn::host::OutputSet& outputs, const chutedyn::host::Case& c) {
+  outputs.add_input(c.path);
+  if (!c.aero_table_path.empty()) outputs.add_input(c.aero_table_path);
+  if (!c.aero_grid_path.empty()) outputs.add_input(c.aero_grid_path);
+}
+
+// A run's two plots under a prefix, staged.
+bool stage_plots(chutedyn::host::OutputSet& outputs, const std::string& prefix,
+                 chutedyn::host::PlotFiles& staged) {
+  return stage(outputs, prefix + "-trajectory.png", staged.trajectory_png) &&
+         stage(outputs, prefix + "-attitude.png", staged.attitude_png);
+}
+
+// Writes content to a staged output, or commits the set: false with the
+// message printed.
+bool write_staged(const std::string& staged, const std::string& content) {
+  std::string error;
+  if (chutedyn::host::OutputSet::write(staged, content, error)) return true;
+  std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+  return false;
+}
+bool commit(chutedyn::host::OutputSet& outputs) {
+  std::string error;
+  if (outputs.commit(error)) return true;
+  std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+  return false;
 }
 
 constexpr int kExitDifferent = 5;  // diff: outside the tolerances
@@ -160,6 +182,10 @@ int animate(int argc, char** argv) {
     }
   }
   if (out.empty()) return usage_error("animate: -o OUT.svg is required");
+  OutputSet outputs;
+  outputs.add_input(argv[2]);
+  std::string staged;
+  if (!stage(outputs, out, staged)) return kExitOutput;
   std::string text;
   FILE* f = std::fopen(argv[2], "rb");
   if (f == nullptr) {
@@ -176,13 +202,7 @@ int animate(int argc, char** argv) {
     std::fprintf(stderr, "chutedyn: %s: %s\n", argv[2], error.c_str());
     return kExitUsage;
   }
-  FILE* o = std::fopen(out.c_str(), "wb");
-  if (o == nullptr || std::fwrite(svg.data(), 1, svg.size(), o) != svg.size()) {
-    if (o != nullptr) std::fclose(o);
-    std::fprintf(stderr, "chutedyn: %s: cannot write\n", out.c_str());
-    return kExitUsage;
-  }
-  std::fclose(o);
+  if (!write_staged(staged, svg) || !commit(outputs)) return kExitOutput;
   std::printf("wrote %s\n", out.c_str());
   return 0;
 }
@@ -224,14 +244,16 @@ int sensitivity(int argc, char** argv) {
     return kExitUsage;
   }
   if (!(fraction > 0 && fraction < 0.5)) return usage_error("--fraction: must be in (0, 0.5)");
+  OutputSet outputs;
+  add_case_inputs(outputs, c);
+  std::string staged;
+  if (!out.empty() && !stage(outputs, out, staged)) return kExitOutput;
   if (!sensitivity(c, fraction, r, error)) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitRun;
   }
-  if (!out.empty() && !write_file_atomically(out, format_sensitivity_csv(r), error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+  if (!out.empty() && (!write_staged(staged, format_sensitivity_csv(r)) || !commit(outputs)))
     return kExitOutput;
-  }
   std::fputs(format_sensitivity_report(c, r).c_str(), stdout);
   return 0;
 }
@@ -274,6 +296,13 @@ int montecarlo(int argc, char** argv) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitUsage;
   }
+  OutputSet outputs;
+  add_case_inputs(outputs, c);
+  std::string staged_csv, staged_footprint, staged_importance;
+  if (!out.empty() && !stage(outputs, out, staged_csv)) return kExitOutput;
+  if (!prefix.empty() && (!stage(outputs, prefix + "-footprint.png", staged_footprint) ||
+                          !stage(outputs, prefix + "-importance.png", staged_importance)))
+    return kExitOutput;
   if (!monte_carlo(c, o, r, error)) return usage_error(error);
   // Means over no run would be zeros: when every run failed that is the
   // result, exit 3 with the first run's error, and nothing is written.
@@ -285,14 +314,12 @@ int montecarlo(int argc, char** argv) {
                  r.runs.front().error.c_str());
     return kExitRun;
   }
-  if (!out.empty() && !write_file_atomically(out, format_monte_carlo_csv(r), error)) {
+  if (!out.empty() && !write_staged(staged_csv, format_monte_carlo_csv(r))) return kExitOutput;
+  if (!prefix.empty() && !plot_monte_carlo(staged_footprint, staged_importance, c, r, error)) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitOutput;
   }
-  if (!prefix.empty() && !plot_monte_carlo(prefix, c, r, error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-    return kExitOutput;
-  }
+  if (!commit(outputs)) return kExitOutput;
   std::fputs(format_monte_carlo_report(c, r).c_str(), stdout);
   return 0;
 }
@@ -349,6 +376,14 @@ int compare(int argc, char** argv, bool use_float) {
                            csv_paths[i] +
                            " (their cases' names give the same file name): rename one");
   }
+  OutputSet outputs;
+  for (const Case& c : cases)
+    add_case_inputs(outputs, c);
+  std::vector<std::string> staged_csvs(paths.size());
+  for (size_t i = 0; i < paths.size(); ++i)
+    if (!stage(outputs, csv_paths[i], staged_csvs[i])) return kExitOutput;
+  PlotFiles staged_plots;
+  if (!stage_plots(outputs, prefix, staged_plots)) return kExitOutput;
   for (size_t i = 0; i < paths.size(); ++i) {
     const RunStatus rs = run_case(cases[i], options, runs[i], error);
     if (rs != RunStatus::ok) {
@@ -358,17 +393,14 @@ int compare(int argc, char** argv, bool use_float) {
   }
   std::vector<PlotSeries> series;
   for (size_t i = 0; i < paths.size(); ++i) {
-    if (!write_file_atomically(csv_paths[i], format_csv(runs[i], options.use_float), error)) {
-      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-      return kExitOutput;
-    }
+    if (!write_staged(staged_csvs[i], format_csv(runs[i], options.use_float))) return kExitOutput;
     series.push_back(PlotSeries{cases[i].name, &runs[i]});
   }
-  if (!write_plots(prefix, "comparison", series, error)) {
+  if (!write_plots(staged_plots, "comparison", series, error)) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitOutput;
   }
-  return 0;
+  return commit(outputs) ? 0 : kExitOutput;
 }
 
 int dispatch(int argc, char** argv) {
@@ -430,6 +462,12 @@ int dispatch(int argc, char** argv) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitUsage;
   }
+  OutputSet outputs;
+  add_case_inputs(outputs, c);
+  std::string staged_csv;
+  PlotFiles staged_plots;
+  if (!output_path.empty() && !stage(outputs, output_path, staged_csv)) return kExitOutput;
+  if (!plot_prefix.empty() && !stage_plots(outputs, plot_prefix, staged_plots)) return kExitOutput;
   RunOutput run;
   const RunStatus rs = run_case(c, options, run, error);
   if (rs != RunStatus::ok) {
@@ -455,18 +493,15 @@ int dispatch(int argc, char** argv) {
                  "chutedyn: note: the airspeed fell below the Dryden airspeed floor; the "
                  "floor was used for the time constants\n");
   const std::string csv = format_csv(run, options.use_float);
-  if (output_path.empty()) {
-    std::fwrite(csv.data(), 1, csv.size(), stdout);
-  } else if (!write_file_atomically(output_path, csv, error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-    return kExitOutput;
-  }
-  if (options.table_interval_s > 0) std::fputs(format_out_table(c, run).c_str(), stdout);
+  if (!output_path.empty() && !write_staged(staged_csv, csv)) return kExitOutput;
   if (!plot_prefix.empty() &&
-      !write_plots(plot_prefix, c.name, {PlotSeries{c.name, &run}}, error)) {
+      !write_plots(staged_plots, c.name, {PlotSeries{c.name, &run}}, error)) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitOutput;
   }
+  if (!commit(outputs)) return kExitOutput;
+  if (output_path.empty()) std::fwrite(csv.data(), 1, csv.size(), stdout);
+  if (options.table_interval_s > 0) std::fputs(format_out_table(c, run).c_str(), stdout);
   return 0;
 }
 

@@ -2,6 +2,8 @@
 
 #include <sys/wait.h>
 
+#include <csignal>
+
 #include <cmath>
 #include <cstdio>
 
@@ -27,8 +29,10 @@ std::string gnuplot_string(const std::string& s) {
   std::string q = "\"";
   for (const char c : s) {
     const auto byte = static_cast<unsigned char>(c);
-    const bool plain = (byte >= '0' && byte <= '9') || (byte >= 'A' && byte <= 'Z') ||
-                       (byte >= 'a' && byte <= 'z');
+    // Digits are escaped too: gnuplot reads an octal escape's digits for
+    // as long as they come ("\0554" is one byte, 0554), so a digit after
+    // an escape would join it.
+    const bool plain = (byte >= 'A' && byte <= 'Z') || (byte >= 'a' && byte <= 'z');
     if (plain) {
       q += c;
     } else {
@@ -41,7 +45,7 @@ std::string gnuplot_string(const std::string& s) {
   return q + "\"";
 }
 
-bool write_plots(const std::string& prefix, const std::string& title,
+bool write_plots(const PlotFiles& files, const std::string& title,
                  const std::vector<PlotSeries>& series, std::string& error) {
   std::string script;
   for (size_t i = 0; i < series.size(); ++i)
@@ -51,7 +55,7 @@ bool write_plots(const std::string& prefix, const std::string& title,
       "set grid\n"
       "set key top right\n";
   // Trajectory (Fig. 5): horizontal distance against height.
-  script += "set output " + gnuplot_string(prefix + "-trajectory.png") + "\n";
+  script += "set output " + gnuplot_string(files.trajectory_png) + "\n";
   script += "set title " + gnuplot_string(title + ": trajectory") + "\n";
   script += "set xlabel 'horizontal distance from the start (m)'\n";
   script += "set ylabel 'height relative to the start (m)'\n";
@@ -63,7 +67,7 @@ bool write_plots(const std::string& prefix, const std::string& title,
   }
   script += "\n";
   // Attitude (Fig. 6 and 7) against time.
-  script += "set output " + gnuplot_string(prefix + "-attitude.png") + "\n";
+  script += "set output " + gnuplot_string(files.attitude_png) + "\n";
   script += "set title " + gnuplot_string(title + ": attitude") + "\n";
   script += "set xlabel 'time (s)'\nset ylabel 'angle (deg)'\n";
   script += "plot ";
@@ -86,8 +90,16 @@ bool run_gnuplot(const std::string& script, std::string& error) {
     error = "cannot start gnuplot";
     return false;
   }
+  // A gnuplot that is missing or exits early closes the pipe: the write
+  // then fails (EPIPE) instead of SIGPIPE ending the program.
+  struct sigaction ignore {
+  }, previous{};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGPIPE, &ignore, &previous);
   const bool written = std::fwrite(script.data(), 1, script.size(), gp) == script.size();
   const int status = pclose(gp);
+  sigaction(SIGPIPE, &previous, nullptr);
   if (!written || !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
     error = "gnuplot failed (is it installed? apt-get install gnuplot-nox)";
     return false;

@@ -14,16 +14,23 @@ struct PlotSeries {
   const RunOutput* run;
 };
 
-// Writes PREFIX-trajectory.png (horizontal distance against height) and
-// PREFIX-attitude.png (theta, phi and attitude against time). With several
-// series each plot overlays them (the attitude plot then shows attitude and
-// phi per series). Returns false with a message if gnuplot fails or is missing.
-bool write_plots(const std::string& prefix, const std::string& title,
+// The files of a run's plots: PREFIX-trajectory.png and PREFIX-attitude.png
+// for a CLI prefix (the CLI writes them to staged paths, output_set.hpp).
+struct PlotFiles {
+  std::string trajectory_png, attitude_png;
+};
+
+// Writes the trajectory (horizontal distance against height) and the
+// attitude (theta, phi and attitude against time). With several series
+// each plot overlays them (the attitude plot then shows attitude and phi
+// per series). Returns false with a message if gnuplot fails or is missing.
+bool write_plots(const PlotFiles& files, const std::string& title,
                  const std::vector<PlotSeries>& series, std::string& error);
 
 // A gnuplot string literal whose value is s, byte for byte, in which
 // gnuplot's command language sees no character of s: every byte but an
-// ASCII letter or digit is a three-digit octal escape inside double quotes.
+// ASCII letter is a three-digit octal escape inside double quotes (digits
+// too: gnuplot would read a digit after an escape as part of it).
 // gnuplot substitutes `commands` and @macros in the raw line, before it
 // decodes a string's escapes, so no text can run a command or end the
 // string or the line. Every text from an input (a case's name, a path)

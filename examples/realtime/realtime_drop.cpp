@@ -174,6 +174,7 @@ int main(int argc, char** argv) {
     const S t = sim.time_s();
     const WindStepContext<S> ctx{&sim.state(), sim.diagnostics().airspeed_c_m_s()};
     wind_begin_step(weather, t, step_s, ctx);
+    wind_end_step(weather, true);  // the weather's own step: always kept
     const Vector3<S> p = sim.state().template tail<3>();
     std::uint32_t flags = 0;
     sim.wind().set_sample(weather(t + step_s, p, flags));

@@ -2242,6 +2242,9 @@ using KinematicsOf =
 //   void reset();                      called by init() and reset()
 //   std::uint32_t begin_step(S t_s, S step_s, const WindStepContext<S>& c);
 //                                      called once before each step
+//   void end_step(bool step_succeeded);
+//                                      called once after it; required of
+//                                      every source with begin_step
 //   template <class A> void serialize_state(A& a);
 //                                      its dynamic state, for snapshots
 //   template <class A> void configuration(A& a) const;
@@ -2252,8 +2255,12 @@ using KinematicsOf =
 // evaluations; the step_flag bits it returns are reported in the step's
 // flags, and step_flag::wind_discontinuity restarts the integration history
 // before the step (so a jump in the wind does not enter the Adams
-// polynomials). A failed step may repeat begin_step from the same time: a
-// source must then give the same wind again. Sources are held by value and
+// polynomials). A step is a transaction: begin_step starts from the state
+// the last successful step (or reset) left and proposes the step's wind;
+// end_step(true) keeps it, end_step(false) goes back to that state. A
+// failed step therefore changes no source (its wind, its next step, its
+// snapshot bytes), and a step tried again gets the same wind from the same
+// inputs. Sources are held by value and
 // called statically: no virtual dispatch in the step. A source that holds
 // other sources (a sum, a sensor's fallback) forwards every hook to each of
 // them with the calls below, which do nothing for a hook a source lacks.
@@ -2283,6 +2290,12 @@ template <class W, class Scalar>
 struct has_begin_step<W, Scalar,
                       std::void_t<decltype(std::declval<W&>().begin_step(
                           Scalar(), Scalar(), std::declval<const WindStepContext<Scalar>&>()))>>
+    : std::true_type {};
+
+template <class W, class = void>
+struct has_end_step : std::false_type {};
+template <class W>
+struct has_end_step<W, std::void_t<decltype(std::declval<W&>().end_step(bool()))>>
     : std::true_type {};
 
 template <class W, class = void>
@@ -2338,6 +2351,9 @@ template <class Wind, typename Scalar>
 std::uint32_t wind_begin_step(Wind& wind, Scalar t_s, Scalar step_s,
                               const WindStepContext<Scalar>& context) {
   if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
+    static_assert(detail::has_end_step<Wind>::value,
+                  "a wind source with begin_step() needs end_step(bool): a failed step must be "
+                  "able to undo what begin_step changed (wind/source.hpp)");
     return static_cast<std::uint32_t>(wind.begin_step(t_s, step_s, context));
   } else {
     (void)wind;
@@ -2345,6 +2361,18 @@ std::uint32_t wind_begin_step(Wind& wind, Scalar t_s, Scalar step_s,
     (void)step_s;
     (void)context;
     return 0u;
+  }
+}
+
+// After the step begun by wind_begin_step: true keeps what it proposed,
+// false goes back to the state before it.
+template <class Wind>
+void wind_end_step(Wind& wind, bool step_succeeded) {
+  if constexpr (detail::has_end_step<Wind>::value) {
+    wind.end_step(step_succeeded);
+  } else {
+    (void)wind;
+    (void)step_succeeded;
   }
 }
 
@@ -3934,8 +3962,8 @@ constexpr const char* name(std::uint32_t bit) {
 // noise over a step, Q = integral_0^r exp(-2 p) [[1, p], [p, p^2]] dp,
 // through its Cholesky factor. The derivation is in lib/docs/wind.md.
 //
-// The process is advanced once per step (begin_step) and interpolated
-// linearly across the step, so the wind seen by the integrator is continuous
+// The process is advanced once per step (begin_step, kept by end_step(true))
+// and interpolated linearly across the step, so the wind seen by the integrator is continuous
 // and the Adams history stays valid. It starts from calm (zero state) at
 // reset(), like a shaping filter switched on, and reaches its statistics
 // after a few L / V.
@@ -4012,13 +4040,9 @@ class DrydenTurbulence {
 
   // Back to calm, and the generator back to the seed: a reset run repeats.
   void reset() {
-    rng_.seed_with(config_.seed);
-    zu_ = 0;
-    zv_[0] = zv_[1] = zw_[0] = zw_[1] = 0;
-    from_.setZero();
-    to_.setZero();
-    t_start_s_ = 0;
-    inv_step_ = 0;
+    done_ = Process{};
+    done_.rng.seed_with(config_.seed);
+    step_ = done_;
   }
 
   // The low-altitude scales at altitude h (held in 10..1000 ft).
@@ -4037,7 +4061,10 @@ class DrydenTurbulence {
     return s;
   }
 
+  // Advances a copy of the process: end_step(true) keeps it.
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& context) {
+    step_ = done_;
+    Process& p = step_;
     std::uint32_t flags = 0;
     const Scalar z1 = context.state != nullptr ? (*context.state)(state::z1) : Scalar(0);
     const Scalar altitude_m = config_.origin_altitude_m - z1;
@@ -4050,9 +4077,9 @@ class DrydenTurbulence {
     const DrydenScales<Scalar> s = scales(altitude_m);
 
     Scalar n[6];
-    normal_pair(rng_, n[0], n[1]);
-    normal_pair(rng_, n[2], n[3]);
-    normal_pair(rng_, n[4], n[5]);  // n[5] unused: pairs keep the cost fixed
+    normal_pair(p.rng, n[0], n[1]);
+    normal_pair(p.rng, n[2], n[3]);
+    normal_pair(p.rng, n[4], n[5]);  // n[5] unused: pairs keep the cost fixed
 
     // Distance flown through the frozen field over the step, in scale
     // lengths. L_u = L_v, so u and v share r (and its exponential and
@@ -4060,40 +4087,51 @@ class DrydenTurbulence {
     const Scalar distance_m = step_s * airspeed;
     const StepTransition uv = transition(distance_m / s.length_u_m);
     const StepTransition ww = transition(distance_m / s.length_w_m);
-    zu_ = uv.a * zu_ + uv.sqrt_2q0 * n[0];  // 1 - a^2 = 2 Q_0
-    advance_dryden_pair(zv_, uv, n[1], n[2]);
-    advance_dryden_pair(zw_, ww, n[3], n[4]);
+    p.zu = uv.a * p.zu + uv.sqrt_2q0 * n[0];  // 1 - a^2 = 2 Q_0
+    advance_dryden_pair(p.zv, uv, n[1], n[2]);
+    advance_dryden_pair(p.zw, ww, n[3], n[4]);
 
     const Scalar root3 = Scalar(1.73205080756887729353L);
-    const Scalar u = s.sigma_u_m_s * zu_;
-    const Scalar v = s.sigma_v_m_s * (root3 * zv_[0] + (Scalar(1) - root3) * zv_[1]);
-    const Scalar w = s.sigma_w_m_s * (root3 * zw_[0] + (Scalar(1) - root3) * zw_[1]);
+    const Scalar u = s.sigma_u_m_s * p.zu;
+    const Scalar v = s.sigma_v_m_s * (root3 * p.zv[0] + (Scalar(1) - root3) * p.zv[1]);
+    const Scalar w = s.sigma_w_m_s * (root3 * p.zw[0] + (Scalar(1) - root3) * p.zw[1]);
 
-    from_ = to_;
-    to_ = u * u_axis_ + v * v_axis_ + Vector3<Scalar>(0, 0, w);
-    t_start_s_ = t_s;
-    inv_step_ = Scalar(1) / step_s;
+    p.from = p.to;
+    p.to = u * u_axis_ + v * v_axis_ + Vector3<Scalar>(0, 0, w);
+    p.t_start_s = t_s;
+    p.inv_step = Scalar(1) / step_s;
     return flags;
   }
 
+  void end_step(bool step_succeeded) {
+    if (step_succeeded) {
+      done_ = step_;
+    } else {
+      step_ = done_;
+    }
+  }
+
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& /*position*/) const {
-    Scalar f = (t_s - t_start_s_) * inv_step_;
+    const Process& p = step_;
+    Scalar f = (t_s - p.t_start_s) * p.inv_step;
     f = f < Scalar(0) ? Scalar(0) : (f > Scalar(1) ? Scalar(1) : f);
-    return from_ + f * (to_ - from_);
+    return p.from + f * (p.to - p.from);
   }
 
   // The random process's state, for snapshots (snapshot.hpp); the
   // configuration (and the axes it gives) comes from the constructor.
   template <class Archive>
   void serialize_state(Archive& a) {
-    rng_.serialize_state(a);
-    a(zu_);
-    a(zv_);
-    a(zw_);
-    a(from_);
-    a(to_);
-    a(t_start_s_);
-    a(inv_step_);
+    Process& p = done_;
+    p.rng.serialize_state(a);
+    a(p.zu);
+    a(p.zv);
+    a(p.zw);
+    a(p.from);
+    a(p.to);
+    a(p.t_start_s);
+    a(p.inv_step);
+    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
   }
 
   template <class Archive>
@@ -4106,7 +4144,7 @@ class DrydenTurbulence {
   }
 
   // The turbulence velocity reached at the end of the current step.
-  const Vector3<Scalar>& latest_m_s() const { return to_; }
+  const Vector3<Scalar>& latest_m_s() const { return step_.to; }
 
   // Integrals Q_n(r) = integral_0^r p^n exp(-2 p) dp, n = 0, 1, 2: the
   // noise covariance of one step (see the top of the file). A series below
@@ -4186,17 +4224,23 @@ class DrydenTurbulence {
     z[1] = z1;
   }
 
+  // The random process and the step's interpolation.
+  struct Process {
+    Xoshiro128StarStar rng{};
+    Scalar zu = 0;
+    Scalar zv[2] = {0, 0};
+    Scalar zw[2] = {0, 0};
+    Vector3<Scalar> from = Vector3<Scalar>::Zero();
+    Vector3<Scalar> to = Vector3<Scalar>::Zero();
+    Scalar t_start_s = 0;
+    Scalar inv_step = 0;
+  };
+
   DrydenConfig<Scalar> config_{};
-  Xoshiro128StarStar rng_{};
-  Scalar zu_ = 0;
-  Scalar zv_[2] = {0, 0};
-  Scalar zw_[2] = {0, 0};
   Vector3<Scalar> u_axis_ = Vector3<Scalar>::UnitX();
   Vector3<Scalar> v_axis_ = Vector3<Scalar>::UnitY();
-  Vector3<Scalar> from_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> to_ = Vector3<Scalar>::Zero();
-  Scalar t_start_s_ = 0;
-  Scalar inv_step_ = 0;
+  Process done_{};  // after the last step that succeeded
+  Process step_{};  // the step in progress (begin_step to end_step)
 };
 
 }  // namespace chutedyn
@@ -4359,10 +4403,11 @@ class OneMinusCosineGust {
 //         step an RK4 start-up step.
 //   ramp  the wind goes linearly from the previous step's sample (at t) to
 //         this one (at t + h): continuous, no restart, one step of delay.
-// A non-finite sample fails the step with Status::wind_not_finite and
-// changes nothing (the simulator keeps its state, this source its samples).
-// begin_step is idempotent in t: a step that failed and is tried again
-// from the same time uses the same start sample.
+// A non-finite sample fails the step with Status::wind_not_finite. Any
+// failed step (a bad sample, or a step the model could not take) changes
+// nothing: the simulator keeps its state and this source the samples of the
+// last step that succeeded, so the next step, with a good sample, ramps from
+// there (the transaction of wind/source.hpp).
 #ifndef CHUTEDYN_INPUT_WIND_HPP
 #define CHUTEDYN_INPUT_WIND_HPP
 
@@ -4392,40 +4437,46 @@ class InputWind {
 
   // Before the first step the wind is the pending sample, constant.
   void reset() {
-    previous_ = from_ = to_ = pending_;
-    t_start_s_ = 0;
-    inv_step_ = 0;
-    have_step_ = false;
+    done_.previous = done_.from = done_.to = pending_;
+    done_.t_start_s = 0;
+    done_.inv_step = 0;
+    done_.have_step = false;
+    step_ = done_;
   }
 
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& /*c*/) {
+    step_ = done_;
     if (!std::isfinite(pending_.sum())) return step_flag::wind_not_finite;
-    // previous_ is the sample of the last completed step: a new step (a new
-    // start time) takes the end sample of the one before; the same step
-    // tried again keeps it.
-    if (!have_step_) {
-      previous_ = pending_;
-    } else if (t_s != t_start_s_) {
-      previous_ = to_;
-    }
+    Steps& s = step_;
+    // The step starts from the end sample of the last step that succeeded
+    // (the first step from its own sample).
+    s.previous = s.have_step ? s.to : pending_;
     std::uint32_t flags = 0;
     if (mode_ == WindInputMode::hold) {
-      if (pending_ != previous_) flags |= step_flag::wind_discontinuity;
-      from_ = pending_;
+      if (pending_ != s.previous) flags |= step_flag::wind_discontinuity;
+      s.from = pending_;
     } else {
-      from_ = previous_;
+      s.from = s.previous;
     }
-    to_ = pending_;
-    t_start_s_ = t_s;
-    inv_step_ = Scalar(1) / step_s;
-    have_step_ = true;
+    s.to = pending_;
+    s.t_start_s = t_s;
+    s.inv_step = Scalar(1) / step_s;
+    s.have_step = true;
     return flags;
   }
 
+  void end_step(bool step_succeeded) {
+    if (step_succeeded) {
+      done_ = step_;
+    } else {
+      step_ = done_;
+    }
+  }
+
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& /*position*/) const {
-    if (mode_ == WindInputMode::hold) return to_;
-    const Scalar f = (t_s - t_start_s_) * inv_step_;
-    return from_ + f * (to_ - from_);
+    if (mode_ == WindInputMode::hold) return step_.to;
+    const Scalar f = (t_s - step_.t_start_s) * step_.inv_step;
+    return step_.from + f * (step_.to - step_.from);
   }
 
   template <class Archive>
@@ -4433,26 +4484,36 @@ class InputWind {
     a(mode_);
   }
 
+  // The samples of the last step that succeeded (between steps they are
+  // also the ones in use).
   template <class Archive>
   void serialize_state(Archive& a) {
     a(pending_);
-    a(previous_);
-    a(from_);
-    a(to_);
-    a(t_start_s_);
-    a(inv_step_);
-    a(have_step_);
+    a(done_.previous);
+    a(done_.from);
+    a(done_.to);
+    a(done_.t_start_s);
+    a(done_.inv_step);
+    a(done_.have_step);
+    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
   }
 
  private:
+  // The samples of a step: its start sample (the end sample of the step
+  // before), the ramp's ends and its time.
+  struct Steps {
+    Vector3<Scalar> previous = Vector3<Scalar>::Zero();
+    Vector3<Scalar> from = Vector3<Scalar>::Zero();
+    Vector3<Scalar> to = Vector3<Scalar>::Zero();
+    Scalar t_start_s = 0;
+    Scalar inv_step = 0;
+    bool have_step = false;
+  };
+
   WindInputMode mode_;
   Vector3<Scalar> pending_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> previous_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> from_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> to_ = Vector3<Scalar>::Zero();
-  Scalar t_start_s_ = 0;
-  Scalar inv_step_ = 0;
-  bool have_step_ = false;
+  Steps done_{};  // after the last step that succeeded
+  Steps step_{};  // the step in progress (begin_step to end_step)
 };
 
 }  // namespace chutedyn
@@ -4608,6 +4669,9 @@ class WindSum {
                parts_);
     return flags;
   }
+  void end_step(bool step_succeeded) {
+    std::apply([&](auto&... p) { (wind_end_step(p, step_succeeded), ...); }, parts_);
+  }
   template <class Archive>
   void serialize_state(Archive& a) {
     std::apply([&](auto&... p) { (wind_serialize_state(p, a), ...); }, parts_);
@@ -4641,7 +4705,7 @@ class WindSum {
 // WindSlots<Source, N> holds up to N sources of one type; WindMixOf<Scalar,
 // Slots...> sums every source in its slots, in order, and forwards every
 // hook of the contract (wind/source.hpp) to every source in them, so a new
-// stateful source type in a mix has its reset, begin_step, snapshots and
+// stateful source type in a mix has its reset, begin_step, end_step, snapshots and
 // fingerprint taken care of. WindMix<Scalar> is the library's mix: one
 // steady wind, one profile, up to kMaxGusts gusts of each kind and one
 // Dryden field.
@@ -4697,6 +4761,10 @@ class WindSlots {
       flags |= wind_begin_step(sources_[i], t_s, step_s, context);
     return flags;
   }
+  void end_step(bool step_succeeded) {
+    for (std::size_t i = 0; i < count_; ++i)
+      wind_end_step(sources_[i], step_succeeded);
+  }
   // Every slot, used or not, so that a snapshot's size does not depend on
   // how the mix is filled (the configuration tells which are used).
   template <class Archive>
@@ -4739,6 +4807,9 @@ class WindMixOf {
     std::uint32_t flags = 0;
     std::apply([&](auto&... s) { ((flags |= s.begin_step(t_s, step_s, context)), ...); }, slots_);
     return flags;
+  }
+  void end_step(bool step_succeeded) {
+    std::apply([&](auto&... s) { (s.end_step(step_succeeded), ...); }, slots_);
   }
   template <class Archive>
   void serialize_state(Archive& a) {
@@ -6227,6 +6298,8 @@ class Simulator {
  private:
   using System = detail::ModelSystem<Scalar, ModelType, Wind, kIntegratedSize>;
 
+  // A failed step: nothing changes but the last result (the wind's own
+  // step is undone by the caller).
   StepResult<Scalar> fail(StepResult<Scalar>& result, std::uint32_t flags) {
     result.flags = flags;
     result.status = status_from_flags(flags);
@@ -6345,8 +6418,12 @@ StepResult<Scalar> Simulator<Scalar, Wind, Form, StepperTag, ModelOptions>::step
   if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
     const WindStepContext<Scalar> context{&state(), now().diag.airspeed_c_m_s()};
     flags = wind_begin_step(wind_, t, h_, context);
-    if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+    if ((flags & step_flag::error_mask) != 0u) {
+      wind_end_step(wind_, false);
+      return fail(result, flags);
+    }
   }
+  // The wind's step, once begun, ends with ours: kept or undone.
   const Current& from = now();
   Current& to = current_[active_ ^ 1u];
   // Every evaluation fills to.diag; the last one is at the state reached.
@@ -6355,7 +6432,9 @@ StepResult<Scalar> Simulator<Scalar, Wind, Form, StepperTag, ModelOptions>::step
   // failed step keeps the old one.
   const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
   flags |= stepper_.step(sys, t, h_, from.point, to.point, restart);
-  if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+  const bool failed = (flags & step_flag::error_mask) != 0u;
+  if constexpr (detail::has_begin_step<Wind, Scalar>::value) wind_end_step(wind_, !failed);
+  if (failed) return fail(result, flags);
   if constexpr (kQuaternion) finish_quaternion_step(from, to);
   active_ ^= 1u;
   ++steps_;

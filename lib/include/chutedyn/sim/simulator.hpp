@@ -284,6 +284,8 @@ class Simulator {
  private:
   using System = detail::ModelSystem<Scalar, ModelType, Wind, kIntegratedSize>;
 
+  // A failed step: nothing changes but the last result (the wind's own
+  // step is undone by the caller).
   StepResult<Scalar> fail(StepResult<Scalar>& result, std::uint32_t flags) {
     result.flags = flags;
     result.status = status_from_flags(flags);
@@ -402,8 +404,12 @@ StepResult<Scalar> Simulator<Scalar, Wind, Form, StepperTag, ModelOptions>::step
   if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
     const WindStepContext<Scalar> context{&state(), now().diag.airspeed_c_m_s()};
     flags = wind_begin_step(wind_, t, h_, context);
-    if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+    if ((flags & step_flag::error_mask) != 0u) {
+      wind_end_step(wind_, false);
+      return fail(result, flags);
+    }
   }
+  // The wind's step, once begun, ends with ours: kept or undone.
   const Current& from = now();
   Current& to = current_[active_ ^ 1u];
   // Every evaluation fills to.diag; the last one is at the state reached.
@@ -412,7 +418,9 @@ StepResult<Scalar> Simulator<Scalar, Wind, Form, StepperTag, ModelOptions>::step
   // failed step keeps the old one.
   const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
   flags |= stepper_.step(sys, t, h_, from.point, to.point, restart);
-  if ((flags & step_flag::error_mask) != 0u) return fail(result, flags);
+  const bool failed = (flags & step_flag::error_mask) != 0u;
+  if constexpr (detail::has_begin_step<Wind, Scalar>::value) wind_end_step(wind_, !failed);
+  if (failed) return fail(result, flags);
   if constexpr (kQuaternion) finish_quaternion_step(from, to);
   active_ ^= 1u;
   ++steps_;

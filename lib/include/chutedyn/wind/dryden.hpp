@@ -21,8 +21,8 @@
 // noise over a step, Q = integral_0^r exp(-2 p) [[1, p], [p, p^2]] dp,
 // through its Cholesky factor. The derivation is in lib/docs/wind.md.
 //
-// The process is advanced once per step (begin_step) and interpolated
-// linearly across the step, so the wind seen by the integrator is continuous
+// The process is advanced once per step (begin_step, kept by end_step(true))
+// and interpolated linearly across the step, so the wind seen by the integrator is continuous
 // and the Adams history stays valid. It starts from calm (zero state) at
 // reset(), like a shaping filter switched on, and reaches its statistics
 // after a few L / V.
@@ -107,13 +107,9 @@ class DrydenTurbulence {
 
   // Back to calm, and the generator back to the seed: a reset run repeats.
   void reset() {
-    rng_.seed_with(config_.seed);
-    zu_ = 0;
-    zv_[0] = zv_[1] = zw_[0] = zw_[1] = 0;
-    from_.setZero();
-    to_.setZero();
-    t_start_s_ = 0;
-    inv_step_ = 0;
+    done_ = Process{};
+    done_.rng.seed_with(config_.seed);
+    step_ = done_;
   }
 
   // The low-altitude scales at altitude h (held in 10..1000 ft).
@@ -132,7 +128,10 @@ class DrydenTurbulence {
     return s;
   }
 
+  // Advances a copy of the process: end_step(true) keeps it.
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& context) {
+    step_ = done_;
+    Process& p = step_;
     std::uint32_t flags = 0;
     const Scalar z1 = context.state != nullptr ? (*context.state)(state::z1) : Scalar(0);
     const Scalar altitude_m = config_.origin_altitude_m - z1;
@@ -145,9 +144,9 @@ class DrydenTurbulence {
     const DrydenScales<Scalar> s = scales(altitude_m);
 
     Scalar n[6];
-    normal_pair(rng_, n[0], n[1]);
-    normal_pair(rng_, n[2], n[3]);
-    normal_pair(rng_, n[4], n[5]);  // n[5] unused: pairs keep the cost fixed
+    normal_pair(p.rng, n[0], n[1]);
+    normal_pair(p.rng, n[2], n[3]);
+    normal_pair(p.rng, n[4], n[5]);  // n[5] unused: pairs keep the cost fixed
 
     // Distance flown through the frozen field over the step, in scale
     // lengths. L_u = L_v, so u and v share r (and its exponential and
@@ -155,40 +154,51 @@ class DrydenTurbulence {
     const Scalar distance_m = step_s * airspeed;
     const StepTransition uv = transition(distance_m / s.length_u_m);
     const StepTransition ww = transition(distance_m / s.length_w_m);
-    zu_ = uv.a * zu_ + uv.sqrt_2q0 * n[0];  // 1 - a^2 = 2 Q_0
-    advance_dryden_pair(zv_, uv, n[1], n[2]);
-    advance_dryden_pair(zw_, ww, n[3], n[4]);
+    p.zu = uv.a * p.zu + uv.sqrt_2q0 * n[0];  // 1 - a^2 = 2 Q_0
+    advance_dryden_pair(p.zv, uv, n[1], n[2]);
+    advance_dryden_pair(p.zw, ww, n[3], n[4]);
 
     const Scalar root3 = Scalar(1.73205080756887729353L);
-    const Scalar u = s.sigma_u_m_s * zu_;
-    const Scalar v = s.sigma_v_m_s * (root3 * zv_[0] + (Scalar(1) - root3) * zv_[1]);
-    const Scalar w = s.sigma_w_m_s * (root3 * zw_[0] + (Scalar(1) - root3) * zw_[1]);
+    const Scalar u = s.sigma_u_m_s * p.zu;
+    const Scalar v = s.sigma_v_m_s * (root3 * p.zv[0] + (Scalar(1) - root3) * p.zv[1]);
+    const Scalar w = s.sigma_w_m_s * (root3 * p.zw[0] + (Scalar(1) - root3) * p.zw[1]);
 
-    from_ = to_;
-    to_ = u * u_axis_ + v * v_axis_ + Vector3<Scalar>(0, 0, w);
-    t_start_s_ = t_s;
-    inv_step_ = Scalar(1) / step_s;
+    p.from = p.to;
+    p.to = u * u_axis_ + v * v_axis_ + Vector3<Scalar>(0, 0, w);
+    p.t_start_s = t_s;
+    p.inv_step = Scalar(1) / step_s;
     return flags;
   }
 
+  void end_step(bool step_succeeded) {
+    if (step_succeeded) {
+      done_ = step_;
+    } else {
+      step_ = done_;
+    }
+  }
+
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& /*position*/) const {
-    Scalar f = (t_s - t_start_s_) * inv_step_;
+    const Process& p = step_;
+    Scalar f = (t_s - p.t_start_s) * p.inv_step;
     f = f < Scalar(0) ? Scalar(0) : (f > Scalar(1) ? Scalar(1) : f);
-    return from_ + f * (to_ - from_);
+    return p.from + f * (p.to - p.from);
   }
 
   // The random process's state, for snapshots (snapshot.hpp); the
   // configuration (and the axes it gives) comes from the constructor.
   template <class Archive>
   void serialize_state(Archive& a) {
-    rng_.serialize_state(a);
-    a(zu_);
-    a(zv_);
-    a(zw_);
-    a(from_);
-    a(to_);
-    a(t_start_s_);
-    a(inv_step_);
+    Process& p = done_;
+    p.rng.serialize_state(a);
+    a(p.zu);
+    a(p.zv);
+    a(p.zw);
+    a(p.from);
+    a(p.to);
+    a(p.t_start_s);
+    a(p.inv_step);
+    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
   }
 
   template <class Archive>
@@ -201,7 +211,7 @@ class DrydenTurbulence {
   }
 
   // The turbulence velocity reached at the end of the current step.
-  const Vector3<Scalar>& latest_m_s() const { return to_; }
+  const Vector3<Scalar>& latest_m_s() const { return step_.to; }
 
   // Integrals Q_n(r) = integral_0^r p^n exp(-2 p) dp, n = 0, 1, 2: the
   // noise covariance of one step (see the top of the file). A series below
@@ -281,17 +291,23 @@ class DrydenTurbulence {
     z[1] = z1;
   }
 
+  // The random process and the step's interpolation.
+  struct Process {
+    Xoshiro128StarStar rng{};
+    Scalar zu = 0;
+    Scalar zv[2] = {0, 0};
+    Scalar zw[2] = {0, 0};
+    Vector3<Scalar> from = Vector3<Scalar>::Zero();
+    Vector3<Scalar> to = Vector3<Scalar>::Zero();
+    Scalar t_start_s = 0;
+    Scalar inv_step = 0;
+  };
+
   DrydenConfig<Scalar> config_{};
-  Xoshiro128StarStar rng_{};
-  Scalar zu_ = 0;
-  Scalar zv_[2] = {0, 0};
-  Scalar zw_[2] = {0, 0};
   Vector3<Scalar> u_axis_ = Vector3<Scalar>::UnitX();
   Vector3<Scalar> v_axis_ = Vector3<Scalar>::UnitY();
-  Vector3<Scalar> from_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> to_ = Vector3<Scalar>::Zero();
-  Scalar t_start_s_ = 0;
-  Scalar inv_step_ = 0;
+  Process done_{};  // after the last step that succeeded
+  Process step_{};  // the step in progress (begin_step to end_step)
 };
 
 }  // namespace chutedyn

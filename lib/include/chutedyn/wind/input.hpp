@@ -12,10 +12,11 @@
 //         step an RK4 start-up step.
 //   ramp  the wind goes linearly from the previous step's sample (at t) to
 //         this one (at t + h): continuous, no restart, one step of delay.
-// A non-finite sample fails the step with Status::wind_not_finite and
-// changes nothing (the simulator keeps its state, this source its samples).
-// begin_step is idempotent in t: a step that failed and is tried again
-// from the same time uses the same start sample.
+// A non-finite sample fails the step with Status::wind_not_finite. Any
+// failed step (a bad sample, or a step the model could not take) changes
+// nothing: the simulator keeps its state and this source the samples of the
+// last step that succeeded, so the next step, with a good sample, ramps from
+// there (the transaction of wind/source.hpp).
 #ifndef CHUTEDYN_INPUT_WIND_HPP
 #define CHUTEDYN_INPUT_WIND_HPP
 
@@ -49,40 +50,46 @@ class InputWind {
 
   // Before the first step the wind is the pending sample, constant.
   void reset() {
-    previous_ = from_ = to_ = pending_;
-    t_start_s_ = 0;
-    inv_step_ = 0;
-    have_step_ = false;
+    done_.previous = done_.from = done_.to = pending_;
+    done_.t_start_s = 0;
+    done_.inv_step = 0;
+    done_.have_step = false;
+    step_ = done_;
   }
 
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& /*c*/) {
+    step_ = done_;
     if (!std::isfinite(pending_.sum())) return step_flag::wind_not_finite;
-    // previous_ is the sample of the last completed step: a new step (a new
-    // start time) takes the end sample of the one before; the same step
-    // tried again keeps it.
-    if (!have_step_) {
-      previous_ = pending_;
-    } else if (t_s != t_start_s_) {
-      previous_ = to_;
-    }
+    Steps& s = step_;
+    // The step starts from the end sample of the last step that succeeded
+    // (the first step from its own sample).
+    s.previous = s.have_step ? s.to : pending_;
     std::uint32_t flags = 0;
     if (mode_ == WindInputMode::hold) {
-      if (pending_ != previous_) flags |= step_flag::wind_discontinuity;
-      from_ = pending_;
+      if (pending_ != s.previous) flags |= step_flag::wind_discontinuity;
+      s.from = pending_;
     } else {
-      from_ = previous_;
+      s.from = s.previous;
     }
-    to_ = pending_;
-    t_start_s_ = t_s;
-    inv_step_ = Scalar(1) / step_s;
-    have_step_ = true;
+    s.to = pending_;
+    s.t_start_s = t_s;
+    s.inv_step = Scalar(1) / step_s;
+    s.have_step = true;
     return flags;
   }
 
+  void end_step(bool step_succeeded) {
+    if (step_succeeded) {
+      done_ = step_;
+    } else {
+      step_ = done_;
+    }
+  }
+
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& /*position*/) const {
-    if (mode_ == WindInputMode::hold) return to_;
-    const Scalar f = (t_s - t_start_s_) * inv_step_;
-    return from_ + f * (to_ - from_);
+    if (mode_ == WindInputMode::hold) return step_.to;
+    const Scalar f = (t_s - step_.t_start_s) * step_.inv_step;
+    return step_.from + f * (step_.to - step_.from);
   }
 
   template <class Archive>
@@ -90,26 +97,36 @@ class InputWind {
     a(mode_);
   }
 
+  // The samples of the last step that succeeded (between steps they are
+  // also the ones in use).
   template <class Archive>
   void serialize_state(Archive& a) {
     a(pending_);
-    a(previous_);
-    a(from_);
-    a(to_);
-    a(t_start_s_);
-    a(inv_step_);
-    a(have_step_);
+    a(done_.previous);
+    a(done_.from);
+    a(done_.to);
+    a(done_.t_start_s);
+    a(done_.inv_step);
+    a(done_.have_step);
+    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
   }
 
  private:
+  // The samples of a step: its start sample (the end sample of the step
+  // before), the ramp's ends and its time.
+  struct Steps {
+    Vector3<Scalar> previous = Vector3<Scalar>::Zero();
+    Vector3<Scalar> from = Vector3<Scalar>::Zero();
+    Vector3<Scalar> to = Vector3<Scalar>::Zero();
+    Scalar t_start_s = 0;
+    Scalar inv_step = 0;
+    bool have_step = false;
+  };
+
   WindInputMode mode_;
   Vector3<Scalar> pending_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> previous_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> from_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> to_ = Vector3<Scalar>::Zero();
-  Scalar t_start_s_ = 0;
-  Scalar inv_step_ = 0;
-  bool have_step_ = false;
+  Steps done_{};  // after the last step that succeeded
+  Steps step_{};  // the step in progress (begin_step to end_step)
 };
 
 }  // namespace chutedyn

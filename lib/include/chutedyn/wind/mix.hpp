@@ -4,7 +4,7 @@
 // WindSlots<Source, N> holds up to N sources of one type; WindMixOf<Scalar,
 // Slots...> sums every source in its slots, in order, and forwards every
 // hook of the contract (wind/source.hpp) to every source in them, so a new
-// stateful source type in a mix has its reset, begin_step, snapshots and
+// stateful source type in a mix has its reset, begin_step, end_step, snapshots and
 // fingerprint taken care of. WindMix<Scalar> is the library's mix: one
 // steady wind, one profile, up to kMaxGusts gusts of each kind and one
 // Dryden field.
@@ -68,6 +68,10 @@ class WindSlots {
       flags |= wind_begin_step(sources_[i], t_s, step_s, context);
     return flags;
   }
+  void end_step(bool step_succeeded) {
+    for (std::size_t i = 0; i < count_; ++i)
+      wind_end_step(sources_[i], step_succeeded);
+  }
   // Every slot, used or not, so that a snapshot's size does not depend on
   // how the mix is filled (the configuration tells which are used).
   template <class Archive>
@@ -110,6 +114,9 @@ class WindMixOf {
     std::uint32_t flags = 0;
     std::apply([&](auto&... s) { ((flags |= s.begin_step(t_s, step_s, context)), ...); }, slots_);
     return flags;
+  }
+  void end_step(bool step_succeeded) {
+    std::apply([&](auto&... s) { (s.end_step(step_succeeded), ...); }, slots_);
   }
   template <class Archive>
   void serialize_state(Archive& a) {

@@ -13,6 +13,9 @@
 //   void reset();                      called by init() and reset()
 //   std::uint32_t begin_step(S t_s, S step_s, const WindStepContext<S>& c);
 //                                      called once before each step
+//   void end_step(bool step_succeeded);
+//                                      called once after it; required of
+//                                      every source with begin_step
 //   template <class A> void serialize_state(A& a);
 //                                      its dynamic state, for snapshots
 //   template <class A> void configuration(A& a) const;
@@ -23,8 +26,12 @@
 // evaluations; the step_flag bits it returns are reported in the step's
 // flags, and step_flag::wind_discontinuity restarts the integration history
 // before the step (so a jump in the wind does not enter the Adams
-// polynomials). A failed step may repeat begin_step from the same time: a
-// source must then give the same wind again. Sources are held by value and
+// polynomials). A step is a transaction: begin_step starts from the state
+// the last successful step (or reset) left and proposes the step's wind;
+// end_step(true) keeps it, end_step(false) goes back to that state. A
+// failed step therefore changes no source (its wind, its next step, its
+// snapshot bytes), and a step tried again gets the same wind from the same
+// inputs. Sources are held by value and
 // called statically: no virtual dispatch in the step. A source that holds
 // other sources (a sum, a sensor's fallback) forwards every hook to each of
 // them with the calls below, which do nothing for a hook a source lacks.
@@ -58,6 +65,12 @@ template <class W, class Scalar>
 struct has_begin_step<W, Scalar,
                       std::void_t<decltype(std::declval<W&>().begin_step(
                           Scalar(), Scalar(), std::declval<const WindStepContext<Scalar>&>()))>>
+    : std::true_type {};
+
+template <class W, class = void>
+struct has_end_step : std::false_type {};
+template <class W>
+struct has_end_step<W, std::void_t<decltype(std::declval<W&>().end_step(bool()))>>
     : std::true_type {};
 
 template <class W, class = void>
@@ -113,6 +126,9 @@ template <class Wind, typename Scalar>
 std::uint32_t wind_begin_step(Wind& wind, Scalar t_s, Scalar step_s,
                               const WindStepContext<Scalar>& context) {
   if constexpr (detail::has_begin_step<Wind, Scalar>::value) {
+    static_assert(detail::has_end_step<Wind>::value,
+                  "a wind source with begin_step() needs end_step(bool): a failed step must be "
+                  "able to undo what begin_step changed (wind/source.hpp)");
     return static_cast<std::uint32_t>(wind.begin_step(t_s, step_s, context));
   } else {
     (void)wind;
@@ -120,6 +136,18 @@ std::uint32_t wind_begin_step(Wind& wind, Scalar t_s, Scalar step_s,
     (void)step_s;
     (void)context;
     return 0u;
+  }
+}
+
+// After the step begun by wind_begin_step: true keeps what it proposed,
+// false goes back to the state before it.
+template <class Wind>
+void wind_end_step(Wind& wind, bool step_succeeded) {
+  if constexpr (detail::has_end_step<Wind>::value) {
+    wind.end_step(step_succeeded);
+  } else {
+    (void)wind;
+    (void)step_succeeded;
   }
 }
 

@@ -48,6 +48,9 @@ class WindSum {
                parts_);
     return flags;
   }
+  void end_step(bool step_succeeded) {
+    std::apply([&](auto&... p) { (wind_end_step(p, step_succeeded), ...); }, parts_);
+  }
   template <class Archive>
   void serialize_state(Archive& a) {
     std::apply([&](auto&... p) { (wind_serialize_state(p, a), ...); }, parts_);

@@ -97,17 +97,14 @@ class SensorWind {
   void reset() {
     if (sensor_.reset != nullptr) sensor_.reset(sensor_.context);
     wind_reset(fallback_);
-    health_ = SensorWindHealth{};
-    have_timestamp_ = have_good_ = have_previous_good_ = last_new_rejected_ = false;
-    last_timestamp_us_ = good_timestamp_us_ = previous_good_timestamp_us_ = 0;
-    since_new_s_ = since_good_s_ = 0;
-    good_ = from_ = to_ = Vector3<Scalar>::Zero();
-    to_is_fallback_ = true;
-    ramp_start_s_ = 0;
-    ramp_inv_s_ = 0;
+    done_ = Track{};
+    step_ = done_;
   }
 
+  // Reads the sensor and chooses the step's wind, on a copy of the
+  // adapter's state that end_step(true) keeps.
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& context) {
+    step_ = done_;
     std::uint32_t flags = 0;
     const Vector3<Scalar> position =
         context.state != nullptr
@@ -122,46 +119,59 @@ class SensorWind {
     const bool fresh = read_and_check(t_s, step_s, flags);
 
     // Choose the target.
-    const bool stale = since_new_s_ > config_.stale_timeout_s;
+    const bool stale = step_.since_new_s > config_.stale_timeout_s;
     if (stale) {
       flags |= sensor_flag::stale;
-      ++health_.stale_steps;
+      ++step_.health.stale_steps;
     }
-    const bool hold = have_good_ && since_good_s_ <= config_.hold_time_s;
+    const bool hold = step_.have_good && step_.since_good_s <= config_.hold_time_s;
     Scalar ramp_s = step_s;
     if (hold) {
-      if (!fresh && (stale || last_new_rejected_ || (flags & sensor_flag::fault_mask) != 0u)) {
+      if (!fresh && (stale || step_.last_new_rejected || (flags & sensor_flag::fault_mask) != 0u)) {
         flags |= sensor_flag::holding_last_good;
-        ++health_.holding_steps;
+        ++step_.health.holding_steps;
       }
-      if (fresh && have_previous_good_) {
+      if (fresh && step_.have_previous_good) {
         const Scalar interval_s =
-            static_cast<Scalar>(good_timestamp_us_ - previous_good_timestamp_us_) * Scalar(1e-6);
+            static_cast<Scalar>(step_.good_timestamp_us - step_.previous_good_timestamp_us) *
+            Scalar(1e-6);
         ramp_s = interval_s > step_s ? interval_s : step_s;
       }
     } else {
       flags |= sensor_flag::using_fallback;
-      ++health_.fallback_steps;
+      ++step_.health.fallback_steps;
     }
-    const bool target_changes = fresh || (hold == to_is_fallback_);
+    const bool target_changes = fresh || (hold == step_.to_is_fallback);
     if (target_changes) {
-      from_ = now_value;
-      to_ = good_;
-      to_is_fallback_ = !hold;
-      ramp_start_s_ = t_s;
-      ramp_inv_s_ = Scalar(1) / ramp_s;
+      step_.from = now_value;
+      step_.to = step_.good;
+      step_.to_is_fallback = !hold;
+      step_.ramp_start_s = t_s;
+      step_.ramp_inv_s = Scalar(1) / ramp_s;
     }
     if (config_.mode == SampleHold::zero_order_hold) {
       // Held at the target from the start of the step: a jump restarts.
-      ramp_inv_s_ = 0;
+      step_.ramp_inv_s = 0;
       const Vector3<Scalar> next_value = current(t_s, position, ignored);
       if ((next_value - now_value).norm() > config_.restart_jump_m_s) {
         flags |= step_flag::wind_discontinuity;
-        ++health_.history_restarts;
+        ++step_.health.history_restarts;
       }
     }
-    health_.last_flags = flags;
+    step_.health.last_flags = flags;
     return flags;
+  }
+
+  // A failed step keeps nothing of its begin_step: not the sample it read
+  // (the sensor's own read is hardware and is not undone; a step tried
+  // again reads again), not its counters, not its ramp.
+  void end_step(bool step_succeeded) {
+    wind_end_step(fallback_, step_succeeded);
+    if (step_succeeded) {
+      done_ = step_;
+    } else {
+      step_ = done_;
+    }
   }
 
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& position,
@@ -178,7 +188,7 @@ class SensorWind {
   // hardware: its own state is not part of the snapshot.
   template <class Archive>
   void serialize_state(Archive& a) {
-    SensorWindHealth& h = health_;
+    SensorWindHealth& h = done_.health;
     a(h.last_flags);
     a(h.samples_accepted);
     a(h.no_sample);
@@ -191,22 +201,23 @@ class SensorWind {
     a(h.holding_steps);
     a(h.fallback_steps);
     a(h.history_restarts);
-    a(have_timestamp_);
-    a(have_good_);
-    a(have_previous_good_);
-    a(last_new_rejected_);
-    a(last_timestamp_us_);
-    a(good_timestamp_us_);
-    a(previous_good_timestamp_us_);
-    a(since_new_s_);
-    a(since_good_s_);
-    a(good_);
-    a(from_);
-    a(to_);
-    a(to_is_fallback_);
-    a(ramp_start_s_);
-    a(ramp_inv_s_);
+    a(done_.have_timestamp);
+    a(done_.have_good);
+    a(done_.have_previous_good);
+    a(done_.last_new_rejected);
+    a(done_.last_timestamp_us);
+    a(done_.good_timestamp_us);
+    a(done_.previous_good_timestamp_us);
+    a(done_.since_new_s);
+    a(done_.since_good_s);
+    a(done_.good);
+    a(done_.from);
+    a(done_.to);
+    a(done_.to_is_fallback);
+    a(done_.ramp_start_s);
+    a(done_.ramp_inv_s);
     wind_serialize_state(fallback_, a);
+    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
   }
 
   // What configures the adapter, for the snapshot fingerprint: the limits,
@@ -223,26 +234,29 @@ class SensorWind {
     wind_configuration(fallback_, a);
   }
 
-  const SensorWindHealth& health() const { return health_; }
+  // The counters of the steps that succeeded.
+  const SensorWindHealth& health() const { return done_.health; }
   const SensorWindConfig<Scalar>& config() const { return config_; }
   Fallback& fallback() { return fallback_; }
 
  private:
   // The wind at (t, position) under the current target and ramp.
   Vector3<Scalar> current(Scalar t_s, const Vector3<Scalar>& position, std::uint32_t& flags) const {
-    const Vector3<Scalar> target = to_is_fallback_ ? wind_at(fallback_, t_s, position, flags) : to_;
+    const Vector3<Scalar> target =
+        step_.to_is_fallback ? wind_at(fallback_, t_s, position, flags) : step_.to;
     if (config_.mode == SampleHold::zero_order_hold) {
-      return to_is_fallback_ ? target : to_;
+      return step_.to_is_fallback ? target : step_.to;
     }
-    Scalar f = (t_s - ramp_start_s_) * ramp_inv_s_;
-    f = (ramp_inv_s_ == Scalar(0) || f > Scalar(1)) ? Scalar(1) : (f < Scalar(0) ? Scalar(0) : f);
-    return from_ + f * (target - from_);
+    Scalar f = (t_s - step_.ramp_start_s) * step_.ramp_inv_s;
+    f = (step_.ramp_inv_s == Scalar(0) || f > Scalar(1)) ? Scalar(1)
+                                                         : (f < Scalar(0) ? Scalar(0) : f);
+    return step_.from + f * (target - step_.from);
   }
 
   // Reads the sensor and checks a new sample; true if one was accepted.
   bool read_and_check(Scalar t_s, Scalar step_s, std::uint32_t& flags) {
-    since_new_s_ += step_s;
-    since_good_s_ += step_s;
+    step_.since_new_s += step_s;
+    step_.since_good_s += step_s;
     chutedyn_wind_sample s{};
     // Simulation time in microseconds (as precise as t itself).
     const Scalar now_us = t_s * Scalar(1e6);
@@ -251,64 +265,73 @@ class SensorWind {
     const chutedyn_wind_read_result r = sensor_.read(sensor_.context, now, &s);
     if (r != CHUTEDYN_WIND_READ_OK) {
       flags |= sensor_flag::no_sample;
-      ++health_.no_sample;
+      ++step_.health.no_sample;
       return false;
     }
-    if (have_timestamp_ && s.timestamp_us == last_timestamp_us_) return false;  // a repeat
-    if (have_timestamp_ && s.timestamp_us < last_timestamp_us_) {
+    if (step_.have_timestamp && s.timestamp_us == step_.last_timestamp_us)
+      return false;  // a repeat
+    if (step_.have_timestamp && s.timestamp_us < step_.last_timestamp_us) {
       flags |= sensor_flag::time_regressed;
-      ++health_.time_regressed;
+      ++step_.health.time_regressed;
       return false;
     }
-    have_timestamp_ = true;
-    last_timestamp_us_ = s.timestamp_us;
-    since_new_s_ = 0;
+    step_.have_timestamp = true;
+    step_.last_timestamp_us = s.timestamp_us;
+    step_.since_new_s = 0;
     const Vector3<Scalar> v(static_cast<Scalar>(s.velocity_earth_m_s[0]),
                             static_cast<Scalar>(s.velocity_earth_m_s[1]),
                             static_cast<Scalar>(s.velocity_earth_m_s[2]));
     std::uint32_t fault = 0;
     if (s.valid == 0u) {
       fault = sensor_flag::invalid;
-      ++health_.invalid;
+      ++step_.health.invalid;
     } else if (!std::isfinite(v.sum())) {
       fault = sensor_flag::not_finite;
-      ++health_.not_finite;
+      ++step_.health.not_finite;
     } else if (v.norm() > config_.max_speed_m_s) {
       fault = sensor_flag::too_large;
-      ++health_.too_large;
-    } else if (have_good_) {
-      const Scalar dt_s = static_cast<Scalar>(s.timestamp_us - good_timestamp_us_) * Scalar(1e-6);
-      if ((v - good_).norm() > config_.max_rate_m_s2 * dt_s) {
+      ++step_.health.too_large;
+    } else if (step_.have_good) {
+      const Scalar dt_s =
+          static_cast<Scalar>(s.timestamp_us - step_.good_timestamp_us) * Scalar(1e-6);
+      if ((v - step_.good).norm() > config_.max_rate_m_s2 * dt_s) {
         fault = sensor_flag::rate_exceeded;
-        ++health_.rate_exceeded;
+        ++step_.health.rate_exceeded;
       }
     }
     flags |= fault;
-    last_new_rejected_ = fault != 0u;
+    step_.last_new_rejected = fault != 0u;
     if (fault != 0u) return false;
-    have_previous_good_ = have_good_;
-    previous_good_timestamp_us_ = good_timestamp_us_;
-    good_ = v;
-    good_timestamp_us_ = s.timestamp_us;
-    have_good_ = true;
-    since_good_s_ = 0;
-    ++health_.samples_accepted;
+    step_.have_previous_good = step_.have_good;
+    step_.previous_good_timestamp_us = step_.good_timestamp_us;
+    step_.good = v;
+    step_.good_timestamp_us = s.timestamp_us;
+    step_.have_good = true;
+    step_.since_good_s = 0;
+    ++step_.health.samples_accepted;
     return true;
   }
+
+  // What the adapter has seen and chosen: its counters, the last good
+  // sample, the ramp.
+  struct Track {
+    SensorWindHealth health{};
+    bool have_timestamp = false, have_good = false, have_previous_good = false,
+         last_new_rejected = false;
+    std::uint64_t last_timestamp_us = 0, good_timestamp_us = 0, previous_good_timestamp_us = 0;
+    Scalar since_new_s = 0, since_good_s = 0;
+    Vector3<Scalar> good = Vector3<Scalar>::Zero();
+    Vector3<Scalar> from = Vector3<Scalar>::Zero();
+    Vector3<Scalar> to = Vector3<Scalar>::Zero();
+    bool to_is_fallback = true;
+    Scalar ramp_start_s = 0, ramp_inv_s = 0;
+  };
 
   chutedyn_wind_sensor sensor_{nullptr, nullptr, nullptr};
   SensorWindConfig<Scalar> config_{};
   Fallback fallback_{};
-  SensorWindHealth health_{};
-  bool have_timestamp_ = false, have_good_ = false, have_previous_good_ = false,
-       last_new_rejected_ = false;
-  std::uint64_t last_timestamp_us_ = 0, good_timestamp_us_ = 0, previous_good_timestamp_us_ = 0;
-  Scalar since_new_s_ = 0, since_good_s_ = 0;
-  Vector3<Scalar> good_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> from_ = Vector3<Scalar>::Zero();
-  Vector3<Scalar> to_ = Vector3<Scalar>::Zero();
-  bool to_is_fallback_ = true;
-  Scalar ramp_start_s_ = 0, ramp_inv_s_ = 0;
+  Track done_{};  // after the last step that succeeded
+  Track step_{};  // the step in progress (begin_step to end_step)
 };
 
 }  // namespace chutedyn::port
