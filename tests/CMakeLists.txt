@@ -35,6 +35,7 @@ add_executable(chutedyn_tests
   aero_test.cpp
   animate_test.cpp
   atmosphere_test.cpp
+  c_api_storage_test.cpp
   case_file_test.cpp
   conservation_test.cpp
   csv_diff_test.cpp

@@ -20,5 +20,6 @@ int main(void) {
     s = chutedyn_step(&sim, wind, NULL);
   if (s == CHUTEDYN_STATUS_OK) s = chutedyn_get_state(&sim, y);
   printf("%s: x1 %.1f m, z1 %.1f m\n", chutedyn_status_name(s), y[CHUTEDYN_X1], y[CHUTEDYN_Z1]);
-  return s == CHUTEDYN_STATUS_OK ? 0 : 1;
+  const chutedyn_status ended = chutedyn_fini(&sim); /* the storage is free again */
+  return s == CHUTEDYN_STATUS_OK && ended == CHUTEDYN_STATUS_OK ? 0 : 1;
 }

@@ -10,6 +10,10 @@
 #include <new>
 #include <type_traits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "chutedyn/chutedyn.hpp"
 
 #ifndef CHUTEDYN_DEFAULT_SCALAR
@@ -27,15 +31,84 @@ using Sim = chutedyn::Simulator<Scalar, Wind, chutedyn::AttitudeForm::euler, chu
 
 constexpr std::uint32_t kMagic = 0x43445349u;  // "ISDC": storage holds a live simulator
 
-// The simulator keeps a view of its table (aero/table_lookup.hpp): the
-// handle holds the table it views, and its own address, so that a copy of
-// the storage (which would view the original's table) is no simulator.
-struct Handle {
+// The storage holds a simulator only when its header says so: the magic,
+// the storage's own address (a copy of the storage, which would view the
+// original's table, is no simulator) and the seal, a 64-bit hash of every
+// byte after the header, renewed by every call that changes the simulator.
+// So no byte pattern in the caller's memory (storage never initialised, a
+// stack frame reused where a simulator was abandoned without
+// chutedyn_fini, a stray write into a live one) is taken for a simulator,
+// short of a one-in-2^64 coincidence: such storage is NOT_INITIALISED.
+struct Header {
   std::uint32_t magic;
-  const Handle* self;
+  std::uint32_t reserved;
+  const void* self;
+  std::uint64_t seal;
+};
+
+// The simulator keeps a view of its table (aero/table_lookup.hpp): the
+// handle holds the table it views.
+struct Handle {
+  Header header;
   Sim sim;
   chutedyn::AeroTableData<Scalar> table;
 };
+
+static_assert(std::is_trivially_destructible<Handle>::value,
+              "storage is reused and abandoned without a destructor call");
+
+// The seal of the bytes after the header: a Fletcher-style pair of sums
+// (a += w, b += a) over 8-byte words in four interleaved lanes, so that it
+// is position-sensitive and the compiler can run the lanes side by side,
+// then a splitmix64 finish of the eight sums. Not cryptographic: it tells a
+// simulator from anything else found in memory (a chance overwrite changes
+// a lane's sum but with odds of 2^-64), not from a forger.
+std::uint64_t seal_of(const unsigned char* storage) {
+  const unsigned char* p = storage + sizeof(Header);
+  const unsigned char* const end = storage + sizeof(Handle);
+  std::uint64_t a[4] = {1, 2, 3, 4}, b[4] = {0, 0, 0, 0};
+#if defined(__SSE2__)
+  // The same sums, two lanes to a register.
+  __m128i a01 = _mm_set_epi64x(2, 1), a23 = _mm_set_epi64x(4, 3);
+  __m128i b01 = _mm_setzero_si128(), b23 = _mm_setzero_si128();
+  for (; end - p >= 32; p += 32) {
+    a01 = _mm_add_epi64(a01, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+    a23 = _mm_add_epi64(a23, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16)));
+    b01 = _mm_add_epi64(b01, a01);
+    b23 = _mm_add_epi64(b23, a23);
+  }
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(a), a01);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(a + 2), a23);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(b), b01);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(b + 2), b23);
+#else
+  const auto word = [](const unsigned char* at) {
+    std::uint64_t w = 0;
+    std::memcpy(&w, at, sizeof w);
+    return w;
+  };
+  for (; end - p >= 32; p += 32) {
+    for (int k = 0; k < 4; ++k) {
+      a[k] += word(p + 8 * k);
+      b[k] += a[k];
+    }
+  }
+#endif
+  for (; p < end; ++p) {
+    a[0] += *p;
+    b[0] += a[0];
+  }
+  std::uint64_t x = 0;
+  for (int k = 0; k < 4; ++k) {
+    x = (x ^ a[k]) * 0xBF58476D1CE4E5B9u;
+    x = (x ^ b[k] ^ (x >> 31)) * 0x94D049BB133111EBu;
+  }
+  return x ^ (x >> 29);
+}
+
+void seal(Handle* h) {
+  h->header.seal = seal_of(reinterpret_cast<const unsigned char*>(h));
+}
 
 // What the header may assume, checked for the scalar this library is built
 // for (a header of the other scalar is refused at run time by the ABI tag).
@@ -103,14 +176,26 @@ void params_to_c(const chutedyn::Parameters<Scalar>& p, chutedyn_params& c) {
 #undef CHUTEDYN_DETAIL_TO_C
 }
 
-// The live simulator in the storage, or null if there is none.
+// The live simulator in the storage, or null if there is none. The header
+// is read as bytes (storage in any state holds no object to read it
+// through), and the storage is a Handle only once all three checks hold.
 Handle* live(chutedyn_sim* sim) {
   if (sim == nullptr) return nullptr;
-  auto* h = reinterpret_cast<Handle*>(sim->storage.bytes);
-  return h->magic == kMagic && h->self == h ? h : nullptr;
+  unsigned char* bytes = sim->storage.bytes;
+  Header header;
+  std::memcpy(&header, bytes, sizeof header);
+  if (header.magic != kMagic || header.reserved != 0u || header.self != bytes ||
+      header.seal != seal_of(bytes))
+    return nullptr;
+  return std::launder(reinterpret_cast<Handle*>(bytes));
 }
 const Handle* live(const chutedyn_sim* sim) {
   return live(const_cast<chutedyn_sim*>(sim));
+}
+
+// Marks the storage as holding no simulator.
+void clear_header(chutedyn_sim* sim) {
+  std::memset(sim->storage.bytes, 0, sizeof(Header));
 }
 
 }  // namespace
@@ -174,9 +259,8 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
   if (reinterpret_cast<std::uintptr_t>(sim) % alignof(Handle) != 0u)
     return CHUTEDYN_STATUS_STORAGE_MISALIGNED;
   // From here on a failure leaves the storage marked as not initialised.
-  auto* mark = reinterpret_cast<std::uint32_t*>(sim->storage.bytes);
-  if (live(sim) != nullptr) live(sim)->sim.~Sim();
-  *mark = 0u;
+  // Whatever it held is not read (a Handle is trivially destructible).
+  clear_header(sim);
   if (params == nullptr || (table == nullptr && grid == nullptr) || initial_state == nullptr ||
       config == nullptr)
     return CHUTEDYN_STATUS_NULL_ARGUMENT;
@@ -186,8 +270,7 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
   if (mapped != CHUTEDYN_STATUS_OK) return mapped;
 
   auto* h = ::new (static_cast<void*>(sim->storage.bytes)) Handle;  // constructed in place
-  h->magic = 0u;
-  h->self = h;
+  h->header = Header{0u, 0u, sim->storage.bytes, 0u};
   chutedyn::AeroGrid<Scalar> view;
   if (table != nullptr) {
     if (table->count > 0u && (table->alpha_rad == nullptr || table->cl == nullptr ||
@@ -232,11 +315,11 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
                        ? h->sim.init(p, h->table, x, config->step_s, wind, config->start_time_s)
                        : h->sim.init(p, view, x, config->step_s, wind, config->start_time_s);
   if (s != Status::ok) {
-    h->sim.~Sim();
-    *mark = 0u;
+    clear_header(sim);
     return to_c(s);
   }
-  h->magic = kMagic;
+  h->header.magic = kMagic;
+  seal(h);
   return CHUTEDYN_STATUS_OK;
 }
 
@@ -267,6 +350,7 @@ chutedyn_status chutedyn_step(chutedyn_sim* sim, const chutedyn_real wind_earth_
   h->sim.wind().set_sample(
       chutedyn::Vector3<Scalar>(wind_earth_m_s[0], wind_earth_m_s[1], wind_earth_m_s[2]));
   const chutedyn::StepResult<Scalar> r = h->sim.step();
+  seal(h);
   if (result != nullptr) {
     result->status = to_c(r.status);
     result->flags = r.flags;
@@ -278,7 +362,9 @@ chutedyn_status chutedyn_reset(chutedyn_sim* sim) {
   if (sim == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
   Handle* h = live(sim);
   if (h == nullptr) return CHUTEDYN_STATUS_NOT_INITIALISED;
-  return to_c(h->sim.reset());
+  const Status s = h->sim.reset();
+  seal(h);
+  return to_c(s);
 }
 
 chutedyn_status chutedyn_get_state(const chutedyn_sim* sim,
@@ -313,7 +399,9 @@ chutedyn_status chutedyn_set_state(chutedyn_sim* sim,
   chutedyn::StateVector<Scalar> y;
   for (int i = 0; i < chutedyn::kStateSize; ++i)
     y(i) = state[i];
-  return to_c(h->sim.set_state(y));
+  const Status s = h->sim.set_state(y);
+  seal(h);
+  return to_c(s);
 }
 
 chutedyn_status chutedyn_get_telemetry(const chutedyn_sim* sim, chutedyn_telemetry* telemetry) {
@@ -346,7 +434,16 @@ chutedyn_status chutedyn_restore(chutedyn_sim* sim, const void* buffer, size_t s
   if (sim == nullptr || buffer == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
   Handle* h = live(sim);
   if (h == nullptr) return CHUTEDYN_STATUS_NOT_INITIALISED;
-  return to_c(h->sim.restore(buffer, size));
+  const Status s = h->sim.restore(buffer, size);
+  seal(h);
+  return to_c(s);
+}
+
+chutedyn_status chutedyn_fini(chutedyn_sim* sim) {
+  if (sim == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
+  const bool was_live = live(sim) != nullptr;
+  clear_header(sim);
+  return was_live ? CHUTEDYN_STATUS_OK : CHUTEDYN_STATUS_NOT_INITIALISED;
 }
 
 }  // extern "C"

@@ -29,7 +29,7 @@ extern "C" {
 #endif
 
 /* The version of this interface (lib/docs/c_api.md says what each changed). */
-#define CHUTEDYN_C_API_VERSION 7
+#define CHUTEDYN_C_API_VERSION 8
 
 /* Every chutedyn_status a function returns is meant to be looked at: the
  * compiler warns where one is ignored (GCC and clang). */
@@ -230,10 +230,21 @@ typedef struct chutedyn_telemetry {
 } chutedyn_telemetry;
 #undef CHUTEDYN_DETAIL_C_TELEMETRY_FIELD
 
-/* Checks the header against the library, the parameters, table and config,
- * computes the model and evaluates the derivatives at the initial state.
- * On any failure *sim is left uninitialised (other calls then return
- * CHUTEDYN_STATUS_NOT_INITIALISED). Call through chutedyn_init(). */
+/* The storage's life: chutedyn_init() (or chutedyn_init_grid()) is the
+ * initialiser, the one call that takes storage in any state (never
+ * initialised, a stack frame reused, a simulator abandoned there) and reads
+ * nothing of it; chutedyn_fini() ends the simulator and clears its marker.
+ * Every other call first checks that the storage holds a live simulator
+ * (its marker, its own address and a 64-bit seal of all its bytes, renewed
+ * by every call that changes it) and returns CHUTEDYN_STATUS_NOT_INITIALISED
+ * otherwise: no byte pattern in the storage leads to undefined behaviour. A
+ * copy of a live chutedyn_sim (memcpy), or one changed by anything but these
+ * calls, is not live.
+ *
+ * chutedyn_init checks the header against the library, the parameters,
+ * table and config, computes the model and evaluates the derivatives at the
+ * initial state. On any failure *sim is left not initialised. Call through
+ * chutedyn_init(). */
 CHUTEDYN_NODISCARD chutedyn_status chutedyn_init_checked(
     uint32_t abi_tag, chutedyn_sim* sim, size_t storage_bytes, const chutedyn_params* params,
     const chutedyn_table* table, const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
@@ -298,6 +309,12 @@ CHUTEDYN_NODISCARD chutedyn_status chutedyn_snapshot(const chutedyn_sim* sim, vo
 /* Everything is checked before anything changes. */
 CHUTEDYN_NODISCARD chutedyn_status chutedyn_restore(chutedyn_sim* sim, const void* buffer,
                                                     size_t size);
+
+/* Ends the simulator in the storage and clears its marker (the storage may
+ * then be reused or freed; other calls return NOT_INITIALISED). OK if it
+ * held a live simulator, CHUTEDYN_STATUS_NOT_INITIALISED if not (the marker
+ * is cleared either way). */
+CHUTEDYN_NODISCARD chutedyn_status chutedyn_fini(chutedyn_sim* sim);
 
 #ifdef __cplusplus
 }
