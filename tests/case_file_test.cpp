@@ -244,7 +244,7 @@ TEST(CaseFileTest, EachProblemIsNamed) {
       {"zero step", [](json& j) { j["integration"]["step"] = 0.0; },
        "integration.step: must be > 0"},
       {"missing table file", [](json& j) { j["canopy"]["aero_table"] = "nowhere.csv"; },
-       "nowhere.csv: cannot open file"},
+       "nowhere.csv: cannot open: No such file"},
   };
   const std::string dir = scratch_dir("bad-cases");
   for (const auto& bad : cases) {
@@ -339,7 +339,7 @@ TEST(CaseFileTest, InvalidJsonIsReported) {
   EXPECT_FALSE(host::load_case(dir + "/case.json", c, error));
   EXPECT_NE(error.find("not valid JSON"), std::string::npos) << error;
   EXPECT_FALSE(host::load_case(dir + "/missing.json", c, error));
-  EXPECT_NE(error.find("missing.json: cannot open file"), std::string::npos) << error;
+  EXPECT_NE(error.find("missing.json: cannot open: No such file"), std::string::npos) << error;
 }
 
 TEST(CliErrorTest, BadCaseExitsNonZeroAndWritesNothing) {

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "case_file.hpp"
 #include "cli_support.hpp"
 #include "plot.hpp"
 #include "test_support.hpp"
@@ -364,6 +365,93 @@ TEST(OutputTargets, AFailedCommandWritesNothing) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_FALSE(exists(dir + "/a.svg"));
   EXPECT_TRUE(staged_leftovers(dir).empty());
+}
+
+// Item 5: the work a command may be asked for is limited (limits.hpp),
+// and each limit is a named exit 2 before any work.
+TEST(InputLimits, TooMuchWorkIsRefusedBeforeItStarts) {
+  const std::string dir = scratch_dir("work");
+  const std::string long_case = write_case(dir, "long.json", "long", [](nlohmann::json& j) {
+    j["integration"]["duration"] = 1e9;  // 1e11 steps: was bad_alloc
+  });
+  const std::string huge_case = write_case(dir, "huge.json", "huge", [](nlohmann::json& j) {
+    j["integration"]["duration"] = 1e300;  // beyond an int64 of steps: was UB
+  });
+  const std::string c = write_case(dir, "c.json", "c");
+  const std::vector<std::string> commands = {
+      "run '" + long_case + "'",
+      "run '" + huge_case + "'",
+      "montecarlo '" + long_case + "' --runs 2",
+      "sensitivity '" + long_case + "'",
+      "compare '" + long_case + "' '" + c + "' --plot '" + dir + "/p'",
+      "run '" + c + "' --step 1e-12",  // never finished
+      "run '" + c + "' -o '" + dir + "/t.csv' --table 1e-9",
+      "montecarlo '" + c + "' --duration 1e6",  // never finished
+      "montecarlo '" + c + "' --runs 1000000 --duration 2000",
+  };
+  for (const std::string& command : commands) {
+    const CliResult r = run_cli(command, dir);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_NE(r.err.find("more than the limit"), std::string::npos) << command << "\n" << r.err;
+  }
+  std::int64_t k = 0;
+  EXPECT_FALSE(host::whole_multiple(1e300, 0.01, k));
+  EXPECT_FALSE(host::whole_multiple(1e20, 1.0, k));  // beyond 2^53 steps
+  EXPECT_TRUE(host::whole_multiple(2000.0, 0.01, k));
+  EXPECT_EQ(k, 200000);
+}
+
+// Items 5, 8 and 13: inputs that are endless, unreadable part-way, folders,
+// binary or with a byte order mark, as the case, its table, diff's or
+// animate's CSV.
+TEST(InputFiles, EveryReaderNamesWhatIsWrongWithItsFile) {
+  const std::string dir = scratch_dir("inputs");
+  const std::string c = write_case(dir, "c.json", "c");
+  ASSERT_EQ(run_cli("run '" + c + "' -o '" + dir + "/run.csv'", dir).exit_code, 0);
+  const auto with_table = [&](const std::string& file, const std::string& table) {
+    return write_case(dir, file, file,
+                      [&](nlohmann::json& j) { j["canopy"]["aero_table"] = table; });
+  };
+  std::ofstream(dir + "/nul.json") << read_text(c) << std::string(1, '\0') << "{\"x\":";
+  std::ofstream(dir + "/nul.csv") << read_text(case_path("flat-circular.csv")) << '\0' << "junk";
+  struct Input {
+    std::string path, message;
+  };
+  const std::vector<Input> inputs = {
+      {"/dev/zero", "larger than 64 MiB"},
+      {"/proc/self/mem", "read error"},  // EIO from the first read
+      {dir, "is a folder"},
+  };
+  for (const Input& in : inputs) {
+    const std::vector<std::string> commands = {
+        "run '" + in.path + "'",
+        "run '" + with_table("t.json", in.path) + "'",
+        "diff '" + in.path + "' '" + dir + "/run.csv'",
+        "animate '" + in.path + "' -o '" + dir + "/a.svg'",
+    };
+    for (const std::string& command : commands) {
+      const CliResult r = run_cli(command, dir);
+      EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+      EXPECT_NE(r.err.find(in.message), std::string::npos) << command << "\n" << r.err;
+    }
+  }
+  // (Random bytes too; read once, as the slowest.)
+  const CliResult random = run_cli("diff /dev/urandom '" + dir + "/run.csv'", dir);
+  EXPECT_EQ(random.exit_code, 2) << random.err;
+  EXPECT_NE(random.err.find("larger than 64 MiB"), std::string::npos) << random.err;
+  for (const std::string& command :
+       {"run '" + dir + "/nul.json'", "run '" + with_table("n.json", dir + "/nul.csv") + "'"}) {
+    const CliResult r = run_cli(command, dir);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_NE(r.err.find("NUL byte"), std::string::npos) << command << "\n" << r.err;
+  }
+  // A byte order mark is taken off every input alike: the same run.
+  const std::string bom = "\xEF\xBB\xBF";
+  std::ofstream(dir + "/bom.csv") << bom << read_text(case_path("flat-circular.csv"));
+  std::ofstream(dir + "/bom.json") << bom << read_text(with_table("b.json", dir + "/bom.csv"));
+  const CliResult r = run_cli("run '" + dir + "/bom.json'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, read_text(dir + "/run.csv"));
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 // only the documented defaults are applied (examples/cases/README.md).
 #include "case_file.hpp"
 
+#include "input_file.hpp"
+#include "limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -502,6 +505,15 @@ bool read_integration(const json& j, Case& c, std::string& err) {
     err = "integration.output_interval: must be a positive multiple of integration.step";
     return false;
   }
+  // The limits first: a duration of 1e300 is too long, not a bad multiple.
+  if (c.duration >= 0) {
+    err = beyond_limit("integration.duration", c.duration / c.step, kMaxStepsPerRun,
+                       "steps of integration.step");
+    if (err.empty())
+      err = beyond_limit("integration.duration", c.duration / c.output_interval + 1, kMaxOutputRows,
+                         "rows of integration.output_interval");
+    if (!err.empty()) return false;
+  }
   if (!(c.duration >= 0) || !whole_multiple(c.duration, c.output_interval, k)) {
     err = "integration.duration: must be a non-negative multiple of integration.output_interval";
     return false;
@@ -550,24 +562,17 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
   return integration != nullptr && read_integration(*integration, c, err);
 }
 
-bool read_file(const std::string& path, std::string& text, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open file";
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  text = ss.str();
-  return true;
-}
-
 }  // namespace
 
 bool whole_multiple(double value, double base, std::int64_t& k) {
   const double q = value / base;
   const double r = std::round(q);
-  if (!(std::isfinite(q) && std::abs(q - r) <= 1e-9 * std::max(1.0, std::abs(q)))) return false;
+  // Beyond 2^53 a double holds no fraction to test, and the conversion
+  // below would overflow: no such multiple is taken.
+  constexpr double kLargestWhole = 9007199254740992.0;
+  if (!(std::isfinite(q) && std::abs(q) <= kLargestWhole &&
+        std::abs(q - r) <= 1e-9 * std::max(1.0, std::abs(q))))
+    return false;
   k = static_cast<std::int64_t>(r);
   return true;
 }
@@ -578,7 +583,7 @@ namespace {
 bool load_numbers(const std::string& path, const std::string& header, std::size_t columns,
                   std::vector<std::vector<double>>& rows, std::string& error) {
   std::string text;
-  if (!read_file(path, text, error)) return false;
+  if (!read_input_file(path, text, error)) return false;
   rows.clear();
   std::istringstream in(text);
   std::string line;
@@ -693,7 +698,7 @@ bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::st
 
 bool load_case(const std::string& path, Case& out, std::string& error) {
   std::string text;
-  if (!read_file(path, text, error)) return false;
+  if (!read_input_file(path, text, error)) return false;
   json root;
   // Every error of the parser is caught, not only a syntax error: a number
   // beyond double's range (1e400, a 400-digit integer) is its out_of_range,

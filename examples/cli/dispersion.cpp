@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "limits.hpp"
 #include "plot.hpp"
 #include "run_case.hpp"
 
@@ -286,6 +287,14 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
     }
     base.duration = o.duration_s;
   }
+  error = beyond_limit("--duration", base.duration / c.step, kMaxStepsPerRun, "steps of a run");
+  if (error.empty())
+    error = beyond_limit("--duration", base.duration / c.output_interval + 1, kMaxOutputRows,
+                         "rows of a run");
+  if (error.empty())
+    error = beyond_limit("montecarlo", static_cast<double>(o.runs) * (base.duration / c.step),
+                         kMaxCampaignSteps, "steps in all (--runs x the steps of a run)");
+  if (!error.empty()) return false;
   const std::vector<DropInput> inputs = drop_inputs(base);
   for (const DropInput& in : inputs)
     out.input_names.push_back(in.name);

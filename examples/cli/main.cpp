@@ -29,6 +29,7 @@
 #include "case_file.hpp"
 #include "csv_diff.hpp"
 #include "dispersion.hpp"
+#include "input_file.hpp"
 #include "modes.hpp"
 #include "output_set.hpp"
 #include "plot.hpp"
@@ -142,18 +143,12 @@ int diff(int argc, char** argv) {
         !(*target >= 0))
       return usage_error("diff: unknown option or bad tolerance '" + arg + "'");
   }
-  std::string text[2];
+  std::string text[2], error;
   for (int k = 0; k < 2; ++k) {
-    FILE* f = std::fopen(argv[2 + k], "rb");
-    if (f == nullptr) {
-      std::fprintf(stderr, "chutedyn: %s: cannot open file\n", argv[2 + k]);
+    if (!read_input_file(argv[2 + k], text[k], error)) {
+      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
       return kExitUsage;
     }
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
-      text[k].append(buf, n);
-    std::fclose(f);
   }
   const CsvDiffResult r = diff_csv(text[0], text[1], tol);
   std::fputs(r.report.c_str(), stdout);
@@ -186,18 +181,11 @@ int animate(int argc, char** argv) {
   outputs.add_input(argv[2]);
   std::string staged;
   if (!stage(outputs, out, staged)) return kExitOutput;
-  std::string text;
-  FILE* f = std::fopen(argv[2], "rb");
-  if (f == nullptr) {
-    std::fprintf(stderr, "chutedyn: %s: cannot open file\n", argv[2]);
+  std::string text, svg, error;
+  if (!read_input_file(argv[2], text, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitUsage;
   }
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
-    text.append(buf, n);
-  std::fclose(f);
-  std::string svg, error;
   if (!animate_svg(text, options, svg, error)) {
     std::fprintf(stderr, "chutedyn: %s: %s\n", argv[2], error.c_str());
     return kExitUsage;

@@ -1,9 +1,10 @@
 #include "run_case.hpp"
 
-#include "chutedyn/analysis.hpp"
-
 #include <cmath>
 #include <cstdio>
+
+#include "chutedyn/analysis.hpp"
+#include "limits.hpp"
 
 namespace chutedyn::host {
 namespace {
@@ -44,6 +45,10 @@ template <typename Scalar, AttitudeForm Form>
 RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::string& error) {
   const double h = o.step_s > 0 ? o.step_s : c.step;
   std::int64_t csv_every = 0, table_every = 0, total = 0;
+  error = beyond_limit("--step", c.duration / h, kMaxStepsPerRun, "steps of the case's duration");
+  if (error.empty() && o.table_interval_s > 0)
+    error = beyond_limit("--table", c.duration / o.table_interval_s + 1, kMaxOutputRows, "rows");
+  if (!error.empty()) return RunStatus::bad_option;
   if (!whole_multiple(c.output_interval, h, csv_every) || csv_every < 1) {
     error = "--step: integration.output_interval must be a multiple of the step";
     return RunStatus::bad_option;
