@@ -4,12 +4,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # Case-file reader, shared by the CLI and the tests.
 add_library(chutedyn_case STATIC cli/case_file.cpp cli/run_case.cpp cli/plot.cpp cli/csv_diff.cpp
-            cli/animate.cpp cli/modes.cpp cli/dispersion.cpp cli/output_set.cpp
-            cli/input_file.cpp)
+            cli/animate.cpp cli/modes.cpp cli/dispersion.cpp cli/output_set.cpp)
 target_include_directories(chutedyn_case PUBLIC cli)
 find_package(Threads REQUIRED)  # the Monte Carlo mode's workers
 target_link_libraries(chutedyn_case
-  PUBLIC chutedyn::chutedyn Threads::Threads
+  PUBLIC chutedyn::chutedyn chutedyn_port_host Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json chutedyn_warnings)
 
 add_executable(chutedyn_cli cli/main.cpp)

@@ -2,7 +2,8 @@
 #   chutedyn::port       C99 NMEA 0183 MWV parser and sensor, the C hook, and the
 #                        C++ adapter and log replay (headers); no heap, builds
 #                        for any target.
-#   chutedyn_port_host   host only: loading wind logs from files.
+#   chutedyn_port_host   host only: reading text files whole and checked,
+#                        loading wind logs from them.
 add_library(chutedyn_port STATIC src/nmea_mwv.c src/sim_uart.c)
 add_library(chutedyn::port ALIAS chutedyn_port)
 target_include_directories(chutedyn_port PUBLIC
@@ -26,7 +27,7 @@ if(CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
 endif()
 
 if(NOT CMAKE_CROSSCOMPILING)
-  add_library(chutedyn_port_host STATIC host/wind_log.cpp)
+  add_library(chutedyn_port_host STATIC host/text_file.cpp host/wind_log.cpp)
   target_link_libraries(chutedyn_port_host PUBLIC chutedyn_port PRIVATE chutedyn_warnings)
 endif()
 

@@ -65,6 +65,7 @@ add_executable(chutedyn_tests
   snapshot_test.cpp
   stability_test.cpp
   stages_test.cpp
+  state_limits_test.cpp
   trainer_frame_test.cpp
   trig_test.cpp
   version_test.cpp

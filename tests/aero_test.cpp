@@ -115,12 +115,12 @@ TYPED_TEST(AeroTest, ATableToOneEightyIsNeverMirrored) {
   AeroTableData<S> t;
   EXPECT_EQ(t.add_point(S(0), S(0), S(1), S(0)), Status::ok);
   EXPECT_EQ(t.add_point(kPi<S> / 2, S(0.5), S(0.5), S(0.1)), Status::ok);
-  EXPECT_EQ(t.add_point(kPi<S>, S(0), S(-1), S(0)), Status::ok);
+  EXPECT_EQ(t.add_point(kPi<S>, S(0), S(1), S(0)), Status::ok);
   AeroCoefficients<S> aero;
   ASSERT_EQ(aero.build(t, S(0)), Status::ok);
   EXPECT_FALSE(aero.lookup(kPi<S>).beyond_table);
-  // CT = CD cos(pi) - CL sin(pi) = (-1)(-1) = 1.
-  EXPECT_NEAR(d(aero.lookup(kPi<S>).ct), 1.0, ulps<S>(8));
+  // CT = CD cos(pi) - CL sin(pi) = (1)(-1) = -1.
+  EXPECT_NEAR(d(aero.lookup(kPi<S>).ct), -1.0, ulps<S>(8));
 }
 
 TYPED_TEST(AeroTest, NonFiniteIncidenceDoesNotIndexOutOfTheTable) {

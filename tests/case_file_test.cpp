@@ -130,7 +130,7 @@ TEST(CaseFileTest, EachProblemIsNamed) {
                       {"duration", 4.0},
                       {"direction", {0, 0, 0}}};
        },
-       "wind.direction: must not be zero"},
+       "wind.direction: must have a length of at least 1e-9"},
       {"1-cos gust without rise time",
        [](json& j) {
          j["wind"] = {{"type", "one_minus_cosine_gust"},
@@ -302,7 +302,7 @@ TEST(CaseFileTest, BadTablesNameTheFileAndLine) {
   const std::vector<BadTable> tables = {
       {"alpha,CL,CD\n0,0,0.8\n", "flat-circular.csv:1: expected the header"},
       {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n5,-0.1,x,0\n",
-       "flat-circular.csv:3: expected 4 finite numbers"},
+       "flat-circular.csv:3: expected 4 finite decimal numbers"},
       {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n5,-0.1,0.7\n", "flat-circular.csv:3: expected 4"},
       {"alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n90,0,0.3,0,7\n",
        "flat-circular.csv:3: unexpected text"},

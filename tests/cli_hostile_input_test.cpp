@@ -16,6 +16,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@
 #include "case_file.hpp"
 #include "cli_support.hpp"
 #include "plot.hpp"
+#include "run_case.hpp"
 #include "test_support.hpp"
 
 namespace chutedyn::test {
@@ -452,6 +454,85 @@ TEST(InputFiles, EveryReaderNamesWhatIsWrongWithItsFile) {
   const CliResult r = run_cli("run '" + dir + "/bom.json'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, read_text(dir + "/run.csv"));
+}
+
+// Items 9, 13 and 14: absurd states, loose numbers and keys, and inputs
+// that only the simulator's init() used to catch are the reader's named
+// errors (exit 2).
+TEST(CaseChecks, AbsurdLooseAndCoreCaughtInputsAreNamedReaderErrors) {
+  const std::string dir = scratch_dir("checks");
+  std::ofstream(dir + "/hex.csv") << "alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n0x5A,0,0.3,0\n";
+  std::ofstream(dir + "/negative-cd.csv") << "alpha_deg,CL,CD,CM_apex\n0,0,0.8,0\n90,0,-0.3,0\n";
+  struct Bad {
+    std::string name;
+    std::function<void(nlohmann::json&)> edit;
+    std::string message;
+  };
+  const std::vector<Bad> bad = {
+      {"theta", [](nlohmann::json& j) { j["initial"]["theta_deg"] = 1e300; },
+       "initial.theta_deg: beyond the plausibility limit"},
+      {"z1", [](nlohmann::json& j) { j["initial"]["z1"] = 1e300; },
+       "initial.z1: beyond the plausibility limit"},
+      {"hex", [&](nlohmann::json& j) { j["canopy"]["aero_table"] = dir + "/hex.csv"; },
+       "finite decimal numbers"},
+      {"negative-cd",
+       [&](nlohmann::json& j) { j["canopy"]["aero_table"] = dir + "/negative-cd.csv"; },
+       "drag coefficient CD is negative"},
+      {"tiny-direction",
+       [](nlohmann::json& j) {
+         j["wind"] = {{"type", "half_sine_gust"},
+                      {"amplitude", 5.0},
+                      {"start", 1.0},
+                      {"duration", 2.0},
+                      {"direction", {1e-320, 0, 0}}};
+       },
+       "wind.direction: must have a length"},
+      {"outside-atmosphere",
+       [](nlohmann::json& j) {
+         j["environment"]["atmosphere"] = "us1976";
+         j["environment"]["origin_altitude_msl"] = 30000.0;
+       },
+       "outside the standard atmosphere"},
+  };
+  for (const Bad& b : bad) {
+    const std::string c = write_case(dir, b.name + ".json", b.name, b.edit);
+    const CliResult r = run_cli("run '" + c + "'", dir);
+    EXPECT_EQ(r.exit_code, 2) << b.name << "\n" << r.err;
+    EXPECT_NE(r.err.find(b.message), std::string::npos) << b.name << "\n" << r.err;
+  }
+  // What init() alone refuses (a case changed after the reader) is a named
+  // input error too, not a failed run.
+  host::Case loaded;
+  std::string error;
+  ASSERT_TRUE(host::load_case(write_case(dir, "late.json", "late"), loaded, error)) << error;
+  loaded.initial[state::theta] = 1e30;
+  host::RunOutput out;
+  EXPECT_EQ(host::run_case(loaded, host::RunOptions{}, out, error), host::RunStatus::bad_input);
+  EXPECT_NE(error.find("the simulator refused the case's inputs: initial state beyond"),
+            std::string::npos)
+      << error;
+  // A key given twice: refused, with its path.
+  std::string text = read_text(write_case(dir, "twice.json", "twice"));
+  text.replace(text.find("\"step\""), 6, "\"step\": 0.02, \"step\"");
+  std::ofstream(dir + "/twice.json") << text;
+  CliResult r = run_cli("run '" + dir + "/twice.json'", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("integration.step: given twice"), std::string::npos) << r.err;
+  // Options: infinite, hexadecimal or NaN numbers are no numbers.
+  const std::string c = write_case(dir, "c.json", "c");
+  for (const char* option : {"--adaptive inf", "--step 0x1p-7", "--step nan"}) {
+    r = run_cli("run '" + c + "' " + std::string(option), dir);
+    EXPECT_EQ(r.exit_code, 2) << option << "\n" << r.err;
+  }
+  // diff: inf is no number of a run's CSV (a file against itself included).
+  ASSERT_EQ(run_cli("run '" + c + "' -o '" + dir + "/run.csv'", dir).exit_code, 0);
+  std::string csv = read_text(dir + "/run.csv");
+  csv.replace(csv.find("\n0,") + 1, 1, "inf");
+  std::ofstream(dir + "/inf.csv") << csv;
+  r = run_cli("diff '" + dir + "/inf.csv' '" + dir + "/inf.csv'", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE((r.out + r.err).find("not a finite decimal number"), std::string::npos)
+      << r.out << r.err;
 }
 
 }  // namespace

@@ -322,13 +322,38 @@ TEST(WindLogTest, ParsesAndReportsBadLinesByNumber) {
   EXPECT_EQ(log.problems[0].message, "not a number");
   EXPECT_EQ(log.problems[1].line, 7u);
   EXPECT_EQ(log.problems[2].line, 9u);
-  EXPECT_EQ(log.problems[2].message, "time must increase from line to line");
+  EXPECT_EQ(log.problems[2].message,
+            "time must increase from line to line by at least 1 microsecond");
   EXPECT_EQ(log.problems[3].line, 10u);
   EXPECT_FALSE(port::host::parse_wind_log("time,u,v,w\n0,1,2,3\n", log));
   EXPECT_EQ(log.problems.back().line, 1u);
   std::string error;
   EXPECT_FALSE(port::host::load_wind_log("/nonexistent/wind.csv", log, error));
   EXPECT_NE(error.find("cannot open"), std::string::npos);
+}
+
+// Issue 20, items 8 and 13: times the microsecond timestamps cannot hold
+// apart or at all, hexadecimal numbers, and files that cannot be read whole.
+TEST(WindLogTest, TimesNumbersAndFilesAreCheckedToTheMicrosecond) {
+  port::host::WindLog log;
+  ASSERT_TRUE(port::host::parse_wind_log(
+      "t,vx,vy,vz\n1e-7,1,0,0\n2e-7,2,0,0\n3e-6,3,0,0\n9.3e12,4,0,0\n4e-6,0x5,0,0\n", log));
+  ASSERT_EQ(log.samples.size(), 2u);  // 1e-7 s (0 us) and 3e-6 s
+  EXPECT_EQ(log.samples[0].timestamp_us, 0u);
+  EXPECT_EQ(log.samples[1].timestamp_us, 3u);
+  ASSERT_EQ(log.problems.size(), 3u);
+  EXPECT_EQ(log.problems[0].line, 3u);  // 2e-7 s is the same microsecond as 1e-7
+  EXPECT_NE(log.problems[0].message.find("at least 1 microsecond"), std::string::npos);
+  EXPECT_EQ(log.problems[1].line, 5u);  // 9.3e12 s: beyond the limit, no overflow
+  EXPECT_NE(log.problems[1].message.find("<= 1e9 s"), std::string::npos);
+  EXPECT_EQ(log.problems[2].message, "not a number");  // 0x5
+  std::string error;
+  EXPECT_FALSE(port::host::load_wind_log("/dev/zero", log, error));
+  EXPECT_NE(error.find("larger than 64 MiB"), std::string::npos) << error;
+  EXPECT_FALSE(port::host::load_wind_log("/proc/self/mem", log, error));
+  EXPECT_NE(error.find("read error"), std::string::npos) << error;
+  EXPECT_FALSE(port::host::load_wind_log("/", log, error));
+  EXPECT_NE(error.find("is a folder"), std::string::npos) << error;
 }
 
 TEST(WindLogTest, ReplayReturnsTheLatestSampleAtOrBeforeNow) {

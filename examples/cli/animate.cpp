@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "decimal.hpp"
+
 namespace chutedyn::host {
 namespace {
 
@@ -60,13 +62,24 @@ bool animate_svg(const std::string& csv_text, const AnimationOptions& options, s
   }
   const double deg = 3.14159265358979323846 / 180.0;
   std::vector<Row> rows;
+  int data_row = 0;
   while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
+    ++data_row;
     const std::vector<std::string> cells = split(line);
     double v[6];
-    for (int k = 0; k < 6; ++k)
-      v[k] = column[k] < cells.size() ? std::strtod(cells[column[k]].c_str(), nullptr)
-                                      : std::numeric_limits<double>::quiet_NaN();
+    for (int k = 0; k < 6; ++k) {
+      const char* end =
+          column[k] < cells.size() ? parse_decimal(cells[column[k]].c_str(), v[k]) : nullptr;
+      while (end != nullptr && (*end == ' ' || *end == '\t'))
+        ++end;
+      if (end == nullptr || *end != '\0') {
+        error = "data row " + std::to_string(data_row) + ": column '" + names[k] +
+                "' is not a finite decimal number";
+        return false;
+      }
+    }
     rows.push_back({v[0], v[1], v[2], v[3] * deg, v[4] * deg, v[5] * deg});
   }
   if (rows.size() < 2) {

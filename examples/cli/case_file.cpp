@@ -3,7 +3,8 @@
 // only the documented defaults are applied (examples/cases/README.md).
 #include "case_file.hpp"
 
-#include "input_file.hpp"
+#include "chutedyn/port/host/text_file.hpp"
+#include "decimal.hpp"
 #include "limits.hpp"
 
 #include <algorithm>
@@ -307,18 +308,54 @@ bool read_aero_paths(const json& j, Case& c, std::string& err) {
 bool read_initial(const json& j, Case& c, std::string& err) {
   Reader r(j, "initial", err);
   auto& x = c.initial;
-  return r.only({"u", "v", "w", "p_deg_s", "q_deg_s", "r_deg_s", "theta_deg", "phi_deg", "psi_deg",
-                 "x1", "y1", "z1"}) &&
-         r.number("u", x[state::u], false) && r.number("v", x[state::v], false) &&
-         r.number("w", x[state::w], false) && r.degrees("p_deg_s", x[state::p]) &&
-         r.degrees("q_deg_s", x[state::q]) && r.degrees("r_deg_s", x[state::r]) &&
-         r.degrees("theta_deg", x[state::theta]) && r.degrees("phi_deg", x[state::phi]) &&
-         r.degrees("psi_deg", x[state::psi]) && r.number("x1", x[state::x1], false) &&
-         r.number("y1", x[state::y1], false) && r.number("z1", x[state::z1], false);
+  if (!(r.only({"u", "v", "w", "p_deg_s", "q_deg_s", "r_deg_s", "theta_deg", "phi_deg", "psi_deg",
+                "x1", "y1", "z1"}) &&
+        r.number("u", x[state::u], false) && r.number("v", x[state::v], false) &&
+        r.number("w", x[state::w], false) && r.degrees("p_deg_s", x[state::p]) &&
+        r.degrees("q_deg_s", x[state::q]) && r.degrees("r_deg_s", x[state::r]) &&
+        r.degrees("theta_deg", x[state::theta]) && r.degrees("phi_deg", x[state::phi]) &&
+        r.degrees("psi_deg", x[state::psi]) && r.number("x1", x[state::x1], false) &&
+        r.number("y1", x[state::y1], false) && r.number("z1", x[state::z1], false)))
+    return false;
+  // The core's plausibility limits (core/state_limits.hpp), named by key.
+  struct Limit {
+    const char* key;
+    int index;
+    double limit;
+    const char* what;
+  };
+  const Limit limits[] = {
+      {"u", state::u, kMaxVelocity_m_s, "1e4 m/s"},
+      {"v", state::v, kMaxVelocity_m_s, "1e4 m/s"},
+      {"w", state::w, kMaxVelocity_m_s, "1e4 m/s"},
+      {"p_deg_s", state::p, kMaxRate_rad_s, "1e3 rad/s"},
+      {"q_deg_s", state::q, kMaxRate_rad_s, "1e3 rad/s"},
+      {"r_deg_s", state::r, kMaxRate_rad_s, "1e3 rad/s"},
+      {"theta_deg", state::theta, kMaxAngle_rad, "1e6 rad"},
+      {"phi_deg", state::phi, kMaxAngle_rad, "1e6 rad"},
+      {"psi_deg", state::psi, kMaxAngle_rad, "1e6 rad"},
+      {"x1", state::x1, kMaxPosition_m, "1e7 m"},
+      {"y1", state::y1, kMaxPosition_m, "1e7 m"},
+      {"z1", state::z1, kMaxPosition_m, "1e7 m"},
+  };
+  for (const Limit& l : limits) {
+    if (std::abs(x[static_cast<std::size_t>(l.index)]) > l.limit) {
+      err = std::string("initial.") + l.key + ": beyond the plausibility limit of " + l.what;
+      return false;
+    }
+  }
+  return true;
 }
 
-bool nonzero(const std::array<double, 3>& v) {
-  return v[0] != 0 || v[1] != 0 || v[2] != 0;
+// A gust's direction is normalised by the core: one of 1e-320 would not
+// survive it (its square is zero), so too short a vector is the reader's
+// error, named, not the core's.
+constexpr double kMinDirectionLength = 1e-9;
+double length(const std::array<double, 3>& v) {
+  const double m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  if (!(m > 0)) return 0;
+  const double a = v[0] / m, b = v[1] / m, c = v[2] / m;
+  return m * std::sqrt(a * a + b * b + c * c);
 }
 
 // One source object; `where` is its dotted name (wind, wind.sources[2]).
@@ -349,7 +386,8 @@ bool read_wind_source(const json& j, const std::string& where, WindSourceSpec& w
           r.vector3("steady", w.steady, false)))
       return false;
     if (!(w.duration > 0)) return fail("duration", "must be > 0");
-    if (!nonzero(w.direction)) return fail("direction", "must not be zero");
+    if (!(length(w.direction) >= kMinDirectionLength))
+      return fail("direction", "must have a length of at least 1e-9 (it gives only a direction)");
     return true;
   }
   if (type == "one_minus_cosine_gust") {
@@ -362,7 +400,8 @@ bool read_wind_source(const json& j, const std::string& where, WindSourceSpec& w
           r.text("shape", shape, false)))
       return false;
     if (!(w.rise_time > 0)) return fail("rise_time", "must be > 0");
-    if (!nonzero(w.direction)) return fail("direction", "must not be zero");
+    if (!(length(w.direction) >= kMinDirectionLength))
+      return fail("direction", "must have a length of at least 1e-9 (it gives only a direction)");
     if (shape != "ramp" && shape != "pulse") return fail("shape", "expected \"ramp\" or \"pulse\"");
     w.pulse = shape == "pulse";
     return true;
@@ -556,6 +595,18 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
     const json* initial = r.object("initial", false);
     if (initial == nullptr || !read_initial(*initial, c, err)) return false;
   }
+  // The standard atmosphere's range at the start, named here by its keys
+  // rather than by the simulator's init().
+  if (c.params.environment.atmosphere == AtmosphereModel::us1976) {
+    const double msl_m = c.params.environment.origin_altitude_msl_m - c.initial[state::z1];
+    using Range = Us1976Atmosphere<double>;
+    if (!(msl_m >= Range::min_altitude_m && msl_m <= Range::max_altitude_m)) {
+      err = "initial.z1: the start is " + std::to_string(msl_m) +
+            " m above mean sea level (environment.origin_altitude_msl - initial.z1), outside "
+            "the standard atmosphere's -5 km to 20 km";
+      return false;
+    }
+  }
   const json* wind = r.object("wind", true);
   if (wind == nullptr || !read_wind(*wind, c, err)) return false;
   const json* integration = r.object("integration", true);
@@ -583,7 +634,7 @@ namespace {
 bool load_numbers(const std::string& path, const std::string& header, std::size_t columns,
                   std::vector<std::vector<double>>& rows, std::string& error) {
   std::string text;
-  if (!read_input_file(path, text, error)) return false;
+  if (!chutedyn::port::host::read_text_file(path, text, error)) return false;
   rows.clear();
   std::istringstream in(text);
   std::string line;
@@ -609,10 +660,9 @@ bool load_numbers(const std::string& path, const std::string& header, std::size_
     std::vector<double> v(columns);
     const char* p = line.c_str();
     for (std::size_t i = 0; i < columns; ++i) {
-      char* end = nullptr;
-      v[i] = std::strtod(p, &end);
-      if (end == p || !std::isfinite(v[i])) {
-        error = where + "expected " + n + " finite numbers (" + header + ")";
+      const char* end = parse_decimal(p, v[i]);
+      if (end == nullptr) {
+        error = where + "expected " + n + " finite decimal numbers (" + header + ")";
         return false;
       }
       p = end;
@@ -696,9 +746,75 @@ bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::st
   return true;
 }
 
+namespace {
+
+// JSON allows a key twice in one object and nlohmann's parser keeps the
+// last: a case written that way would run with a value its author may not
+// have meant. This walk of the parser's events finds the first repeat and
+// its dotted path.
+class RepeatedKeyFinder : public nlohmann::json_sax<json> {
+ public:
+  std::string repeated;  // the path of the first repeated key, or empty
+
+  bool null() override { return value(); }
+  bool boolean(bool /*val*/) override { return value(); }
+  bool number_integer(number_integer_t /*val*/) override { return value(); }
+  bool number_unsigned(number_unsigned_t /*val*/) override { return value(); }
+  bool number_float(number_float_t /*val*/, const string_t& /*s*/) override { return value(); }
+  bool string(string_t& /*val*/) override { return value(); }
+  bool binary(binary_t& /*val*/) override { return value(); }
+  bool start_object(std::size_t /*elements*/) override {
+    levels_.push_back(Level{true, {}, path_of_value()});
+    return true;
+  }
+  bool key(string_t& val) override {
+    Level& level = levels_.back();
+    const std::string path = level.path.empty() ? val : level.path + "." + val;
+    if (std::find(level.keys.begin(), level.keys.end(), val) != level.keys.end()) {
+      repeated = path;
+      return false;  // stops the walk
+    }
+    level.keys.push_back(val);
+    pending_ = path;
+    return true;
+  }
+  bool end_object() override { return end(); }
+  bool start_array(std::size_t /*elements*/) override {
+    levels_.push_back(Level{false, {}, path_of_value()});
+    return true;
+  }
+  bool end_array() override { return end(); }
+  bool parse_error(std::size_t /*position*/, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& /*ex*/) override {
+    return false;
+  }
+
+ private:
+  struct Level {
+    bool object;
+    std::vector<std::string> keys;
+    std::string path;
+  };
+  // The path of the value about to start: its key's, or its array's.
+  std::string path_of_value() {
+    if (levels_.empty()) return {};
+    const Level& level = levels_.back();
+    return level.object ? pending_ : level.path + "[]";
+  }
+  bool value() { return true; }
+  bool end() {
+    levels_.pop_back();
+    return true;
+  }
+  std::vector<Level> levels_;
+  std::string pending_;
+};
+
+}  // namespace
+
 bool load_case(const std::string& path, Case& out, std::string& error) {
   std::string text;
-  if (!read_input_file(path, text, error)) return false;
+  if (!chutedyn::port::host::read_text_file(path, text, error)) return false;
   json root;
   // Every error of the parser is caught, not only a syntax error: a number
   // beyond double's range (1e400, a 400-digit integer) is its out_of_range,
@@ -713,6 +829,13 @@ bool load_case(const std::string& path, Case& out, std::string& error) {
     return false;
   } catch (const json::exception& e) {
     error = path + ": cannot read the JSON: " + e.what();
+    return false;
+  }
+  RepeatedKeyFinder finder;
+  (void)json::sax_parse(text, &finder);  // the text parsed above: only a repeat stops it
+  if (!finder.repeated.empty()) {
+    error = path + ": " + finder.repeated +
+            ": given twice in one object (JSON would keep the last silently)";
     return false;
   }
   Case c;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "decimal.hpp"
 #include "run_case.hpp"
 
 namespace chutedyn::host {
@@ -33,10 +34,10 @@ Table parse(const std::string& text) {
     std::vector<double> row;
     const char* p = line.c_str();
     while (true) {
-      char* end = nullptr;
-      const double v = std::strtod(p, &end);
-      if (end == p) {
-        t.error = "line " + std::to_string(number) + ": not a number";
+      double v = 0;
+      const char* end = parse_decimal(p, v);
+      if (end == nullptr) {
+        t.error = "line " + std::to_string(number) + ": not a finite decimal number";
         return t;
       }
       row.push_back(v);

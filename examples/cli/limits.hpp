@@ -1,6 +1,7 @@
 // How much work one command of the CLI may be asked for (README, "Input
 // limits"). Each is checked before any work starts and refused as a named
-// error (exit 2); the size of an input file is input_file.hpp's.
+// error (exit 2); the size of an input file is
+// port/host/text_file.hpp's.
 #ifndef CHUTEDYN_EXAMPLES_CLI_LIMITS_HPP
 #define CHUTEDYN_EXAMPLES_CLI_LIMITS_HPP
 

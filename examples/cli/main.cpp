@@ -27,9 +27,9 @@
 
 #include "animate.hpp"
 #include "case_file.hpp"
+#include "chutedyn/port/host/text_file.hpp"
 #include "csv_diff.hpp"
 #include "dispersion.hpp"
-#include "input_file.hpp"
 #include "modes.hpp"
 #include "output_set.hpp"
 #include "plot.hpp"
@@ -82,11 +82,14 @@ int usage_error(const std::string& message) {
   return kExitUsage;
 }
 
+// A finite decimal number, the whole of text: strtod alone also takes
+// "inf", "nan" and hexadecimal ("0x5"), none of which an option means.
 bool parse_number(const char* text, double& out) {
+  if (std::strpbrk(text, "xX") != nullptr) return false;
   char* end = nullptr;
   errno = 0;
   out = std::strtod(text, &end);
-  return end != text && *end == '\0' && errno == 0;
+  return end != text && *end == '\0' && errno == 0 && std::isfinite(out);
 }
 
 // Adds an output to the set; false (its message printed) if it is refused.
@@ -145,7 +148,7 @@ int diff(int argc, char** argv) {
   }
   std::string text[2], error;
   for (int k = 0; k < 2; ++k) {
-    if (!read_input_file(argv[2 + k], text[k], error)) {
+    if (!chutedyn::port::host::read_text_file(argv[2 + k], text[k], error)) {
       std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
       return kExitUsage;
     }
@@ -182,7 +185,7 @@ int animate(int argc, char** argv) {
   std::string staged;
   if (!stage(outputs, out, staged)) return kExitOutput;
   std::string text, svg, error;
-  if (!read_input_file(argv[2], text, error)) {
+  if (!chutedyn::port::host::read_text_file(argv[2], text, error)) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitUsage;
   }
@@ -376,7 +379,7 @@ int compare(int argc, char** argv, bool use_float) {
     const RunStatus rs = run_case(cases[i], options, runs[i], error);
     if (rs != RunStatus::ok) {
       std::fprintf(stderr, "chutedyn: %s: %s\n", paths[i].c_str(), error.c_str());
-      return rs == RunStatus::bad_option ? kExitUsage : kExitRun;
+      return rs == RunStatus::bad_input ? kExitUsage : kExitRun;
     }
   }
   std::vector<PlotSeries> series;
@@ -460,7 +463,7 @@ int dispatch(int argc, char** argv) {
   const RunStatus rs = run_case(c, options, run, error);
   if (rs != RunStatus::ok) {
     std::fprintf(stderr, "chutedyn: %s: %s\n", case_path.c_str(), error.c_str());
-    return rs == RunStatus::bad_option ? kExitUsage : kExitRun;
+    return rs == RunStatus::bad_input ? kExitUsage : kExitRun;
   }
   if (run.table_range_left) {
     std::fprintf(stderr,

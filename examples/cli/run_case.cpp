@@ -48,15 +48,15 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
   error = beyond_limit("--step", c.duration / h, kMaxStepsPerRun, "steps of the case's duration");
   if (error.empty() && o.table_interval_s > 0)
     error = beyond_limit("--table", c.duration / o.table_interval_s + 1, kMaxOutputRows, "rows");
-  if (!error.empty()) return RunStatus::bad_option;
+  if (!error.empty()) return RunStatus::bad_input;
   if (!whole_multiple(c.output_interval, h, csv_every) || csv_every < 1) {
     error = "--step: integration.output_interval must be a multiple of the step";
-    return RunStatus::bad_option;
+    return RunStatus::bad_input;
   }
   if (o.table_interval_s > 0 &&
       (!whole_multiple(o.table_interval_s, h, table_every) || table_every < 1)) {
     error = "--table: the interval must be a positive multiple of the step";
-    return RunStatus::bad_option;
+    return RunStatus::bad_input;
   }
   whole_multiple(c.duration, h, total);
   CaseAero<Scalar> aero;  // viewed by the simulator (the grid): outlives it
@@ -70,8 +70,10 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
                       static_cast<Scalar>(h), wind);
     });
   if (s != Status::ok) {
-    error = std::string("initialisation failed: ") + status_name(s);
-    return RunStatus::failed;
+    // Every check of init() is a check of the case's inputs: a named input
+    // error (exit 2), like the reader's own.
+    error = std::string("the simulator refused the case's inputs: ") + status_name(s);
+    return RunStatus::bad_input;
   }
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
@@ -99,7 +101,7 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
   if (o.table_interval_s > 0 &&
       (!whole_multiple(o.table_interval_s, c.output_interval, table_every) || table_every < 1)) {
     error = "--table: with --adaptive the interval must be a multiple of output_interval";
-    return RunStatus::bad_option;
+    return RunStatus::bad_input;
   }
   whole_multiple(c.duration, c.output_interval, total);
   VariableStepOptions<Scalar> vo;
@@ -110,7 +112,7 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
     error =
         "--adaptive: dryden turbulence is advanced once per fixed step; run it without "
         "--adaptive";
-    return RunStatus::bad_option;
+    return RunStatus::bad_input;
   }
   CaseAero<Scalar> aero;  // viewed by the simulator (the grid): outlives it
   Status s = aero.make(c);
@@ -122,8 +124,10 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
       return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c), vo, wind);
     });
   if (s != Status::ok) {
-    error = std::string("initialisation failed: ") + status_name(s);
-    return RunStatus::failed;
+    // Every check of init() is a check of the case's inputs: a named input
+    // error (exit 2), like the reader's own.
+    error = std::string("the simulator refused the case's inputs: ") + status_name(s);
+    return RunStatus::bad_input;
   }
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * c.output_interval;
@@ -150,7 +154,7 @@ RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std
   out = RunOutput{};
   if (options.step_s < 0 || !std::isfinite(options.step_s)) {
     error = "--step: must be > 0";
-    return RunStatus::bad_option;
+    return RunStatus::bad_input;
   }
   const bool quaternion = c.attitude == "quaternion";
   if (options.adaptive_tolerance > 0) {
@@ -158,7 +162,7 @@ RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std
       error =
           "--adaptive: the variable-step mode integrates Euler angles; run the quaternion "
           "attitude with fixed steps";
-      return RunStatus::bad_option;
+      return RunStatus::bad_input;
     }
     return options.use_float ? run_variable<float>(c, options, out, error)
                              : run_variable<double>(c, options, out, error);

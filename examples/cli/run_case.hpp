@@ -36,10 +36,11 @@ struct RunOutput {
 inline constexpr const char* kCsvHeader =
     "t,x1,y1,z1,u,v,w,p,q,r,theta,phi,psi,attitude,alpha_c,airspeed_c";
 
-enum class RunStatus { ok, bad_option, failed };
+enum class RunStatus { ok, bad_input, failed };
 
-// Runs the case. On failure error names the option (bad_option), or the time
-// and status of the step that failed (failed).
+// Runs the case. On failure error names the option or the input the
+// simulator's init() refused (bad_input), or the time and status of the
+// step that failed (failed).
 RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std::string& error);
 
 std::string format_csv(const RunOutput& out, bool use_float);

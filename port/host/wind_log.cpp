@@ -1,9 +1,11 @@
 #include "chutedyn/port/host/wind_log.hpp"
 
+#include "chutedyn/port/host/text_file.hpp"
+
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 namespace chutedyn::port::host {
@@ -26,8 +28,10 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
+// strtod's numbers but hexadecimal ("0x5"): nan and inf stay (a sensor can
+// record them).
 bool number(const std::string& cell, double& out) {
-  if (cell.empty()) return false;
+  if (cell.empty() || cell.find_first_of("xX") != std::string::npos) return false;
   char* end = nullptr;
   errno = 0;
   out = std::strtod(cell.c_str(), &end);
@@ -41,7 +45,8 @@ bool parse_wind_log(const std::string& text, WindLog& out) {
   std::istringstream in(text);
   std::string line;
   std::size_t number_of_line = 0, columns = 0;
-  double last_t = -1;
+  std::uint64_t last_us = 0;
+  bool have_last = false;
   while (std::getline(in, line)) {
     ++number_of_line;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -75,21 +80,26 @@ bool parse_wind_log(const std::string& text, WindLog& out) {
       out.problems.push_back({number_of_line, "not a number"});
       continue;
     }
-    if (!(std::isfinite(v[0]) && v[0] >= 0)) {
-      out.problems.push_back({number_of_line, "time must be finite and >= 0"});
+    if (!(std::isfinite(v[0]) && v[0] >= 0 && v[0] <= kMaxLogTime_s)) {
+      out.problems.push_back({number_of_line, "time must be finite, >= 0 and <= 1e9 s"});
       continue;
     }
-    if (!(v[0] > last_t)) {
-      out.problems.push_back({number_of_line, "time must increase from line to line"});
+    // Samples are timestamped in whole microseconds: two times that round
+    // to the same one (1e-7 and 2e-7 s) are not in order.
+    const auto us = static_cast<std::uint64_t>(std::llround(v[0] * 1e6));
+    if (have_last && !(us > last_us)) {
+      out.problems.push_back(
+          {number_of_line, "time must increase from line to line by at least 1 microsecond"});
       continue;
     }
     if (columns == 5 && v[4] != 0 && v[4] != 1) {
       out.problems.push_back({number_of_line, "valid must be 0 or 1"});
       continue;
     }
-    last_t = v[0];
+    last_us = us;
+    have_last = true;
     chutedyn_wind_sample s{};
-    s.timestamp_us = static_cast<std::uint64_t>(std::llround(v[0] * 1e6));
+    s.timestamp_us = us;
     for (int k = 0; k < 3; ++k)
       s.velocity_earth_m_s[k] = static_cast<float>(v[k + 1]);
     s.valid = v[4] != 0 ? 1u : 0u;
@@ -103,14 +113,9 @@ bool parse_wind_log(const std::string& text, WindLog& out) {
 }
 
 bool load_wind_log(const std::string& path, WindLog& out, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open file";
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (!parse_wind_log(ss.str(), out)) {
+  std::string text;
+  if (!read_text_file(path, text, error)) return false;
+  if (!parse_wind_log(text, out)) {
     error =
         path + ":" + std::to_string(out.problems.back().line) + ": " + out.problems.back().message;
     return false;

@@ -23,6 +23,7 @@
 #include "chutedyn/version.hpp"
 
 #include "chutedyn/core/state.hpp"
+#include "chutedyn/core/state_limits.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 
@@ -34,7 +35,6 @@
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/math/units.hpp"
 
-#include "chutedyn/core/state.hpp"
 #include "chutedyn/model/apparent_mass.hpp"
 #include "chutedyn/model/atmosphere.hpp"
 #include "chutedyn/model/mass_properties.hpp"

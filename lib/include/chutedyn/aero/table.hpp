@@ -54,7 +54,7 @@ struct AeroTableData {
     }
   }
 
-  // At least 2 points, finite, strictly increasing angles from 0 to an end
+  // At least 2 points, finite, CD >= 0, strictly increasing angles from 0 to an end
   // in [90, 180] deg (beyond the last angle the coefficients are mirrored,
   // which needs the table to reach 90 deg; see AeroCoefficients), and the
   // derived coefficients those of the points (table_changed_outside_add_point).
@@ -65,6 +65,8 @@ struct AeroTableData {
       if (!(std::isfinite(alpha_rad[i]) && std::isfinite(cl[i]) && std::isfinite(cd[i]) &&
             std::isfinite(cm_apex[i])))
         return Status::table_value_not_finite;
+      // A drag coefficient below zero is thrust: a sign error, not a canopy.
+      if (cd[i] < Scalar(0)) return Status::table_drag_negative;
     }
     // Angles usually come from degrees: allow the rounding of that conversion.
     const Scalar slack = Scalar(64) * std::numeric_limits<Scalar>::epsilon() * kPi<Scalar>;

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "chutedyn/core/state.hpp"
+#include "chutedyn/core/state_limits.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/integrate/abm4.hpp"
@@ -112,7 +113,9 @@ class VariableStepIntegrator {
     if (!(std::isfinite(o.max_step_s) && o.max_step_s > Scalar(0) && o.max_halvings >= 0 &&
           o.max_halvings <= 40 && std::isfinite(o.initial_step_s) && o.initial_step_s > Scalar(0)))
       return Status::step_size_invalid;
-    if (!(std::isfinite(t0_s) && std::isfinite(y0.sum()))) return Status::initial_state_not_finite;
+    if (!std::isfinite(y0.sum())) return Status::initial_state_not_finite;
+    const Status start = check_start_time(t0_s, o.initial_step_s);
+    if (start != Status::ok) return start;
     options_ = o;
     max_level_ = o.max_halvings;
     min_step_ = std::ldexp(o.max_step_s, -max_level_);
@@ -231,6 +234,8 @@ class VariableStepSimulator {
     s = wind_validate(wind);
     if (s != Status::ok) return s;
     wind_ = wind;
+    s = check_state(initial.to_vector());
+    if (s != Status::ok) return s;
     s = integrator_.init(options, t0_s, initial.to_vector());
     if (s != Status::ok) return s;
     cos_sign_ = detail::cos_theta_sign(integrator_.state());

@@ -93,7 +93,10 @@
   X(EQUATIONS_OF_MOTION_NOT_IN_MODEL, equations_of_motion_not_in_model, 65, "model.equations_of_motion: the simulator's model does not compile these equations in (choose them in its model options, model/options.hpp)") \
   X(ATMOSPHERE_NOT_IN_MODEL, atmosphere_not_in_model, 66, "environment.atmosphere: the simulator's model does not compile this atmosphere in (choose it in its model options, model/options.hpp)") \
   /* Single-angle aerodynamic table, continued */ \
-  X(TABLE_CHANGED_OUTSIDE_ADD_POINT, table_changed_outside_add_point, 67, "canopy.aero_table: its arrays were written other than through add_point (the coefficients it derives no longer match)")
+  X(TABLE_CHANGED_OUTSIDE_ADD_POINT, table_changed_outside_add_point, 67, "canopy.aero_table: its arrays were written other than through add_point (the coefficients it derives no longer match)") \
+  X(INITIAL_STATE_IMPLAUSIBLE, initial_state_implausible, 68, "initial state beyond the plausibility limits (core/state_limits.hpp): |position| > 1e7 m, |velocity| > 1e4 m/s, |rate| > 1e3 rad/s or |angle| > 1e6 rad") \
+  X(START_TIME_TOO_LARGE, start_time_too_large, 69, "start time too large for the step: the scalar's spacing there is more than 1/16 of the step (the time would not advance evenly)") \
+  X(TABLE_DRAG_NEGATIVE, table_drag_negative, 70, "canopy.aero_table: a drag coefficient CD is negative (thrust: a sign error)")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

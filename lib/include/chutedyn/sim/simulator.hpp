@@ -19,6 +19,7 @@
 #include "chutedyn/aero/grid.hpp"
 #include "chutedyn/aero/table.hpp"
 #include "chutedyn/core/state.hpp"
+#include "chutedyn/core/state_limits.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/integrate/abm4.hpp"
@@ -105,7 +106,8 @@ class Simulator {
     if (s != Status::ok) return s;
     s = model_.set_wind_rate_interval(step_s);  // checks step_s
     if (s != Status::ok) return s;
-    if (!std::isfinite(t0_s)) return Status::initial_state_not_finite;
+    s = check_start_time(t0_s, step_s);
+    if (s != Status::ok) return s;
     wind_ = wind;
     h_ = step_s;
     t0_ = t0_s;
@@ -318,7 +320,8 @@ class Simulator {
   }
 
   Status restart_at(Scalar t, const State& y) {
-    if (!std::isfinite(y.sum())) return Status::initial_state_not_finite;
+    const Status plausible = check_state(y);
+    if (plausible != Status::ok) return plausible;
     Diagnostics<Scalar> diag;
     const Scalar sign = detail::cos_theta_sign(y);
     System sys{&model_, &wind_, &diag, sign};

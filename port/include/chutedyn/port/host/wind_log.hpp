@@ -2,11 +2,14 @@
 // once, at load time).
 //
 // Format: CSV with the header `t,vx,vy,vz` or `t,vx,vy,vz,valid`; t in s on
-// the simulation's clock (>= 0, strictly increasing), air velocity in Earth
+// the simulation's clock (0 to kMaxLogTime_s, increasing by at least the
+// microsecond the samples are timestamped in), air velocity in Earth
 // axes in m/s, valid 1 or 0 (default 1). Blank lines and lines starting with
 // '#' are skipped; CRLF is accepted. nan and inf are accepted as values (a
-// sensor can record them; the adapter rejects them in flight). Every other
-// bad line is skipped and reported with its line number.
+// sensor can record them; the adapter rejects them in flight); hexadecimal
+// numbers are not. Every other bad line is skipped and reported with its
+// line number. load_wind_log reads the file through read_text_file
+// (text_file.hpp): its size limit and checks.
 #ifndef CHUTEDYN_PORT_HOST_WIND_LOG_HPP
 #define CHUTEDYN_PORT_HOST_WIND_LOG_HPP
 
@@ -17,6 +20,10 @@
 #include "chutedyn/port/wind_sensor.h"
 
 namespace chutedyn::port::host {
+
+// The latest time a log may hold (32 years; the microsecond timestamps of
+// 9.3e12 s would overflow their conversion).
+inline constexpr double kMaxLogTime_s = 1e9;
 
 struct WindLogProblem {
   std::size_t line = 0;  // 1-based

@@ -1,14 +1,15 @@
-// Reading an input of the CLI (a case, a table or grid, a CSV for diff or
-// animate) whole, with every way it can go wrong named.
-#ifndef CHUTEDYN_EXAMPLES_CLI_INPUT_FILE_HPP
-#define CHUTEDYN_EXAMPLES_CLI_INPUT_FILE_HPP
+// Reading a text file whole, with every way it can go wrong named (host
+// backend): the wind logs here, and every input of the CLI (a case, a
+// table or grid, a CSV for diff or animate).
+#ifndef CHUTEDYN_PORT_HOST_TEXT_FILE_HPP
+#define CHUTEDYN_PORT_HOST_TEXT_FILE_HPP
 
 #include <cstddef>
 #include <string>
 
-namespace chutedyn::host {
+namespace chutedyn::port::host {
 
-// The most an input may hold: far beyond any case, table or recorded run
+// The most a text file may hold: far beyond any case, table or recorded run
 // (a 10^5-row CSV is 15 MB), and small enough that /dev/zero or
 // /dev/urandom given as an input is refused in a moment.
 inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
@@ -19,8 +20,8 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
 // or holds a NUL byte (no input of the tool is binary; text after a NUL
 // would otherwise be ignored by some readers and not others). A UTF-8 byte
 // order mark at the start is removed, for every kind of input alike.
-bool read_input_file(const std::string& path, std::string& text, std::string& error);
+bool read_text_file(const std::string& path, std::string& text, std::string& error);
 
-}  // namespace chutedyn::host
+}  // namespace chutedyn::port::host
 
-#endif  // CHUTEDYN_EXAMPLES_CLI_INPUT_FILE_HPP
+#endif  // CHUTEDYN_PORT_HOST_TEXT_FILE_HPP

@@ -1,4 +1,4 @@
-#include "input_file.hpp"
+#include "chutedyn/port/host/text_file.hpp"
 
 #include <sys/stat.h>
 
@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <cstring>
 
-namespace chutedyn::host {
+namespace chutedyn::port::host {
 
-bool read_input_file(const std::string& path, std::string& text, std::string& error) {
+bool read_text_file(const std::string& path, std::string& text, std::string& error) {
   text.clear();
   FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) {
@@ -53,4 +53,4 @@ bool read_input_file(const std::string& path, std::string& text, std::string& er
   return true;
 }
 
-}  // namespace chutedyn::host
+}  // namespace chutedyn::port::host
