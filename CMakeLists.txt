@@ -39,7 +39,7 @@ option(CHUTEDYN_BUILD_TOOLS "Build the host command-line tool (needs nlohmann-js
        ${_chutedyn_host_default})
 option(CHUTEDYN_BUILD_TESTS "Build the GoogleTest suite (needs googletest)" ${_chutedyn_host_default})
 option(CHUTEDYN_BUILD_BENCH "Build the Catch2 benchmarks (needs catch2)" ${_chutedyn_host_default})
-option(CHUTEDYN_FUZZ "Build the libFuzzer target of the NMEA parser (clang)" OFF)
+option(CHUTEDYN_FUZZ "Build the libFuzzer targets (clang): the NMEA parser; with the tools, the readers (tests/fuzz)" OFF)
 set(CHUTEDYN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
 option(CHUTEDYN_TEST_DEBUG_INFO
@@ -60,6 +60,13 @@ if(CHUTEDYN_SANITIZE)
   add_link_options(-fsanitize=${CHUTEDYN_SANITIZE})
 endif()
 
+# Fuzzing instruments everything built (the readers and the core they
+# drive); the fuzz targets link libFuzzer's main themselves.
+if(CHUTEDYN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The core: header-only, Eigen only.
 add_subdirectory(lib)
 # The wind-sensor hook and its backends.
@@ -67,6 +74,9 @@ add_subdirectory(port)
 
 if(CHUTEDYN_BUILD_TOOLS)
   add_subdirectory(examples)
+  if(CHUTEDYN_FUZZ)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()
 
 if(CHUTEDYN_BUILD_TESTS)

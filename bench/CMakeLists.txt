@@ -30,6 +30,13 @@ set_target_properties(chutedyn_bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH
 target_compile_options(chutedyn_bench PRIVATE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized -Wno-maybe-uninitialized>)
 
+# The soak: 10^8 steps of the reference drops and the energy drift of the
+# conservation case over 10^7 (bench/soak.cpp; CI runs it, RESULTS.md has
+# its figures).
+add_executable(chutedyn_soak soak.cpp)
+target_link_libraries(chutedyn_soak PRIVATE chutedyn_case chutedyn_warnings)
+target_compile_definitions(chutedyn_soak PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # A fixed amount of work for callgrind (bench/callgrind_counts.sh).
 add_executable(chutedyn_step_count step_count.cpp)
 target_link_libraries(chutedyn_step_count PRIVATE chutedyn_case chutedyn_warnings)

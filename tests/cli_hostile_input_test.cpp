@@ -182,6 +182,21 @@ TEST(CaseNumbers, BeyondADoublesRangeAreAReadersErrorInEverySubcommand) {
   }
 }
 
+// A value that is a double but beyond float's range, in a float run: it
+// becomes float's infinity (not a plain cast, undefined behaviour, which
+// the sanitizer build would stop at) and the simulator refuses it by name,
+// a reader's exit 2, before any output is written.
+TEST(CaseNumbers, BeyondFloatsRangeIsRefusedByNameInAFloatRun) {
+  const std::string dir = scratch_dir("beyond-float");
+  const std::string path = write_case(
+      dir, "area.json", "area", [](nlohmann::json& j) { j["payload"]["reference_area"] = 1e300; });
+  const CliResult f = run_cli("run '" + path + "' --scalar float -o '" + dir + "/f.csv'", dir);
+  EXPECT_EQ(f.exit_code, 2) << f.err;
+  EXPECT_NE(f.err.find("the simulator refused the case's inputs"), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("payload"), std::string::npos) << f.err;
+  EXPECT_FALSE(exists(dir + "/f.csv"));
+}
+
 // Standard output into a file the shell limits to 512 bytes (ulimit -f 1,
 // with SIGXFSZ ignored so that a write beyond fails with EFBIG instead of
 // killing the program): an ordinary file standing for a full device.

@@ -143,6 +143,20 @@ TYPED_TEST(ParametersTest, TableChecks) {
   auto t = table_from_degrees<S>({0, 45, 90});
   t.cd[1] = std::numeric_limits<S>::quiet_NaN();
   EXPECT_EQ(t.validate(), Status::table_value_not_finite);
+  // Finite points whose derived coefficients overflow the scalar: a drag
+  // coefficient near its largest value (CN = CL cos + CD sin adds two such
+  // terms), and a steep segment (the slope divides by the angle step).
+  const S top = std::numeric_limits<S>::max();
+  AeroTableData<S> overflowing;  // CN at 45 deg: (CL + CD) / sqrt(2) = 1.41 top
+  ASSERT_EQ(overflowing.add_point(S(0), S(0), S(1), S(0)), Status::ok);
+  ASSERT_EQ(overflowing.add_point(deg_to_rad(S(45)), top, top, S(0)), Status::ok);
+  ASSERT_EQ(overflowing.add_point(deg_to_rad(S(90)), S(0), S(1), S(0)), Status::ok);
+  EXPECT_EQ(overflowing.validate(), Status::table_value_not_finite);
+  AeroTableData<S> steep;  // CD from 0 to a quarter of the largest value in 5 deg
+  ASSERT_EQ(steep.add_point(S(0), S(0), S(0), S(0)), Status::ok);
+  ASSERT_EQ(steep.add_point(deg_to_rad(S(5)), S(0), top / S(4), S(0)), Status::ok);
+  ASSERT_EQ(steep.add_point(deg_to_rad(S(90)), S(0), S(1), S(0)), Status::ok);
+  EXPECT_EQ(steep.validate(), Status::table_value_not_finite);
   AeroTableData<S> full;
   for (std::size_t i = 0; i < kTableCapacity; ++i)
     ASSERT_EQ(full.add_point(S(i), S(0), S(1), S(0)), Status::ok);

@@ -631,10 +631,9 @@ bool whole_multiple(double value, double base, std::int64_t& k) {
 namespace {
 // A CSV of finite numbers under a fixed header (spaces and tabs ignored,
 // blank lines skipped); errors name the file and the line.
-bool load_numbers(const std::string& path, const std::string& header, std::size_t columns,
-                  std::vector<std::vector<double>>& rows, std::string& error) {
-  std::string text;
-  if (!chutedyn::port::host::read_text_file(path, text, error)) return false;
+bool parse_numbers(const std::string& text, const std::string& path, const std::string& header,
+                   std::size_t columns, std::vector<std::vector<double>>& rows,
+                   std::string& error) {
   rows.clear();
   std::istringstream in(text);
   std::string line;
@@ -690,9 +689,10 @@ bool load_numbers(const std::string& path, const std::string& header, std::size_
 }
 }  // namespace
 
-bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error) {
+bool parse_aero_table(const std::string& text, const std::string& path, std::vector<TableRow>& rows,
+                      std::string& error) {
   std::vector<std::vector<double>> numbers;
-  if (!load_numbers(path, "alpha_deg,CL,CD,CM_apex", 4, numbers, error)) return false;
+  if (!parse_numbers(text, path, "alpha_deg,CL,CD,CM_apex", 4, numbers, error)) return false;
   rows.clear();
   for (const auto& v : numbers)
     rows.push_back({v[0], v[1], v[2], v[3]});
@@ -715,9 +715,10 @@ bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::
   return true;
 }
 
-bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::string& error) {
+bool parse_aero_grid(const std::string& text, const std::string& path, std::vector<GridRow>& rows,
+                     std::string& error) {
   std::vector<std::vector<double>> numbers;
-  if (!load_numbers(path, kAeroGridHeader, 8, numbers, error)) return false;
+  if (!parse_numbers(text, path, kAeroGridHeader, 8, numbers, error)) return false;
   rows.clear();
   for (const auto& v : numbers)
     rows.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
@@ -744,6 +745,18 @@ bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::st
     return false;
   }
   return true;
+}
+
+bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error) {
+  std::string text;
+  return chutedyn::port::host::read_text_file(path, text, error) &&
+         parse_aero_table(text, path, rows, error);
+}
+
+bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::string& error) {
+  std::string text;
+  return chutedyn::port::host::read_text_file(path, text, error) &&
+         parse_aero_grid(text, path, rows, error);
 }
 
 namespace {
@@ -812,9 +825,7 @@ class RepeatedKeyFinder : public nlohmann::json_sax<json> {
 
 }  // namespace
 
-bool load_case(const std::string& path, Case& out, std::string& error) {
-  std::string text;
-  if (!chutedyn::port::host::read_text_file(path, text, error)) return false;
+bool parse_case(const std::string& text, const std::string& path, Case& out, std::string& error) {
   json root;
   // Every error of the parser is caught, not only a syntax error: a number
   // beyond double's range (1e400, a 400-digit integer) is its out_of_range,
@@ -853,6 +864,23 @@ bool load_case(const std::string& path, Case& out, std::string& error) {
     error = path + ": " + err;
     return false;
   }
+  // The physical checks of the core, in double, so they are reported here
+  // with the file name before anything runs (and before any table is read).
+  const Status s = c.params.validate();
+  if (s != Status::ok) {
+    error = path + ": " + status_name(s);
+    return false;
+  }
+  out = std::move(c);
+  return true;
+}
+
+bool load_case(const std::string& path, Case& out, std::string& error) {
+  std::string text;
+  Case c;
+  if (!(chutedyn::port::host::read_text_file(path, text, error) &&
+        parse_case(text, path, c, error)))
+    return false;
   if (!c.aero_grid_path.empty()) {
     if (!load_aero_grid(c.aero_grid_path, c.grid, error)) {
       error = path + ": canopy.aero_grid: " + error;
@@ -860,13 +888,6 @@ bool load_case(const std::string& path, Case& out, std::string& error) {
     }
   } else if (!load_aero_table(c.aero_table_path, c.table, error)) {
     error = path + ": canopy.aero_table: " + error;
-    return false;
-  }
-  // The physical checks of the core, in double, so they are reported here
-  // with the file name before anything runs.
-  const Status s = c.params.validate();
-  if (s != Status::ok) {
-    error = path + ": " + status_name(s);
     return false;
   }
   out = std::move(c);

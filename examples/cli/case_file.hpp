@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -63,6 +64,20 @@ struct Case {
   double step = 0, duration = 0, output_interval = 0;
 };
 
+// A case's double in Scalar. A double beyond float's range becomes the
+// infinity of its sign (a plain conversion would be undefined behaviour),
+// which the core's checks then refuse by name as not finite.
+template <typename Scalar>
+Scalar narrow(double x) {
+  static_assert(std::is_floating_point_v<Scalar>, "a floating-point scalar");
+  if constexpr (!std::is_same_v<Scalar, double>) {
+    constexpr double largest = static_cast<double>(std::numeric_limits<Scalar>::max());
+    if (x > largest) return std::numeric_limits<Scalar>::infinity();
+    if (x < -largest) return -std::numeric_limits<Scalar>::infinity();
+  }
+  return static_cast<Scalar>(x);
+}
+
 // k such that value = k * base, if there is one (within rounding): output
 // intervals and durations must be whole numbers of steps.
 bool whole_multiple(double value, double base, std::int64_t& k);
@@ -71,10 +86,20 @@ bool whole_multiple(double value, double base, std::int64_t& k);
 // sets error to a message naming the file, and the key or line.
 bool load_case(const std::string& path, Case& out, std::string& error);
 
+// The same from a case file's text: path names it in messages and is what
+// the table's and grid's paths are resolved against. Reads no other file:
+// the table or grid is left empty (load_case reads it).
+bool parse_case(const std::string& text, const std::string& path, Case& out, std::string& error);
+
 // Reads an aerodynamic table CSV (alpha_deg,CL,CD,CM_apex).
 bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error);
 // Reads a two-angle grid CSV (kAeroGridHeader), alpha-major.
 bool load_aero_grid(const std::string& path, std::vector<GridRow>& rows, std::string& error);
+// The same from the file's text (path names it in messages).
+bool parse_aero_table(const std::string& text, const std::string& path, std::vector<TableRow>& rows,
+                      std::string& error);
+bool parse_aero_grid(const std::string& text, const std::string& path, std::vector<GridRow>& rows,
+                     std::string& error);
 
 // The case's parameters in Scalar, field by field.
 template <typename Scalar>
@@ -83,7 +108,11 @@ Parameters<Scalar> make_parameters(const Case& c) {
   for_each_parameter(
       [](const ParameterField& /*field*/, auto& to, const auto& from) {
         using T = std::remove_reference_t<decltype(to)>;
-        to = static_cast<T>(from);
+        if constexpr (std::is_floating_point_v<T>) {
+          to = narrow<T>(from);
+        } else {
+          to = static_cast<T>(from);
+        }
       },
       p, c.params);
   return p;
@@ -93,9 +122,8 @@ template <typename Scalar>
 Status make_table(const Case& c, AeroTableData<Scalar>& table) {
   table = AeroTableData<Scalar>{};
   for (const TableRow& r : c.table) {
-    const Status s =
-        table.add_point(deg_to_rad(static_cast<Scalar>(r.alpha_deg)), static_cast<Scalar>(r.cl),
-                        static_cast<Scalar>(r.cd), static_cast<Scalar>(r.cm_apex));
+    const Status s = table.add_point(deg_to_rad(narrow<Scalar>(r.alpha_deg)), narrow<Scalar>(r.cl),
+                                     narrow<Scalar>(r.cd), narrow<Scalar>(r.cm_apex));
     if (s != Status::ok) return s;
   }
   return table.validate();
@@ -115,7 +143,7 @@ struct HostGrid {
 template <typename Scalar>
 Status make_grid_from_rows(const std::vector<GridRow>& rows, HostGrid<Scalar>& g) {
   g = HostGrid<Scalar>{};
-  const auto s = [](double x) { return static_cast<Scalar>(x); };
+  const auto s = [](double x) { return narrow<Scalar>(x); };
   for (const GridRow& r : rows) {
     // Degrees converted in Scalar, as make_table does.
     const Scalar alpha = deg_to_rad(s(r.alpha_deg)), azimuth = deg_to_rad(s(r.azimuth_deg));
@@ -152,7 +180,7 @@ struct CaseAero {
 
 template <typename Scalar>
 InitialState<Scalar> make_initial_state(const Case& c) {
-  const auto s = [&](int i) { return static_cast<Scalar>(c.initial[static_cast<size_t>(i)]); };
+  const auto s = [&](int i) { return narrow<Scalar>(c.initial[static_cast<size_t>(i)]); };
   InitialState<Scalar> x;
   x.u_m_s = s(state::u);
   x.v_m_s = s(state::v);
@@ -173,7 +201,7 @@ InitialState<Scalar> make_initial_state(const Case& c) {
 template <typename Scalar>
 Status make_wind(const Case& c, WindMix<Scalar>& mix) {
   mix = WindMix<Scalar>{};
-  const auto s = [](double x) { return static_cast<Scalar>(x); };
+  const auto s = [](double x) { return narrow<Scalar>(x); };
   const auto v = [&](const std::array<double, 3>& a) {
     return Vector3<Scalar>(s(a[0]), s(a[1]), s(a[2]));
   };

@@ -67,7 +67,7 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
   if (s == Status::ok)
     s = aero.with([&](const auto& data) {
       return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c),
-                      static_cast<Scalar>(h), wind);
+                      narrow<Scalar>(h), wind);
     });
   if (s != Status::ok) {
     // Every check of init() is a check of the case's inputs: a named input
@@ -105,9 +105,9 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
   }
   whole_multiple(c.duration, c.output_interval, total);
   VariableStepOptions<Scalar> vo;
-  vo.max_step_s = static_cast<Scalar>(c.output_interval);
-  vo.initial_step_s = static_cast<Scalar>(o.step_s > 0 ? o.step_s : c.step);
-  vo.absolute_tolerance = static_cast<Scalar>(o.adaptive_tolerance);
+  vo.max_step_s = narrow<Scalar>(c.output_interval);
+  vo.initial_step_s = narrow<Scalar>(o.step_s > 0 ? o.step_s : c.step);
+  vo.absolute_tolerance = narrow<Scalar>(o.adaptive_tolerance);
   if (case_has_turbulence(c)) {
     error =
         "--adaptive: dryden turbulence is advanced once per fixed step; run it without "
@@ -132,7 +132,7 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * c.output_interval;
     if (k > 0) {
-      s = sim.advance_to(static_cast<Scalar>(t));
+      s = sim.advance_to(narrow<Scalar>(t));
       if (s != Status::ok) {
         error = failure(static_cast<double>(sim.time_s()), s);
         return RunStatus::failed;

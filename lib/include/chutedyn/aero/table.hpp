@@ -56,8 +56,11 @@ struct AeroTableData {
 
   // At least 2 points, finite, CD >= 0, strictly increasing angles from 0 to an end
   // in [90, 180] deg (beyond the last angle the coefficients are mirrored,
-  // which needs the table to reach 90 deg; see AeroCoefficients), and the
-  // derived coefficients those of the points (table_changed_outside_add_point).
+  // which needs the table to reach 90 deg; see AeroCoefficients), the
+  // derived coefficients and slopes finite in Scalar too (coefficients
+  // near the scalar's largest value, or two angles a rounding apart, make
+  // them overflow: table_value_not_finite), and those of the points
+  // (table_changed_outside_add_point).
   Status validate() const {
     if (count < 2) return Status::table_too_short;
     if (count > kTableCapacity) return Status::table_too_long;
@@ -82,11 +85,14 @@ struct AeroTableData {
     for (std::size_t i = 0; i < count; ++i) {
       Scalar n = 0, t = 0;
       node(alpha_rad[i], cl[i], cd[i], n, t);
+      if (!(std::isfinite(n) && std::isfinite(t))) return Status::table_value_not_finite;
       if (!(n == cn_[i] && t == ct_[i])) return Status::table_changed_outside_add_point;
     }
     for (std::size_t i = 0; i + 1 < count; ++i) {
       Scalar dn = 0, dt = 0, dm = 0;
       segment(i, dn, dt, dm);
+      if (!(std::isfinite(dn) && std::isfinite(dt) && std::isfinite(dm)))
+        return Status::table_value_not_finite;
       if (!(dn == dcn_[i] && dt == dct_[i] && dm == dcm_apex_[i]))
         return Status::table_changed_outside_add_point;
     }

@@ -47,6 +47,7 @@
 #include "chutedyn/math/units.hpp"
 #include "chutedyn/wind/flags.hpp"
 #include "chutedyn/wind/source.hpp"
+#include "chutedyn/wind/step_state.hpp"
 
 namespace chutedyn {
 
@@ -107,9 +108,9 @@ class DrydenTurbulence {
 
   // Back to calm, and the generator back to the seed: a reset run repeats.
   void reset() {
-    done_ = Process{};
-    done_.rng.seed_with(config_.seed);
-    step_ = done_;
+    Process p{};
+    p.rng.seed_with(config_.seed);
+    process_.reset(p);
   }
 
   // The low-altitude scales at altitude h (held in 10..1000 ft).
@@ -130,8 +131,7 @@ class DrydenTurbulence {
 
   // Advances a copy of the process: end_step(true) keeps it.
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& context) {
-    step_ = done_;
-    Process& p = step_;
+    Process& p = process_.begin();
     std::uint32_t flags = 0;
     const Scalar z1 = context.state != nullptr ? (*context.state)(state::z1) : Scalar(0);
     const Scalar altitude_m = config_.origin_altitude_m - z1;
@@ -170,16 +170,10 @@ class DrydenTurbulence {
     return flags;
   }
 
-  void end_step(bool step_succeeded) {
-    if (step_succeeded) {
-      done_ = step_;
-    } else {
-      step_ = done_;
-    }
-  }
+  void end_step(bool step_succeeded) { process_.end(step_succeeded); }
 
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& /*position*/) const {
-    const Process& p = step_;
+    const Process& p = process_.working();
     Scalar f = (t_s - p.t_start_s) * p.inv_step;
     f = f < Scalar(0) ? Scalar(0) : (f > Scalar(1) ? Scalar(1) : f);
     return p.from + f * (p.to - p.from);
@@ -189,7 +183,7 @@ class DrydenTurbulence {
   // configuration (and the axes it gives) comes from the constructor.
   template <class Archive>
   void serialize_state(Archive& a) {
-    Process& p = done_;
+    Process& p = process_.kept();
     p.rng.serialize_state(a);
     a(p.zu);
     a(p.zv);
@@ -198,7 +192,7 @@ class DrydenTurbulence {
     a(p.to);
     a(p.t_start_s);
     a(p.inv_step);
-    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
+    if constexpr (Archive::loading) process_.loaded();  // a restore: the state in use too
   }
 
   template <class Archive>
@@ -211,7 +205,7 @@ class DrydenTurbulence {
   }
 
   // The turbulence velocity reached at the end of the current step.
-  const Vector3<Scalar>& latest_m_s() const { return step_.to; }
+  const Vector3<Scalar>& latest_m_s() const { return process_.working().to; }
 
   // Integrals Q_n(r) = integral_0^r p^n exp(-2 p) dp, n = 0, 1, 2: the
   // noise covariance of one step (see the top of the file). A series below
@@ -306,8 +300,7 @@ class DrydenTurbulence {
   DrydenConfig<Scalar> config_{};
   Vector3<Scalar> u_axis_ = Vector3<Scalar>::UnitX();
   Vector3<Scalar> v_axis_ = Vector3<Scalar>::UnitY();
-  Process done_{};  // after the last step that succeeded
-  Process step_{};  // the step in progress (begin_step to end_step)
+  StepState<Process> process_;
 };
 
 }  // namespace chutedyn

@@ -27,6 +27,7 @@
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/wind/source.hpp"
+#include "chutedyn/wind/step_state.hpp"
 
 namespace chutedyn {
 
@@ -50,17 +51,14 @@ class InputWind {
 
   // Before the first step the wind is the pending sample, constant.
   void reset() {
-    done_.previous = done_.from = done_.to = pending_;
-    done_.t_start_s = 0;
-    done_.inv_step = 0;
-    done_.have_step = false;
-    step_ = done_;
+    Steps r;
+    r.previous = r.from = r.to = pending_;
+    steps_.reset(r);
   }
 
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& /*c*/) {
-    step_ = done_;
+    Steps& s = steps_.begin();
     if (!std::isfinite(pending_.sum())) return step_flag::wind_not_finite;
-    Steps& s = step_;
     // The step starts from the end sample of the last step that succeeded
     // (the first step from its own sample).
     s.previous = s.have_step ? s.to : pending_;
@@ -78,18 +76,13 @@ class InputWind {
     return flags;
   }
 
-  void end_step(bool step_succeeded) {
-    if (step_succeeded) {
-      done_ = step_;
-    } else {
-      step_ = done_;
-    }
-  }
+  void end_step(bool step_succeeded) { steps_.end(step_succeeded); }
 
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& /*position*/) const {
-    if (mode_ == WindInputMode::hold) return step_.to;
-    const Scalar f = (t_s - step_.t_start_s) * step_.inv_step;
-    return step_.from + f * (step_.to - step_.from);
+    const Steps& s = steps_.working();
+    if (mode_ == WindInputMode::hold) return s.to;
+    const Scalar f = (t_s - s.t_start_s) * s.inv_step;
+    return s.from + f * (s.to - s.from);
   }
 
   template <class Archive>
@@ -101,14 +94,15 @@ class InputWind {
   // also the ones in use).
   template <class Archive>
   void serialize_state(Archive& a) {
+    Steps& s = steps_.kept();
     a(pending_);
-    a(done_.previous);
-    a(done_.from);
-    a(done_.to);
-    a(done_.t_start_s);
-    a(done_.inv_step);
-    a(done_.have_step);
-    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
+    a(s.previous);
+    a(s.from);
+    a(s.to);
+    a(s.t_start_s);
+    a(s.inv_step);
+    a(s.have_step);
+    if constexpr (Archive::loading) steps_.loaded();  // a restore: the state in use too
   }
 
  private:
@@ -125,8 +119,7 @@ class InputWind {
 
   WindInputMode mode_;
   Vector3<Scalar> pending_ = Vector3<Scalar>::Zero();
-  Steps done_{};  // after the last step that succeeded
-  Steps step_{};  // the step in progress (begin_step to end_step)
+  StepState<Steps> steps_;
 };
 
 }  // namespace chutedyn

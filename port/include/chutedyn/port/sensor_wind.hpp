@@ -50,6 +50,7 @@
 #include "chutedyn/port/wind_sensor.h"
 #include "chutedyn/wind/source.hpp"
 #include "chutedyn/wind/steady.hpp"
+#include "chutedyn/wind/step_state.hpp"
 
 namespace chutedyn::port {
 
@@ -97,14 +98,13 @@ class SensorWind {
   void reset() {
     if (sensor_.reset != nullptr) sensor_.reset(sensor_.context);
     wind_reset(fallback_);
-    done_ = Track{};
-    step_ = done_;
+    track_.reset(Track{});
   }
 
   // Reads the sensor and chooses the step's wind, on a copy of the
   // adapter's state that end_step(true) keeps.
   std::uint32_t begin_step(Scalar t_s, Scalar step_s, const WindStepContext<Scalar>& context) {
-    step_ = done_;
+    Track& w = track_.begin();
     std::uint32_t flags = 0;
     const Vector3<Scalar> position =
         context.state != nullptr
@@ -119,46 +119,45 @@ class SensorWind {
     const bool fresh = read_and_check(t_s, step_s, flags);
 
     // Choose the target.
-    const bool stale = step_.since_new_s > config_.stale_timeout_s;
+    const bool stale = w.since_new_s > config_.stale_timeout_s;
     if (stale) {
       flags |= sensor_flag::stale;
-      ++step_.health.stale_steps;
+      ++w.health.stale_steps;
     }
-    const bool hold = step_.have_good && step_.since_good_s <= config_.hold_time_s;
+    const bool hold = w.have_good && w.since_good_s <= config_.hold_time_s;
     Scalar ramp_s = step_s;
     if (hold) {
-      if (!fresh && (stale || step_.last_new_rejected || (flags & sensor_flag::fault_mask) != 0u)) {
+      if (!fresh && (stale || w.last_new_rejected || (flags & sensor_flag::fault_mask) != 0u)) {
         flags |= sensor_flag::holding_last_good;
-        ++step_.health.holding_steps;
+        ++w.health.holding_steps;
       }
-      if (fresh && step_.have_previous_good) {
+      if (fresh && w.have_previous_good) {
         const Scalar interval_s =
-            static_cast<Scalar>(step_.good_timestamp_us - step_.previous_good_timestamp_us) *
-            Scalar(1e-6);
+            static_cast<Scalar>(w.good_timestamp_us - w.previous_good_timestamp_us) * Scalar(1e-6);
         ramp_s = interval_s > step_s ? interval_s : step_s;
       }
     } else {
       flags |= sensor_flag::using_fallback;
-      ++step_.health.fallback_steps;
+      ++w.health.fallback_steps;
     }
-    const bool target_changes = fresh || (hold == step_.to_is_fallback);
+    const bool target_changes = fresh || (hold == w.to_is_fallback);
     if (target_changes) {
-      step_.from = now_value;
-      step_.to = step_.good;
-      step_.to_is_fallback = !hold;
-      step_.ramp_start_s = t_s;
-      step_.ramp_inv_s = Scalar(1) / ramp_s;
+      w.from = now_value;
+      w.to = w.good;
+      w.to_is_fallback = !hold;
+      w.ramp_start_s = t_s;
+      w.ramp_inv_s = Scalar(1) / ramp_s;
     }
     if (config_.mode == SampleHold::zero_order_hold) {
       // Held at the target from the start of the step: a jump restarts.
-      step_.ramp_inv_s = 0;
+      w.ramp_inv_s = 0;
       const Vector3<Scalar> next_value = current(t_s, position, ignored);
       if ((next_value - now_value).norm() > config_.restart_jump_m_s) {
         flags |= step_flag::wind_discontinuity;
-        ++step_.health.history_restarts;
+        ++w.health.history_restarts;
       }
     }
-    step_.health.last_flags = flags;
+    w.health.last_flags = flags;
     return flags;
   }
 
@@ -167,11 +166,7 @@ class SensorWind {
   // again reads again), not its counters, not its ramp.
   void end_step(bool step_succeeded) {
     wind_end_step(fallback_, step_succeeded);
-    if (step_succeeded) {
-      done_ = step_;
-    } else {
-      step_ = done_;
-    }
+    track_.end(step_succeeded);
   }
 
   Vector3<Scalar> operator()(Scalar t_s, const Vector3<Scalar>& position,
@@ -188,7 +183,8 @@ class SensorWind {
   // hardware: its own state is not part of the snapshot.
   template <class Archive>
   void serialize_state(Archive& a) {
-    SensorWindHealth& h = done_.health;
+    Track& k = track_.kept();
+    SensorWindHealth& h = k.health;
     a(h.last_flags);
     a(h.samples_accepted);
     a(h.no_sample);
@@ -201,23 +197,23 @@ class SensorWind {
     a(h.holding_steps);
     a(h.fallback_steps);
     a(h.history_restarts);
-    a(done_.have_timestamp);
-    a(done_.have_good);
-    a(done_.have_previous_good);
-    a(done_.last_new_rejected);
-    a(done_.last_timestamp_us);
-    a(done_.good_timestamp_us);
-    a(done_.previous_good_timestamp_us);
-    a(done_.since_new_s);
-    a(done_.since_good_s);
-    a(done_.good);
-    a(done_.from);
-    a(done_.to);
-    a(done_.to_is_fallback);
-    a(done_.ramp_start_s);
-    a(done_.ramp_inv_s);
+    a(k.have_timestamp);
+    a(k.have_good);
+    a(k.have_previous_good);
+    a(k.last_new_rejected);
+    a(k.last_timestamp_us);
+    a(k.good_timestamp_us);
+    a(k.previous_good_timestamp_us);
+    a(k.since_new_s);
+    a(k.since_good_s);
+    a(k.good);
+    a(k.from);
+    a(k.to);
+    a(k.to_is_fallback);
+    a(k.ramp_start_s);
+    a(k.ramp_inv_s);
     wind_serialize_state(fallback_, a);
-    if constexpr (Archive::loading) step_ = done_;  // a restore: the state in use too
+    if constexpr (Archive::loading) track_.loaded();  // a restore: the state in use too
   }
 
   // What configures the adapter, for the snapshot fingerprint: the limits,
@@ -235,28 +231,29 @@ class SensorWind {
   }
 
   // The counters of the steps that succeeded.
-  const SensorWindHealth& health() const { return done_.health; }
+  const SensorWindHealth& health() const { return track_.kept().health; }
   const SensorWindConfig<Scalar>& config() const { return config_; }
   Fallback& fallback() { return fallback_; }
 
  private:
   // The wind at (t, position) under the current target and ramp.
   Vector3<Scalar> current(Scalar t_s, const Vector3<Scalar>& position, std::uint32_t& flags) const {
+    const Track& w = track_.working();
     const Vector3<Scalar> target =
-        step_.to_is_fallback ? wind_at(fallback_, t_s, position, flags) : step_.to;
+        w.to_is_fallback ? wind_at(fallback_, t_s, position, flags) : w.to;
     if (config_.mode == SampleHold::zero_order_hold) {
-      return step_.to_is_fallback ? target : step_.to;
+      return w.to_is_fallback ? target : w.to;
     }
-    Scalar f = (t_s - step_.ramp_start_s) * step_.ramp_inv_s;
-    f = (step_.ramp_inv_s == Scalar(0) || f > Scalar(1)) ? Scalar(1)
-                                                         : (f < Scalar(0) ? Scalar(0) : f);
-    return step_.from + f * (target - step_.from);
+    Scalar f = (t_s - w.ramp_start_s) * w.ramp_inv_s;
+    f = (w.ramp_inv_s == Scalar(0) || f > Scalar(1)) ? Scalar(1) : (f < Scalar(0) ? Scalar(0) : f);
+    return w.from + f * (target - w.from);
   }
 
   // Reads the sensor and checks a new sample; true if one was accepted.
   bool read_and_check(Scalar t_s, Scalar step_s, std::uint32_t& flags) {
-    step_.since_new_s += step_s;
-    step_.since_good_s += step_s;
+    Track& w = track_.working();
+    w.since_new_s += step_s;
+    w.since_good_s += step_s;
     chutedyn_wind_sample s{};
     // Simulation time in microseconds (as precise as t itself).
     const Scalar now_us = t_s * Scalar(1e6);
@@ -265,50 +262,48 @@ class SensorWind {
     const chutedyn_wind_read_result r = sensor_.read(sensor_.context, now, &s);
     if (r != CHUTEDYN_WIND_READ_OK) {
       flags |= sensor_flag::no_sample;
-      ++step_.health.no_sample;
+      ++w.health.no_sample;
       return false;
     }
-    if (step_.have_timestamp && s.timestamp_us == step_.last_timestamp_us)
-      return false;  // a repeat
-    if (step_.have_timestamp && s.timestamp_us < step_.last_timestamp_us) {
+    if (w.have_timestamp && s.timestamp_us == w.last_timestamp_us) return false;  // a repeat
+    if (w.have_timestamp && s.timestamp_us < w.last_timestamp_us) {
       flags |= sensor_flag::time_regressed;
-      ++step_.health.time_regressed;
+      ++w.health.time_regressed;
       return false;
     }
-    step_.have_timestamp = true;
-    step_.last_timestamp_us = s.timestamp_us;
-    step_.since_new_s = 0;
+    w.have_timestamp = true;
+    w.last_timestamp_us = s.timestamp_us;
+    w.since_new_s = 0;
     const Vector3<Scalar> v(static_cast<Scalar>(s.velocity_earth_m_s[0]),
                             static_cast<Scalar>(s.velocity_earth_m_s[1]),
                             static_cast<Scalar>(s.velocity_earth_m_s[2]));
     std::uint32_t fault = 0;
     if (s.valid == 0u) {
       fault = sensor_flag::invalid;
-      ++step_.health.invalid;
+      ++w.health.invalid;
     } else if (!std::isfinite(v.sum())) {
       fault = sensor_flag::not_finite;
-      ++step_.health.not_finite;
+      ++w.health.not_finite;
     } else if (v.norm() > config_.max_speed_m_s) {
       fault = sensor_flag::too_large;
-      ++step_.health.too_large;
-    } else if (step_.have_good) {
-      const Scalar dt_s =
-          static_cast<Scalar>(s.timestamp_us - step_.good_timestamp_us) * Scalar(1e-6);
-      if ((v - step_.good).norm() > config_.max_rate_m_s2 * dt_s) {
+      ++w.health.too_large;
+    } else if (w.have_good) {
+      const Scalar dt_s = static_cast<Scalar>(s.timestamp_us - w.good_timestamp_us) * Scalar(1e-6);
+      if ((v - w.good).norm() > config_.max_rate_m_s2 * dt_s) {
         fault = sensor_flag::rate_exceeded;
-        ++step_.health.rate_exceeded;
+        ++w.health.rate_exceeded;
       }
     }
     flags |= fault;
-    step_.last_new_rejected = fault != 0u;
+    w.last_new_rejected = fault != 0u;
     if (fault != 0u) return false;
-    step_.have_previous_good = step_.have_good;
-    step_.previous_good_timestamp_us = step_.good_timestamp_us;
-    step_.good = v;
-    step_.good_timestamp_us = s.timestamp_us;
-    step_.have_good = true;
-    step_.since_good_s = 0;
-    ++step_.health.samples_accepted;
+    w.have_previous_good = w.have_good;
+    w.previous_good_timestamp_us = w.good_timestamp_us;
+    w.good = v;
+    w.good_timestamp_us = s.timestamp_us;
+    w.have_good = true;
+    w.since_good_s = 0;
+    ++w.health.samples_accepted;
     return true;
   }
 
@@ -330,8 +325,7 @@ class SensorWind {
   chutedyn_wind_sensor sensor_{nullptr, nullptr, nullptr};
   SensorWindConfig<Scalar> config_{};
   Fallback fallback_{};
-  Track done_{};  // after the last step that succeeded
-  Track step_{};  // the step in progress (begin_step to end_step)
+  StepState<Track> track_;
 };
 
 }  // namespace chutedyn::port
