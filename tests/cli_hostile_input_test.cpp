@@ -526,6 +526,21 @@ TEST(CaseChecks, AbsurdLooseAndCoreCaughtInputsAreNamedReaderErrors) {
   EXPECT_NE(error.find("the simulator refused the case's inputs: initial state beyond"),
             std::string::npos)
       << error;
+  // The variable-step mode's steps cannot be counted before the run: it is
+  // stopped, a named input error, once they pass the limit (here lowered
+  // from 10^8 to 1000, which 4000 s of the drop need more than; at least
+  // one step per output interval of 0.1 s).
+  loaded.initial[state::theta] = 0.5;
+  loaded.duration = 4000;
+  host::RunOptions adaptive;
+  adaptive.adaptive_tolerance = 1e-6;
+  adaptive.max_adaptive_steps = 1000;
+  EXPECT_EQ(host::run_case(loaded, adaptive, out, error), host::RunStatus::bad_input);
+  EXPECT_NE(error.find("--adaptive: "), std::string::npos) << error;
+  EXPECT_NE(error.find("more than the limit of 1e+03 by t = "), std::string::npos) << error;
+  adaptive.max_adaptive_steps = 1e8;  // the default: the same run completes
+  loaded.duration = 40;
+  EXPECT_EQ(host::run_case(loaded, adaptive, out, error), host::RunStatus::ok) << error;
   // A key given twice: refused, with its path.
   std::string text = read_text(write_case(dir, "twice.json", "twice"));
   text.replace(text.find("\"step\""), 6, "\"step\": 0.02, \"step\"");

@@ -137,6 +137,15 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
         error = failure(static_cast<double>(sim.time_s()), s);
         return RunStatus::failed;
       }
+      const double steps =
+          static_cast<double>(sim.statistics().accepted + sim.statistics().rejected);
+      if (steps > o.max_adaptive_steps) {
+        char at[48];
+        std::snprintf(at, sizeof at, " by t = %.6g s", t);
+        error = beyond_limit("--adaptive", steps, o.max_adaptive_steps, "steps") + at +
+                ": the tolerance is too tight for this case";
+        return RunStatus::bad_input;
+      }
     }
     const CsvRow row = make_row(t, sim.state(), sim.outputs());
     out.rows.push_back(row);

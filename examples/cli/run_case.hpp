@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "case_file.hpp"
+#include "limits.hpp"
 
 namespace chutedyn::host {
 
@@ -17,6 +18,10 @@ struct RunOptions {
   double step_s = 0;              // 0: the case's integration.step
   double adaptive_tolerance = 0;  // > 0: variable-step (ADSBH) mode with this tolerance
   double table_interval_s = 0;    // > 0: also collect the OUT table at this interval
+  // The variable-step mode's steps (accepted and rejected) at most; its
+  // count is not known before the run, so it is checked after each output
+  // interval (README, "Input limits").
+  double max_adaptive_steps = kMaxStepsPerRun;
 };
 
 // t,x1,y1,z1,u,v,w,p,q,r,theta,phi,psi,attitude,alpha_c,airspeed_c
