@@ -41,6 +41,13 @@ target_compile_definitions(chutedyn_soak PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_
 add_executable(chutedyn_step_count step_count.cpp)
 target_link_libraries(chutedyn_step_count PRIVATE chutedyn_case chutedyn_warnings)
 target_compile_definitions(chutedyn_step_count PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The steered simulator in a binary of its own: instantiated beside the
+# plain one, it changes GCC's inlining of the plain one's step (float: 1591
+# -> 1614 instructions), which would then not measure the plain simulator.
+add_executable(chutedyn_step_count_steered step_count.cpp)
+target_link_libraries(chutedyn_step_count_steered PRIVATE chutedyn_case chutedyn_warnings)
+target_compile_definitions(chutedyn_step_count_steered PRIVATE
+  CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHUTEDYN_STEP_COUNT_STEERED=1)
 
 if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
   # Only proves the benchmarks run; timings are never asserted in a test.
@@ -51,6 +58,8 @@ if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
     PASS_REGULAR_EXPRESSION "double, median of 41 interleaved rounds")
   add_test(NAME Bench.StepCountRuns COMMAND chutedyn_step_count float 100 worst)
   set_tests_properties(Bench.StepCountRuns PROPERTIES PASS_REGULAR_EXPRESSION "^100 steps")
+  add_test(NAME Bench.SteeredStepCountRuns COMMAND chutedyn_step_count_steered float 100 steered)
+  set_tests_properties(Bench.SteeredStepCountRuns PROPERTIES PASS_REGULAR_EXPRESSION "^100 steps")
   add_test(NAME Bench.TwoCoresRuns COMMAND chutedyn_bench "[cores]")
   set_tests_properties(Bench.TwoCoresRuns PROPERTIES
     ENVIRONMENT CHUTEDYN_BENCH_QUICK=1 RUN_SERIAL TRUE TIMEOUT 300

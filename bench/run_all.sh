@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 build=${1:-build}
 raw="$build/bench/results"
 mkdir -p "$raw"
-cmake --build "$build" -j2 --target chutedyn_bench chutedyn_step_count >/dev/null
+cmake --build "$build" -j2 --target chutedyn_bench chutedyn_step_count chutedyn_step_count_steered >/dev/null
 bench="$build/bench/chutedyn_bench"
 
 echo "ratios against odeint ..."

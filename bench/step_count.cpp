@@ -3,10 +3,15 @@
 // callgrind for two values of N; the difference of the totals divided by the
 // difference of N is the cost of one step, start-up and exit cancelling out.
 //
-//   chutedyn_step_count float|double STEPS typical|worst
+//   chutedyn_step_count float|double STEPS typical|worst|steered
 // typical: the flat circular reference drop (its settled swing after the
 // first 2000 steps); worst: the stable canopy's symmetric descent with a
-// 1e-6 rad lateral start decaying toward subnormals (as bench/jitter.cpp).
+// 1e-6 rad lateral start decaying toward subnormals (as bench/jitter.cpp);
+// steered: the steerable case's canopy (examples/cases/
+// aeroconical-steerable.json, three channels, two with a lag) with both
+// slip channels deflected from the start, a simulator with room for 4
+// (only in chutedyn_step_count_steered, built with
+// CHUTEDYN_STEP_COUNT_STEERED: bench/CMakeLists.txt says why).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,11 +23,27 @@ namespace {
 
 using namespace chutedyn;
 
+template <class Sim>
+int fly(Sim& sim, long steps) {
+  using S = typename Sim::State::Scalar;
+  std::uint32_t flags = 0;
+  for (long i = 0; i < steps; ++i) {
+    const StepResult<S> r = sim.step();
+    if (!r.ok()) return 3;
+    flags |= r.flags;
+  }
+  std::printf("%ld steps, flags %#x, z1 %.6g\n", steps, static_cast<unsigned>(flags),
+              static_cast<double>(sim.state()(state::z1)));
+  return 0;
+}
+
 template <typename S>
-int run(long steps, bool worst) {
+int run(long steps, bool worst, bool steered) {
   host::Case c;
   std::string error;
-  const std::string file = worst ? "aeroconical-still-air.json" : "flat-circular-still-air.json";
+  const std::string file = steered ? "aeroconical-steerable.json"
+                           : worst ? "aeroconical-still-air.json"
+                                   : "flat-circular-still-air.json";
   if (!host::load_case(std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/" + file, c, error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 2;
@@ -36,27 +57,37 @@ int run(long steps, bool worst) {
     x0.theta_rad = S(1e-6);
     x0.phi_rad = S(1e-6);
   }
+#if defined(CHUTEDYN_STEP_COUNT_STEERED)
+  if (!steered) return 2;
+  {
+    Simulator<S, StillAir<S>, AttitudeForm::euler, Abm4, Steerable<PaperModel, 4>> sim;
+    typename decltype(sim)::ControlSetupType setup;
+    const auto all = host::make_controls<S>(c);
+    setup.count = all.count;
+    for (int i = 0; i < all.count; ++i)
+      setup.channel[i] = all.channel[i];
+    if (sim.init(host::make_parameters<S>(c), table, x0, S(0.01), setup) != Status::ok) return 2;
+    if (sim.command(0, S(1)) != Status::ok || sim.command(1, S(-0.5)) != Status::ok) return 2;
+    return fly(sim, steps);
+  }
+#else
+  if (steered) return 2;
   Simulator<S> sim;
   if (sim.init(host::make_parameters<S>(c), table, x0, S(0.01)) != Status::ok) return 2;
-  std::uint32_t flags = 0;
-  for (long i = 0; i < steps; ++i) {
-    const StepResult<S> r = sim.step();
-    if (!r.ok()) return 3;
-    flags |= r.flags;
-  }
-  std::printf("%ld steps, flags %#x, z1 %.6g\n", steps, static_cast<unsigned>(flags),
-              static_cast<double>(sim.state()(state::z1)));
-  return 0;
+  return fly(sim, steps);
+#endif
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: chutedyn_step_count float|double STEPS typical|worst\n");
+    std::fprintf(stderr, "usage: chutedyn_step_count float|double STEPS typical|worst|steered\n");
     return 2;
   }
   const long steps = std::atol(argv[2]);
   const bool worst = std::strcmp(argv[3], "worst") == 0;
-  return std::strcmp(argv[1], "float") == 0 ? run<float>(steps, worst) : run<double>(steps, worst);
+  const bool steered = std::strcmp(argv[3], "steered") == 0;
+  return std::strcmp(argv[1], "float") == 0 ? run<float>(steps, worst, steered)
+                                            : run<double>(steps, worst, steered);
 }

@@ -35,9 +35,12 @@ add_executable(chutedyn_tests
   aero_test.cpp
   animate_test.cpp
   atmosphere_test.cpp
+  c_api_controls_test.cpp
   c_api_storage_test.cpp
   case_file_test.cpp
   conservation_test.cpp
+  control_case_test.cpp
+  control_test.cpp
   csv_diff_test.cpp
   dispersion_test.cpp
   dryden_test.cpp

@@ -13,45 +13,12 @@
 #include <type_traits>
 #include <vector>
 
+#include "c_api_support.hpp"
 #include "chutedyn/c_api.h"
 #include "test_support.hpp"
 
 namespace chutedyn::test {
 namespace {
-
-struct Inputs {
-  chutedyn_params params{};
-  std::vector<chutedyn_real> alpha, cl, cd, cm;
-  chutedyn_table table{};
-  chutedyn_config config{chutedyn_real(0.01), 0, CHUTEDYN_WIND_RAMP, {0, 0, 0}};
-  chutedyn_real y[CHUTEDYN_STATE_SIZE]{};
-};
-
-// The reference drop's inputs, as a C caller fills them.
-const Inputs& reference_inputs() {
-  static const Inputs inputs = [] {
-    Inputs in;
-    const auto ref = load_reference<chutedyn_real>("flat-circular-still-air.json");
-    const auto put = [](auto& out, const auto& value) {
-      out = static_cast<std::remove_reference_t<decltype(out)>>(value);
-    };
-#define CHUTEDYN_TEST_TO_C(path, c_type, c_name, key, check, status, presence) \
-  put(in.params.c_name, ref.params.path);
-    CHUTEDYN_PARAMETER_LIST(CHUTEDYN_TEST_TO_C)
-#undef CHUTEDYN_TEST_TO_C
-    for (std::size_t i = 0; i < ref.table.count; ++i) {
-      in.alpha.push_back(ref.table.alpha_rad[i]);
-      in.cl.push_back(ref.table.cl[i]);
-      in.cd.push_back(ref.table.cd[i]);
-      in.cm.push_back(ref.table.cm_apex[i]);
-    }
-    in.table = {in.alpha.size(), in.alpha.data(), in.cl.data(), in.cd.data(), in.cm.data()};
-    for (int i = 0; i < CHUTEDYN_STATE_SIZE; ++i)
-      in.y[i] = ref.initial.to_vector()(i);
-    return in;
-  }();
-  return inputs;
-}
 
 chutedyn_status init(chutedyn_sim* sim) {
   const Inputs& in = reference_inputs();
@@ -81,6 +48,9 @@ void expect_not_live(chutedyn_sim* sim, const std::string& what) {
   EXPECT_EQ(chutedyn_snapshot_size(sim, &size), nope);
   EXPECT_EQ(chutedyn_snapshot(sim, buffer.data(), buffer.size(), &size), nope);
   EXPECT_EQ(chutedyn_restore(sim, buffer.data(), buffer.size()), nope);
+  EXPECT_EQ(chutedyn_command(sim, 0, chutedyn_real(0.5)), nope);
+  chutedyn_real positions[CHUTEDYN_MAX_CONTROL_CHANNELS]{};
+  EXPECT_EQ(chutedyn_get_controls(sim, positions, nullptr, nullptr), nope);
   EXPECT_EQ(std::memcmp(before.data(), sim->storage.bytes, before.size()), 0)
       << "a refused call wrote into the storage";
 }

@@ -13,7 +13,8 @@ namespace {
 class GoldenTest : public ::testing::TestWithParam<const char*> {};
 INSTANTIATE_TEST_SUITE_P(Cases, GoldenTest,
                          ::testing::Values("flat-circular-still-air", "aeroconical-still-air",
-                                           "flat-circular-gust", "aeroconical-drive-slots"));
+                                           "flat-circular-gust", "aeroconical-drive-slots",
+                                           "aeroconical-steerable"));
 
 TEST_P(GoldenTest, CsvMatchesTheGoldenFile) {
   const std::string name = GetParam();

@@ -560,6 +560,139 @@ bool read_integration(const json& j, Case& c, std::string& err) {
   return true;
 }
 
+bool is_channel_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (const char ch : name)
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_')) return false;
+  return true;
+}
+
+// A finite number in [-1, 1] at `where`.
+bool unit_number(const json& v, const std::string& where, double& out, std::string& err) {
+  if (!v.is_number()) {
+    err = where + ": expected a number, got " + type_name(v);
+    return false;
+  }
+  out = v.get<double>();
+  if (!(out >= -1 && out <= 1)) {
+    err = where + ": must be a finite number in [-1, 1]";
+    return false;
+  }
+  return true;
+}
+
+// controls (MODEL.md section 8): channels, schedule, initial. Needs
+// integration.step (read first).
+bool read_controls(const json& j, Case& c, std::string& err) {
+  Reader r(j, "controls", err);
+  if (!r.only({"channels", "schedule", "initial"})) return false;
+  ControlsSpec& k = c.controls;
+  if (!j.contains("channels")) {
+    err = "controls.channels: missing required key";
+    return false;
+  }
+  const json& list = j.at("channels");
+  if (!list.is_array() || list.empty()) {
+    err = "controls.channels: expected a non-empty array of channel objects";
+    return false;
+  }
+  if (list.size() > static_cast<size_t>(kMaxCaseControlChannels)) {
+    err = "controls.channels: " + std::to_string(list.size()) + " channels, more than the " +
+          std::to_string(kMaxCaseControlChannels) + " the tools have room for";
+    return false;
+  }
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "controls.channels[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) {
+      err = where + ": expected an object, got " + type_name(list[i]);
+      return false;
+    }
+    Reader rc(list[i], where, err);
+    ControlChannelSpec ch;
+    if (!(rc.only({"name", "time_constant", "cx", "cy", "cz", "cl_apex", "cm_apex", "cn_apex"}) &&
+          rc.text("name", ch.name, true) && rc.number("time_constant", ch.time_constant, true) &&
+          rc.number("cx", ch.cx, false) && rc.number("cy", ch.cy, false) &&
+          rc.number("cz", ch.cz, false) && rc.number("cl_apex", ch.cl_apex, false) &&
+          rc.number("cm_apex", ch.cm_apex, false) && rc.number("cn_apex", ch.cn_apex, false)))
+      return false;
+    if (!is_channel_name(ch.name)) {
+      err = where + ".name: \"" + ch.name + "\" is not a name of [a-z0-9_]+";
+      return false;
+    }
+    for (const ControlChannelSpec& other : k.channels)
+      if (other.name == ch.name) {
+        err = where + ".name: \"" + ch.name + "\" names another channel too";
+        return false;
+      }
+    if (!(ch.time_constant >= 0)) {
+      err = where + ".time_constant: must be >= 0";
+      return false;
+    }
+    k.channels.push_back(ch);
+  }
+  const size_t n = k.channels.size();
+  if (!j.contains("schedule")) {
+    err = "controls.schedule: missing required key";
+    return false;
+  }
+  const json& rows = j.at("schedule");
+  if (!rows.is_array() || rows.empty()) {
+    err = "controls.schedule: expected a non-empty array of rows [t, c_1, ..., c_n]";
+    return false;
+  }
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::string where = "controls.schedule[" + std::to_string(i) + "]";
+    const json& row = rows[i];
+    if (!row.is_array() || row.size() != n + 1) {
+      err = where + ": expected a row of " + std::to_string(n + 1) +
+            " numbers (t and one command per channel)";
+      return false;
+    }
+    ControlScheduleRow out;
+    if (!row[0].is_number()) {
+      err = where + "[0]: expected a number (the time, s), got " + type_name(row[0]);
+      return false;
+    }
+    out.t = row[0].get<double>();
+    if (!std::isfinite(out.t)) {
+      err = where + "[0]: must be a finite number";
+      return false;
+    }
+    if (i == 0 && out.t != 0) {
+      err = where + "[0]: the first row must be at t = 0";
+      return false;
+    }
+    if (i > 0 && !(out.t > k.schedule.back().t)) {
+      err = where + "[0]: times must increase strictly";
+      return false;
+    }
+    if (!whole_multiple(out.t, c.step, out.step)) {
+      err = where + "[0]: t must be a whole number of integration.step";
+      return false;
+    }
+    for (size_t ch = 0; ch < n; ++ch) {
+      double cmd = 0;
+      if (!unit_number(row[ch + 1], where + "[" + std::to_string(ch + 1) + "]", cmd, err))
+        return false;
+      out.commands.push_back(cmd);
+    }
+    k.schedule.push_back(out);
+  }
+  k.initial.assign(n, 0.0);
+  if (j.contains("initial")) {
+    const json& a = j.at("initial");
+    if (!a.is_array() || a.size() != n) {
+      err = "controls.initial: expected an array of " + std::to_string(n) +
+            " positions (one per channel)";
+      return false;
+    }
+    for (size_t ch = 0; ch < n; ++ch)
+      if (!unit_number(a[ch], "controls.initial[" + std::to_string(ch) + "]", k.initial[ch], err))
+        return false;
+  }
+  return true;
+}
+
 bool read_case_json(const json& root, Case& c, std::string& err) {
   if (!root.is_object()) {
     err = std::string("expected a JSON object at the top level, got ") + type_name(root);
@@ -567,7 +700,7 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
   }
   Reader r(root, "", err);
   if (!(r.only({"name", "description", "environment", "model", "canopy", "payload", "initial",
-                "wind", "integration"}) &&
+                "wind", "controls", "integration"}) &&
         r.text("name", c.name, true) && r.text("description", c.description, false)))
     return false;
   if (r.has("environment")) {
@@ -610,7 +743,10 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
   const json* wind = r.object("wind", true);
   if (wind == nullptr || !read_wind(*wind, c, err)) return false;
   const json* integration = r.object("integration", true);
-  return integration != nullptr && read_integration(*integration, c, err);
+  if (integration == nullptr || !read_integration(*integration, c, err)) return false;
+  if (!r.has("controls")) return true;
+  const json* controls = r.object("controls", false);
+  return controls != nullptr && read_controls(*controls, c, err);
 }
 
 }  // namespace

@@ -46,6 +46,24 @@ struct CaseWindSpec {
   std::vector<WindSourceSpec> sources;  // empty: still air
 };
 
+// The control channels of a case (MODEL.md section 8; controls.* keys).
+// At most kMaxCaseControlChannels: the tools' simulators have that room.
+inline constexpr int kMaxCaseControlChannels = 8;
+struct ControlChannelSpec {
+  std::string name;  // [a-z0-9_]+, unique: the CSV's column a_<name>
+  double time_constant = 0, cx = 0, cy = 0, cz = 0, cl_apex = 0, cm_apex = 0, cn_apex = 0;
+};
+struct ControlScheduleRow {
+  std::int64_t step = 0;         // t / integration.step: the row holds from this step's start
+  double t = 0;                  // s, as the file gives it
+  std::vector<double> commands;  // one per channel, in [-1, 1]
+};
+struct ControlsSpec {
+  std::vector<ControlChannelSpec> channels;  // empty: no controls
+  std::vector<ControlScheduleRow> schedule;  // first at t = 0, t strictly increasing
+  std::vector<double> initial;               // positions at t = 0, one per channel
+};
+
 struct Case {
   std::string path;  // the case file as given
   std::string name, description;
@@ -61,6 +79,7 @@ struct Case {
   // Initial state, SI and radians (the file's _deg keys converted).
   std::array<double, 12> initial{};
   CaseWindSpec wind;
+  ControlsSpec controls;
   double step = 0, duration = 0, output_interval = 0;
 };
 
@@ -198,6 +217,30 @@ InitialState<Scalar> make_initial_state(const Case& c) {
 }
 
 // The case's wind as a WindMix (a fixed-slot sum, no heap).
+// The control setup of the case in Scalar: the schedule's first row gives
+// the commands at t = 0.
+template <typename Scalar>
+ControlSetup<Scalar, kMaxCaseControlChannels> make_controls(const Case& c) {
+  ControlSetup<Scalar, kMaxCaseControlChannels> setup;
+  const ControlsSpec& k = c.controls;
+  setup.count = static_cast<int>(k.channels.size());
+  for (size_t i = 0; i < k.channels.size() && i < kMaxCaseControlChannels; ++i) {
+    const ControlChannelSpec& ch = k.channels[i];
+    ControlChannel<Scalar>& out = setup.channel[i];
+    out.time_constant_s = narrow<Scalar>(ch.time_constant);
+    out.cx = narrow<Scalar>(ch.cx);
+    out.cy = narrow<Scalar>(ch.cy);
+    out.cz = narrow<Scalar>(ch.cz);
+    out.cl_apex = narrow<Scalar>(ch.cl_apex);
+    out.cm_apex = narrow<Scalar>(ch.cm_apex);
+    out.cn_apex = narrow<Scalar>(ch.cn_apex);
+    if (!k.schedule.empty() && i < k.schedule[0].commands.size())
+      out.initial_command = narrow<Scalar>(k.schedule[0].commands[i]);
+    if (i < k.initial.size()) out.initial_position = narrow<Scalar>(k.initial[i]);
+  }
+  return setup;
+}
+
 template <typename Scalar>
 Status make_wind(const Case& c, WindMix<Scalar>& mix) {
   mix = WindMix<Scalar>{};

@@ -63,10 +63,24 @@ CsvDiffResult diff_csv(const std::string& a_text, const std::string& b_text,
     r.report = !a.error.empty() ? "first file: " + a.error : "second file: " + b.error;
     return r;
   }
-  if (a.header != kCsvHeader || b.header != kCsvHeader) {
-    r.report = "both files need the header " + std::string(kCsvHeader);
+  // The 16 columns, then the control channels' a_<name> columns, if any.
+  const std::string base = kCsvHeader;
+  const auto has_base = [&](const std::string& h) {
+    return h.compare(0, base.size(), base) == 0 &&
+           (h.size() == base.size() || h.compare(base.size(), 3, ",a_") == 0);
+  };
+  if (!has_base(a.header) || !has_base(b.header)) {
+    r.report = "both files need the header " + base + " (then any a_<channel> columns)";
     return r;
   }
+  if (a.header != b.header) {
+    r.report = "the files have different control columns: " + a.header.substr(base.size()) +
+               " and " + b.header.substr(base.size());
+    return r;
+  }
+  std::size_t columns = 16;
+  for (std::size_t i = base.size(); i < a.header.size(); ++i)
+    columns += a.header[i] == ',' ? 1 : 0;
   if (a.rows.size() != b.rows.size()) {
     r.report = "different numbers of rows: " + std::to_string(a.rows.size()) + " and " +
                std::to_string(b.rows.size());
@@ -93,10 +107,19 @@ CsvDiffResult diff_csv(const std::string& a_text, const std::string& b_text,
                             tol.velocity_m_s};
   double worst[16] = {};
   double worst_t[16] = {};
+  double worst_control = 0, worst_control_t = 0;
   for (std::size_t i = 0; i < a.rows.size(); ++i) {
-    if (a.rows[i].size() != 16 || b.rows[i].size() != 16) {
-      r.report = "row " + std::to_string(i + 1) + ": expected 16 values";
+    if (a.rows[i].size() != columns || b.rows[i].size() != columns) {
+      r.report =
+          "row " + std::to_string(i + 1) + ": expected " + std::to_string(columns) + " values";
       return r;
+    }
+    for (std::size_t c = 16; c < columns; ++c) {
+      const double d = std::abs(a.rows[i][c] - b.rows[i][c]);
+      if (!(d <= worst_control)) {
+        worst_control = std::isnan(d) ? HUGE_VAL : d;
+        worst_control_t = a.rows[i][0];
+      }
     }
     for (int c = 0; c < 16; ++c) {
       const double d =
@@ -119,6 +142,13 @@ CsvDiffResult diff_csv(const std::string& a_text, const std::string& b_text,
     r.within = r.within && ok;
     std::snprintf(buf, sizeof buf, "%-10s worst %.3g (at t = %g s), tolerance %.3g%s\n", names[c],
                   worst[c], worst_t[c], limit[c], ok ? "" : "  EXCEEDED");
+    r.report += buf;
+  }
+  if (columns > 16) {
+    const bool ok = worst_control <= tol.control_position;
+    r.within = r.within && ok;
+    std::snprintf(buf, sizeof buf, "%-10s worst %.3g (at t = %g s), tolerance %.3g%s\n", "a_*",
+                  worst_control, worst_control_t, tol.control_position, ok ? "" : "  EXCEEDED");
     r.report += buf;
   }
   return r;

@@ -13,6 +13,9 @@ struct CsvTolerances {
   double velocity_m_s = 0;  // u, v, w, airspeed_c
   double rate_deg_s = 0;    // p, q, r
   double angle_deg = 0;     // theta, phi, psi, attitude, alpha_c
+  // The control channels' a_<name> columns after the 16 (positions in
+  // [-1, 1]): both files need the same ones.
+  double control_position = 0;
 };
 
 struct CsvDiffResult {

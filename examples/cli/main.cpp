@@ -56,9 +56,10 @@ const char* const kUsage =
     "  runs every case and overlays them in PREFIX-trajectory.png and PREFIX-attitude.png;\n"
     "  each run's CSV is written to PREFIX-NAME.csv (NAME: the case's name)\n"
     "usage: chutedyn diff A.csv B.csv [--position-m P] [--velocity-m-s V] [--rate-deg-s R]\n"
-    "                     [--angle-deg A]\n"
+    "                     [--angle-deg A] [--control C]\n"
     "  compares two CSVs row by row ('#' lines skipped); exit 0 if every difference is within\n"
     "  its tolerance (default 0), 5 if not; prints the worst difference per column\n"
+    "  (C: of the control channels' a_<name> columns, which both files must have alike)\n"
     "usage: chutedyn animate RUN.csv -o OUT.svg [--payload-distance L] [--frames N]\n"
     "  an animated SVG of the drop (the swing from the side, the trajectory), for any web\n"
     "  browser; L: canopy centroid to payload, m (default 4.5); N: at most N frames (400)\n"
@@ -141,6 +142,7 @@ int diff(int argc, char** argv) {
                      : arg == "--velocity-m-s" ? &tol.velocity_m_s
                      : arg == "--rate-deg-s"   ? &tol.rate_deg_s
                      : arg == "--angle-deg"    ? &tol.angle_deg
+                     : arg == "--control"      ? &tol.control_position
                                                : nullptr;
     if (target == nullptr || i + 1 >= argc || !parse_number(argv[i + 1], *target) ||
         !(*target >= 0))

@@ -59,15 +59,28 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
     return RunStatus::bad_input;
   }
   whole_multiple(c.duration, h, total);
+  // The control schedule's rows, each at its step with this run's step.
+  std::vector<std::int64_t> command_steps;
+  for (const ControlScheduleRow& row : c.controls.schedule) {
+    std::int64_t k = 0;
+    if (!whole_multiple(row.t, h, k)) {
+      error = "--step: the times of controls.schedule must be whole multiples of the step";
+      return RunStatus::bad_input;
+    }
+    command_steps.push_back(k);
+  }
   CaseAero<Scalar> aero;  // viewed by the simulator (the grid): outlives it
   Status s = aero.make(c);
   WindMix<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind);
-  Simulator<Scalar, WindMix<Scalar>, Form, Abm4, SelectableModel> sim;  // any case
+  // Any case: every model option, and room for the case's controls.
+  Simulator<Scalar, WindMix<Scalar>, Form, Abm4,
+            Steerable<SelectableModel, kMaxCaseControlChannels>>
+      sim;
   if (s == Status::ok)
     s = aero.with([&](const auto& data) {
       return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c),
-                      narrow<Scalar>(h), wind);
+                      narrow<Scalar>(h), make_controls<Scalar>(c), wind);
     });
   if (s != Status::ok) {
     // Every check of init() is a check of the case's inputs: a named input
@@ -75,11 +88,42 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
     error = std::string("the simulator refused the case's inputs: ") + status_name(s);
     return RunStatus::bad_input;
   }
+  for (const ControlChannelSpec& ch : c.controls.channels)
+    out.control_names.push_back(ch.name);
+  const int channels = static_cast<int>(c.controls.channels.size());
+  size_t next_row = 0;
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * h;
+    // A schedule row holds from the start of its step.
+    const size_t row_now = next_row;
+    while (next_row < command_steps.size() && command_steps[next_row] <= n) {
+      const std::vector<double>& commands = c.controls.schedule[next_row].commands;
+      for (int i = 0; i < channels; ++i) {
+        const Status cs = sim.command(i, narrow<Scalar>(commands[static_cast<size_t>(i)]));
+        if (cs != Status::ok) {  // the reader checked every command: not expected
+          error = failure(t, cs);
+          return RunStatus::failed;
+        }
+      }
+      ++next_row;
+    }
     if (n % csv_every == 0 || (table_every > 0 && n % table_every == 0)) {
       const CsvRow row = make_row(t, sim.state(), sim.outputs());
-      if (n % csv_every == 0) out.rows.push_back(row);
+      if (n % csv_every == 0) {
+        out.rows.push_back(row);
+        // The position from t on: a channel without lag is at the command
+        // given at t (the simulator's own is the step's that ended at t).
+        std::vector<double> positions;
+        for (int i = 0; i < channels; ++i) {
+          const bool jumps =
+              c.controls.channels[static_cast<size_t>(i)].time_constant == 0 && next_row > row_now;
+          positions.push_back(static_cast<double>(
+              jumps ? narrow<Scalar>(
+                          c.controls.schedule[next_row - 1].commands[static_cast<size_t>(i)])
+                    : sim.control_position(i)));
+        }
+        out.control_positions.push_back(positions);
+      }
       if (table_every > 0 && n % table_every == 0) out.table.push_back(table_row(row));
     }
     if (n == total) break;
@@ -104,6 +148,19 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
     return RunStatus::bad_input;
   }
   whole_multiple(c.duration, c.output_interval, total);
+  // The schedule's rows at output times: the variable-step mode changes a
+  // command only where it stops.
+  std::vector<std::int64_t> command_rows;
+  for (const ControlScheduleRow& row : c.controls.schedule) {
+    std::int64_t k = 0;
+    if (!whole_multiple(row.t, c.output_interval, k)) {
+      error =
+          "--adaptive: with controls, every time of controls.schedule must be a multiple of "
+          "integration.output_interval";
+      return RunStatus::bad_input;
+    }
+    command_rows.push_back(k);
+  }
   VariableStepOptions<Scalar> vo;
   vo.max_step_s = narrow<Scalar>(c.output_interval);
   vo.initial_step_s = narrow<Scalar>(o.step_s > 0 ? o.step_s : c.step);
@@ -118,10 +175,13 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
   Status s = aero.make(c);
   StaticWind<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind.mix);
-  VariableStepSimulator<Scalar, StaticWind<Scalar>, SelectableModel> sim;
+  VariableStepSimulator<Scalar, StaticWind<Scalar>,
+                        Steerable<SelectableModel, kMaxCaseControlChannels>>
+      sim;
   if (s == Status::ok)
     s = aero.with([&](const auto& data) {
-      return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c), vo, wind);
+      return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c), vo,
+                      make_controls<Scalar>(c), wind);
     });
   if (s != Status::ok) {
     // Every check of init() is a check of the case's inputs: a named input
@@ -129,6 +189,9 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
     error = std::string("the simulator refused the case's inputs: ") + status_name(s);
     return RunStatus::bad_input;
   }
+  for (const ControlChannelSpec& ch : c.controls.channels)
+    out.control_names.push_back(ch.name);
+  const int channels = static_cast<int>(c.controls.channels.size());
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * c.output_interval;
     if (k > 0) {
@@ -147,8 +210,22 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
         return RunStatus::bad_input;
       }
     }
+    for (size_t r = 0; r < command_rows.size(); ++r) {
+      if (command_rows[r] != k) continue;
+      for (int i = 0; i < channels; ++i) {
+        s = sim.command(i, narrow<Scalar>(c.controls.schedule[r].commands[static_cast<size_t>(i)]));
+        if (s != Status::ok) {  // the reader checked every command: not expected
+          error = failure(t, s);
+          return RunStatus::failed;
+        }
+      }
+    }
     const CsvRow row = make_row(t, sim.state(), sim.outputs());
     out.rows.push_back(row);
+    std::vector<double> positions;
+    for (int i = 0; i < channels; ++i)
+      positions.push_back(static_cast<double>(sim.control_position(i)));
+    out.control_positions.push_back(positions);
     if (table_every > 0 && k % table_every == 0) out.table.push_back(table_row(row));
     if (k == total) break;
   }
@@ -186,16 +263,25 @@ RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std
 
 std::string format_csv(const RunOutput& out, bool use_float) {
   std::string s = kCsvHeader;
+  for (const std::string& name : out.control_names)
+    s += ",a_" + name;
   s += '\n';
   // float carries 9 significant digits, double 12 are plenty for analysis.
   const char* fmt = use_float ? "%.9g" : "%.12g";
   char buf[40];
-  for (const CsvRow& r : out.rows) {
+  for (size_t k = 0; k < out.rows.size(); ++k) {
+    const CsvRow& r = out.rows[k];
     for (size_t i = 0; i < r.size(); ++i) {
       if (i > 0) s += ',';
       std::snprintf(buf, sizeof buf, i == 0 ? "%.10g" : fmt, r[i]);
       s += buf;
     }
+    if (k < out.control_positions.size())
+      for (const double a : out.control_positions[k]) {
+        std::snprintf(buf, sizeof buf, fmt, a);
+        s += ',';
+        s += buf;
+      }
     s += '\n';
   }
   return s;

@@ -31,6 +31,10 @@ using TableRow8 = std::array<double, 8>;
 
 struct RunOutput {
   std::vector<CsvRow> rows;
+  // With control channels: their names and, for each row, their positions
+  // (the CSV's a_<name> columns after the 16).
+  std::vector<std::string> control_names;
+  std::vector<std::vector<double>> control_positions;
   std::vector<TableRow8> table;
   std::uint64_t steps = 0;        // accepted steps
   std::uint64_t rejected = 0;     // variable-step mode

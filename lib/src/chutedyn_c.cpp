@@ -25,9 +25,13 @@ namespace {
 using Scalar = CHUTEDYN_DEFAULT_SCALAR;
 using chutedyn::Status;
 using Wind = chutedyn::InputWind<Scalar>;
-// Every option of the parameters and either kind of aerodynamic data.
+// Every option of the parameters, either kind of aerodynamic data, and
+// room for the C API's control channels.
+constexpr int kControls = static_cast<int>(CHUTEDYN_MAX_CONTROL_CHANNELS);
 using Sim = chutedyn::Simulator<Scalar, Wind, chutedyn::AttitudeForm::euler, chutedyn::Abm4,
-                                chutedyn::SelectableModel>;
+                                chutedyn::Steerable<chutedyn::SelectableModel, kControls>>;
+static_assert(sizeof(chutedyn_control_channel) == sizeof(chutedyn::ControlChannel<Scalar>),
+              "chutedyn_control_channel must have ControlChannel's fields");
 
 constexpr std::uint32_t kMagic = 0x43445349u;  // "ISDC": storage holds a live simulator
 
@@ -249,7 +253,7 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
                             const chutedyn_params* params, const chutedyn_table* table,
                             const chutedyn_aero_grid* grid,
                             const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
-                            const chutedyn_config* config) {
+                            const chutedyn_config* config, const chutedyn_controls* controls) {
   // The tag first: with the wrong header not even the storage is touched,
   // the structs cannot be read the right way.
   if ((abi_tag >> 8) != CHUTEDYN_C_API_VERSION) return CHUTEDYN_STATUS_API_VERSION_MISMATCH;
@@ -261,9 +265,28 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
   // From here on a failure leaves the storage marked as not initialised.
   // Whatever it held is not read (a Handle is trivially destructible).
   clear_header(sim);
-  if (params == nullptr || (table == nullptr && grid == nullptr) || initial_state == nullptr ||
+  if (params == nullptr || (table == nullptr) == (grid == nullptr) || initial_state == nullptr ||
       config == nullptr)
     return CHUTEDYN_STATUS_NULL_ARGUMENT;
+  Sim::ControlSetupType setup;
+  if (controls != nullptr) {
+    if (controls->count > CHUTEDYN_MAX_CONTROL_CHANNELS)
+      return to_c(Status::control_channel_count_invalid);
+    setup.count = static_cast<int>(controls->count);
+    for (std::uint32_t i = 0; i < controls->count; ++i) {
+      const chutedyn_control_channel& c = controls->channel[i];
+      chutedyn::ControlChannel<Scalar>& k = setup.channel[i];
+      k.time_constant_s = c.time_constant_s;
+      k.cx = c.cx;
+      k.cy = c.cy;
+      k.cz = c.cz;
+      k.cl_apex = c.cl_apex;
+      k.cm_apex = c.cm_apex;
+      k.cn_apex = c.cn_apex;
+      k.initial_command = c.initial_command;
+      k.initial_position = c.initial_position;
+    }
+  }
 
   chutedyn::Parameters<Scalar> p;
   const chutedyn_status mapped = params_from_c(*params, p);
@@ -311,9 +334,10 @@ chutedyn_status init_either(uint32_t abi_tag, chutedyn_sim* sim, size_t storage_
   const chutedyn_real* w0 = config->initial_wind_earth_m_s;
   wind.set_sample(chutedyn::Vector3<Scalar>(w0[0], w0[1], w0[2]));
 
-  const Status s = table != nullptr
-                       ? h->sim.init(p, h->table, x, config->step_s, wind, config->start_time_s)
-                       : h->sim.init(p, view, x, config->step_s, wind, config->start_time_s);
+  const Status s =
+      table != nullptr
+          ? h->sim.init(p, h->table, x, config->step_s, setup, wind, config->start_time_s)
+          : h->sim.init(p, view, x, config->step_s, setup, wind, config->start_time_s);
   if (s != Status::ok) {
     clear_header(sim);
     return to_c(s);
@@ -331,7 +355,8 @@ chutedyn_status chutedyn_init_checked(uint32_t abi_tag, chutedyn_sim* sim, size_
                                       const chutedyn_params* params, const chutedyn_table* table,
                                       const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
                                       const chutedyn_config* config) {
-  return init_either(abi_tag, sim, storage_bytes, params, table, nullptr, initial_state, config);
+  return init_either(abi_tag, sim, storage_bytes, params, table, nullptr, initial_state, config,
+                     nullptr);
 }
 
 chutedyn_status chutedyn_init_grid_checked(uint32_t abi_tag, chutedyn_sim* sim,
@@ -339,7 +364,42 @@ chutedyn_status chutedyn_init_grid_checked(uint32_t abi_tag, chutedyn_sim* sim,
                                            const chutedyn_aero_grid* grid,
                                            const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
                                            const chutedyn_config* config) {
-  return init_either(abi_tag, sim, storage_bytes, params, nullptr, grid, initial_state, config);
+  return init_either(abi_tag, sim, storage_bytes, params, nullptr, grid, initial_state, config,
+                     nullptr);
+}
+
+chutedyn_status chutedyn_init_controlled_checked(
+    uint32_t abi_tag, chutedyn_sim* sim, size_t storage_bytes, const chutedyn_params* params,
+    const chutedyn_table* table, const chutedyn_aero_grid* grid,
+    const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE], const chutedyn_config* config,
+    const chutedyn_controls* controls) {
+  return init_either(abi_tag, sim, storage_bytes, params, table, grid, initial_state, config,
+                     controls);
+}
+
+chutedyn_status chutedyn_command(chutedyn_sim* sim, uint32_t channel, chutedyn_real command) {
+  if (sim == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
+  Handle* h = live(sim);
+  if (h == nullptr) return CHUTEDYN_STATUS_NOT_INITIALISED;
+  if (channel >= CHUTEDYN_MAX_CONTROL_CHANNELS) return to_c(Status::control_channel_invalid);
+  const Status s = h->sim.command(static_cast<int>(channel), command);
+  seal(h);
+  return to_c(s);
+}
+
+chutedyn_status chutedyn_get_controls(const chutedyn_sim* sim,
+                                      chutedyn_real positions[CHUTEDYN_MAX_CONTROL_CHANNELS],
+                                      chutedyn_real commands[CHUTEDYN_MAX_CONTROL_CHANNELS],
+                                      uint32_t* count) {
+  if (sim == nullptr) return CHUTEDYN_STATUS_NULL_ARGUMENT;
+  const Handle* h = live(sim);
+  if (h == nullptr) return CHUTEDYN_STATUS_NOT_INITIALISED;
+  for (int i = 0; i < kControls; ++i) {
+    if (positions != nullptr) positions[i] = h->sim.control_position(i);
+    if (commands != nullptr) commands[i] = h->sim.control_command(i);
+  }
+  if (count != nullptr) *count = static_cast<uint32_t>(h->sim.control_count());
+  return CHUTEDYN_STATUS_OK;
 }
 
 chutedyn_status chutedyn_step(chutedyn_sim* sim, const chutedyn_real wind_earth_m_s[3],

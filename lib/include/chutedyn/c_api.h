@@ -29,7 +29,7 @@ extern "C" {
 #endif
 
 /* The version of this interface (lib/docs/c_api.md says what each changed). */
-#define CHUTEDYN_C_API_VERSION 8
+#define CHUTEDYN_C_API_VERSION 9
 
 /* Every chutedyn_status a function returns is meant to be looked at: the
  * compiler warns where one is ignored (GCC and clang). */
@@ -210,6 +210,22 @@ typedef struct chutedyn_config {
   chutedyn_real initial_wind_earth_m_s[3]; /* the wind at t0 (its first derivative evaluation) */
 } chutedyn_config;
 
+/* Control channels (MODEL.md section 8, lib/docs/control.md): at most
+ * CHUTEDYN_MAX_CONTROL_CHANNELS, the fields of chutedyn::ControlChannel in
+ * its order. */
+#define CHUTEDYN_MAX_CONTROL_CHANNELS 4u
+typedef struct chutedyn_control_channel {
+  chutedyn_real time_constant_s; /* tau >= 0; 0: the position is the command */
+  chutedyn_real cx, cy, cz;      /* force increments per unit position (q_c S0, body axes, at C) */
+  chutedyn_real cl_apex, cm_apex, cn_apex; /* moment increments about the apex (q_c S0 D0) */
+  chutedyn_real initial_command;           /* in [-1, 1] */
+  chutedyn_real initial_position;          /* in [-1, 1]; not used with tau = 0 */
+} chutedyn_control_channel;
+typedef struct chutedyn_controls {
+  uint32_t count; /* channels in use, 0 .. CHUTEDYN_MAX_CONTROL_CHANNELS */
+  chutedyn_control_channel channel[CHUTEDYN_MAX_CONTROL_CHANNELS];
+} chutedyn_controls;
+
 /* The step's error estimate is not part of its result: it is computed on
  * request (chutedyn_get_error_estimate), so a step costs nothing for it. */
 typedef struct chutedyn_step_result {
@@ -271,6 +287,36 @@ CHUTEDYN_NODISCARD static inline chutedyn_status chutedyn_init_grid(
   return chutedyn_init_grid_checked(CHUTEDYN_C_ABI_TAG, sim, sizeof(*sim), params, grid,
                                     initial_state, config);
 }
+
+/* As chutedyn_init() or chutedyn_init_grid() (exactly one of table and
+ * grid), with control channels; controls may be NULL (none). */
+CHUTEDYN_NODISCARD chutedyn_status chutedyn_init_controlled_checked(
+    uint32_t abi_tag, chutedyn_sim* sim, size_t storage_bytes, const chutedyn_params* params,
+    const chutedyn_table* table, const chutedyn_aero_grid* grid,
+    const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE], const chutedyn_config* config,
+    const chutedyn_controls* controls);
+
+CHUTEDYN_NODISCARD static inline chutedyn_status chutedyn_init_controlled(
+    chutedyn_sim* sim, const chutedyn_params* params, const chutedyn_table* table,
+    const chutedyn_aero_grid* grid, const chutedyn_real initial_state[CHUTEDYN_STATE_SIZE],
+    const chutedyn_config* config, const chutedyn_controls* controls) {
+  return chutedyn_init_controlled_checked(CHUTEDYN_C_ABI_TAG, sim, sizeof(*sim), params, table,
+                                          grid, initial_state, config, controls);
+}
+
+/* The command of one channel, held from the start of the next step. Outside
+ * [-1, 1]: clamped, and the next step's flags have the core's
+ * control_command_clamped bit (1u << 15); NaN or infinity:
+ * CHUTEDYN_STATUS_CONTROL_COMMAND_NOT_FINITE, the previous command kept; no
+ * such channel: CHUTEDYN_STATUS_CONTROL_CHANNEL_INVALID. */
+CHUTEDYN_NODISCARD chutedyn_status chutedyn_command(chutedyn_sim* sim, uint32_t channel,
+                                                    chutedyn_real command);
+
+/* The channels' positions and commands at the current time (entries past
+ * *count are set to 0); any pointer but sim may be NULL. */
+CHUTEDYN_NODISCARD chutedyn_status chutedyn_get_controls(
+    const chutedyn_sim* sim, chutedyn_real positions[CHUTEDYN_MAX_CONTROL_CHANNELS],
+    chutedyn_real commands[CHUTEDYN_MAX_CONTROL_CHANNELS], uint32_t* count);
 
 /* Parameters as the paper's reference values would be filled in: everything
  * zero but the axis ratio (0.5), density (1.225) and gravity (9.80665); the

@@ -45,6 +45,9 @@
 #include "chutedyn/aero/table.hpp"
 #include "chutedyn/aero/table_lookup.hpp"
 
+#include "chutedyn/control/actuators.hpp"
+#include "chutedyn/control/channels.hpp"
+
 #include "chutedyn/wind/dryden.hpp"
 #include "chutedyn/wind/flags.hpp"
 #include "chutedyn/wind/gusts.hpp"

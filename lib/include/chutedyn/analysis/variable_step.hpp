@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "chutedyn/core/state.hpp"
 #include "chutedyn/core/state_limits.hpp"
@@ -152,6 +153,8 @@ class VariableStepIntegrator {
   }
 
   Scalar time_s() const { return t0_ + static_cast<Scalar>(ticks_) * min_step_; }
+  // The next step starts the history again (after a discontinuity).
+  void restart_history() { stepper_.restart(); }
   Scalar current_step_s() const { return std::ldexp(min_step_, level_); }
   const Vector& state() const { return point_.y; }
   const Vector& error_estimate() const { return error_; }
@@ -209,9 +212,15 @@ class VariableStepIntegrator {
   bool initialised_ = false;
 };
 
-// The drop model in variable-step mode.
+// The drop model in variable-step mode. With Steerable model options it
+// has control channels (MODEL.md section 8): a command takes effect at the
+// current time (a step boundary: advance_to's targets are), and between
+// commands every evaluation reads the positions in closed form from the
+// last command's time.
 template <typename Scalar, class Wind = StillAir<Scalar>, class ModelOptions = PaperModel>
 class VariableStepSimulator {
+  static constexpr int kControls = control_capacity_v<ModelOptions>;
+  static constexpr int kRoom = kControls > 0 ? kControls : 1;
   // Rejected steps are repeated, so the wind must be a pure function of time
   // and position: a source that samples a sensor per step belongs in the
   // fixed-step Simulator.
@@ -220,6 +229,7 @@ class VariableStepSimulator {
 
  public:
   using State = StateVector<Scalar>;
+  using ControlSetupType = ControlSetup<Scalar, kRoom>;
 
   // AeroData: the single-angle AeroTableData or the two-angle AeroGrid,
   // both views: the table (or the grid's arrays) must outlive the
@@ -228,9 +238,24 @@ class VariableStepSimulator {
   Status init(const Parameters<Scalar>& params, const AeroData& table,
               const InitialState<Scalar>& initial, const VariableStepOptions<Scalar>& options,
               const Wind& wind = Wind(), Scalar t0_s = Scalar(0)) {
+    return init(params, table, initial, options, ControlSetupType{}, wind, t0_s);
+  }
+  // With control channels (at most the model's room; none without it).
+  template <class AeroData>
+  Status init(const Parameters<Scalar>& params, const AeroData& table,
+              const InitialState<Scalar>& initial, const VariableStepOptions<Scalar>& options,
+              const ControlSetupType& controls, const Wind& wind = Wind(),
+              Scalar t0_s = Scalar(0)) {
     initialised_ = false;
     Status s = model_.init(params, table);
     if (s != Status::ok) return s;
+    if (kControls == 0 && controls.count != 0) return Status::control_channel_count_invalid;
+    s = actuators_.init(controls, params.canopy.nominal_diameter_m,
+                        params.canopy.apex_to_centroid_m, options.max_step_s);
+    if (s != Status::ok) return s;
+    actuator_state_ = actuators_.initial_state();
+    command_time_s_ = t0_s;
+    command_clamped_ = false;
     s = wind_validate(wind);
     if (s != Status::ok) return s;
     wind_ = wind;
@@ -251,6 +276,40 @@ class VariableStepSimulator {
   Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table,
               const InitialState<Scalar>& initial, const VariableStepOptions<Scalar>& options,
               const Wind& wind = Wind(), Scalar t0_s = Scalar(0)) = delete;
+
+  // The command of a channel from the current time on (as the fixed-step
+  // simulator's: outside [-1, 1] clamped, and last_command_clamped() says
+  // so; NaN or infinity refused, the previous command kept). A new command
+  // on a channel without lag is a jump: the history restarts.
+  Status command(int channel, Scalar value) {
+    if (!initialised_) return Status::not_initialised;
+    if (channel < 0 || channel >= actuators_.count()) return Status::control_channel_invalid;
+    if (!std::isfinite(value)) return Status::control_command_not_finite;
+    const Scalar c = value < Scalar(-1) ? Scalar(-1) : (value > Scalar(1) ? Scalar(1) : value);
+    command_clamped_ = c != value;
+    // The state at the command's time, then the command.
+    const Scalar dt = time_s() - command_time_s_;
+    ActuatorState<Scalar, kRoom> now = actuator_state_;
+    for (int i = 0; i < actuators_.count(); ++i) {
+      const Scalar a = actuators_.position_after(actuator_state_, i, dt);
+      now.lag[i] = actuators_.lagged(i) ? a - now.command[i] : Scalar(0);
+    }
+    Scalar commands[kRoom];
+    for (int i = 0; i < kRoom; ++i)
+      commands[i] = now.command[i];
+    commands[channel] = c;
+    if (actuators_.apply_commands(now, commands)) integrator_.restart_history();
+    actuator_state_ = now;
+    command_time_s_ = time_s();
+    return Status::ok;
+  }
+  bool last_command_clamped() const { return command_clamped_; }
+  int control_count() const { return actuators_.count(); }
+  // At the current time (0 for a channel that does not exist).
+  Scalar control_position(int channel) const {
+    if (channel < 0 || channel >= actuators_.count()) return Scalar(0);
+    return actuators_.position_after(actuator_state_, channel, time_s() - command_time_s_);
+  }
 
   // Steps to t_target_s (a multiple of max_step from t0). On failure the
   // state and time are those of the last accepted step.
@@ -282,8 +341,16 @@ class VariableStepSimulator {
   const Model<Scalar, ModelOptions>& model() const { return model_; }
 
  private:
-  detail::ModelSystem<Scalar, Model<Scalar, ModelOptions>, Wind> system() {
-    return {&model_, &wind_, &diag_, cos_sign_};
+  using ControlViewType =
+      std::conditional_t<(kControls > 0), ControlView<Scalar, kRoom>, NoControls>;
+  detail::ModelSystem<Scalar, Model<Scalar, ModelOptions>, Wind, kStateSize, ControlViewType>
+  system() {
+    if constexpr (kControls > 0) {
+      return {&model_,   &wind_, &diag_,
+              cos_sign_, true,   ControlViewType{&actuators_, &actuator_state_, command_time_s_}};
+    } else {
+      return {&model_, &wind_, &diag_, cos_sign_, true, ControlViewType{}};
+    }
   }
 
   Model<Scalar, ModelOptions> model_{};
@@ -291,6 +358,11 @@ class VariableStepSimulator {
   VariableStepIntegrator<Scalar, kStateSize> integrator_{};
   Diagnostics<Scalar> diag_{};
   Scalar cos_sign_ = 1;
+  // Control channels: the actuators' state at the last command's time.
+  Actuators<Scalar, kRoom> actuators_{};
+  ActuatorState<Scalar, kRoom> actuator_state_{};
+  Scalar command_time_s_ = 0;
+  bool command_clamped_ = false;
   bool initialised_ = false;
 };
 

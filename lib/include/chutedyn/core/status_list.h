@@ -96,7 +96,14 @@
   X(TABLE_CHANGED_OUTSIDE_ADD_POINT, table_changed_outside_add_point, 67, "canopy.aero_table: its arrays were written other than through add_point (the coefficients it derives no longer match)") \
   X(INITIAL_STATE_IMPLAUSIBLE, initial_state_implausible, 68, "initial state beyond the plausibility limits (core/state_limits.hpp): |position| > 1e7 m, |velocity| > 1e4 m/s, |rate| > 1e3 rad/s or |angle| > 1e6 rad") \
   X(START_TIME_TOO_LARGE, start_time_too_large, 69, "start time too large for the step: the scalar's spacing there is more than 1/16 of the step (the time would not advance evenly)") \
-  X(TABLE_DRAG_NEGATIVE, table_drag_negative, 70, "canopy.aero_table: a drag coefficient CD is negative (thrust: a sign error)")
+  X(TABLE_DRAG_NEGATIVE, table_drag_negative, 70, "canopy.aero_table: a drag coefficient CD is negative (thrust: a sign error)") \
+  /* Control channels (control/channels.hpp, MODEL.md section 8) */ \
+  X(CONTROL_CHANNEL_COUNT_INVALID, control_channel_count_invalid, 71, "controls.channels: more channels than the simulator's control capacity (or a negative count)") \
+  X(CONTROL_TIME_CONSTANT_INVALID, control_time_constant_invalid, 72, "controls.channels: time_constant must be finite and >= 0") \
+  X(CONTROL_COEFFICIENT_NOT_FINITE, control_coefficient_not_finite, 73, "controls.channels: a coefficient increment (cx, cy, cz, cl_apex, cm_apex, cn_apex) is not finite") \
+  X(CONTROL_POSITION_INVALID, control_position_invalid, 74, "controls.initial: an initial position or command must be finite and in [-1, 1]") \
+  X(CONTROL_CHANNEL_INVALID, control_channel_invalid, 75, "control channel: no such channel (index outside 0 .. count - 1); nothing changed") \
+  X(CONTROL_COMMAND_NOT_FINITE, control_command_not_finite, 76, "control command is NaN or infinite; the previous command is kept")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

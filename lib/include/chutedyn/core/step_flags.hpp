@@ -31,8 +31,11 @@ inline constexpr std::uint32_t table_range_left = 1u << 8;     // canopy alpha b
 inline constexpr std::uint32_t startup = 1u << 9;              // an RK4 start-up step
 inline constexpr std::uint32_t history_restarted = 1u << 10;   // history cleared before the step
 inline constexpr std::uint32_t wind_discontinuity = 1u << 11;  // a wind source asked for a restart
-// Bits 12..15: the library's wind models (wind/flags.hpp).
-inline constexpr std::uint32_t wind_model_mask = 0xF000u;
+// Bits 12..14: the library's wind models (wind/flags.hpp).
+inline constexpr std::uint32_t wind_model_mask = 0x7000u;
+// A command given for this step was outside [-1, 1] and was clamped
+// (MODEL.md section 8; control/actuators.hpp).
+inline constexpr std::uint32_t control_command_clamped = 1u << 15;
 
 // Bits 16..31: port adapters. The core passes them through and never acts
 // on them (they never fail a step).

@@ -5,7 +5,8 @@
 //   air data            the wind at the canopy and the payload, the
 //                       air-relative velocities (AIR)
 //   density             rho at each (constant or the standard atmosphere)
-//   canopy loads        table or grid (FORCES)
+//   canopy loads        table or grid (FORCES), and the control channels'
+//                       increments (MODEL.md section 8)
 //   payload loads, weight
 //   equations of motion the paper's or Kirchhoff's, solved for the accelerations
 // The choices are the Options' (model/options.hpp), made at compile time.
@@ -16,6 +17,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "chutedyn/control/actuators.hpp"
 #include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
@@ -99,11 +101,14 @@ class Model {
   // Flattened (every stage inlined into this one body): the stages hand
   // each other small structs, which then stay in registers instead of
   // memory (bench/RESULTS.md has what this saves).
-  template <class Wind, int N>
+  // controls: the control channels' positions (control/actuators.hpp,
+  // MODEL.md section 8); their loads join the canopy's. NoControls: the
+  // paper's model, with nothing of this compiled in.
+  template <class Wind, int N, class Controls = NoControls>
   [[gnu::flatten]] std::uint32_t derivatives(Scalar t_s, const Eigen::Matrix<Scalar, N, 1>& y,
                                              const Wind& wind, Eigen::Matrix<Scalar, N, 1>& dydt,
-                                             Diagnostics<Scalar>& diag,
-                                             bool check_finite = true) const {
+                                             Diagnostics<Scalar>& diag, bool check_finite = true,
+                                             const Controls& controls = Controls{}) const {
     static_assert(N == kStateSize || N == kQuaternionStateSize,
                   "the state is StateVector or QuaternionStateVector");
     using Kinematics = KinematicsOf<Scalar, N>;
@@ -112,7 +117,15 @@ class Model {
     const bool wind_rate = Equations::kMayNeedWindRate && equations_.needs_wind_rate();
     const AirData<Scalar> air = air_.evaluate(t_s, f, wind, wind_rate, flags);
     const DensityFactors<Scalar> rho = density_.at(f, flags);
-    const CanopyLoads<Scalar> canopy = canopy_.loads(air.rel_c, rho.half_rho_s0, flags);
+    CanopyLoads<Scalar> canopy = canopy_.loads(air.rel_c, rho.half_rho_s0, flags);
+    if constexpr (Controls::kChannels > 0) {
+      const Vector3<Scalar>& v = air.rel_c;
+      const Scalar qs =
+          rho.half_rho_s0 * mul_add(v.z(), v.z(), mul_add(v.x(), v.x(), v.y() * v.y()));
+      const Loads<Scalar> control = controls.loads(t_s, qs);
+      canopy.force_n += control.force_n;
+      canopy.moment_n_m += control.moment_n_m;
+    }
     const Loads<Scalar> payload = payload_.loads(air.rel_p, rho.half_rho_cdp_sp);
     const WeightLoad<Scalar> weight = weight_.load(f);
     // (X, Y, Z) = F_g + F_c + F_p; (L, M, N) the three moments.

@@ -18,6 +18,8 @@
 #ifndef CHUTEDYN_MODEL_OPTIONS_HPP
 #define CHUTEDYN_MODEL_OPTIONS_HPP
 
+#include <type_traits>
+
 #include "chutedyn/model/canopy_loads.hpp"
 #include "chutedyn/model/density.hpp"
 #include "chutedyn/model/equations_of_motion.hpp"
@@ -56,6 +58,26 @@ struct ModelOf {
   template <class S>
   using Density = DensityPolicy<S>;
 };
+
+// A model with control channels (MODEL.md section 8): Base's choices and
+// room for Channels channels, configured at init (control/channels.hpp).
+//   Simulator<float, StillAir<float>, AttitudeForm::euler, Abm4,
+//             Steerable<PaperModel, 4>> sim;
+// A model without it compiles none of the controls in.
+template <class Base, int Channels>
+struct Steerable : Base {
+  static_assert(Channels >= 1, "a steerable model has at least one channel");
+  static constexpr int kControlChannels = Channels;
+};
+
+// The number of control channels a model's options have room for.
+template <class Options, class = void>
+struct control_capacity : std::integral_constant<int, 0> {};
+template <class Options>
+struct control_capacity<Options, std::void_t<decltype(Options::kControlChannels)>>
+    : std::integral_constant<int, Options::kControlChannels> {};
+template <class Options>
+inline constexpr int control_capacity_v = control_capacity<Options>::value;
 
 }  // namespace chutedyn
 

@@ -17,13 +17,14 @@
 
 #include <Eigen/Core>
 
+#include "chutedyn/control/actuators.hpp"
 #include "chutedyn/core/state.hpp"
 #include "chutedyn/core/step_flags.hpp"
 #include "chutedyn/model/diagnostics.hpp"
 
 namespace chutedyn::detail {
 
-template <typename Scalar, class Model, class Wind, int N = kStateSize>
+template <typename Scalar, class Model, class Wind, int N = kStateSize, class Controls = NoControls>
 struct ModelSystem {
   const Model* model;
   const Wind* wind;
@@ -34,12 +35,14 @@ struct ModelSystem {
   // and asks for the test of the derivative it keeps by the four-argument
   // call).
   bool check_finite = true;
+  // The control channels' positions (control/actuators.hpp).
+  Controls controls{};
   using Vector = Eigen::Matrix<Scalar, N, 1>;
   std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt) {
     return (*this)(t, y, dydt, check_finite);
   }
   std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt, bool check_finite_now) {
-    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now);
+    std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now, controls);
     if constexpr (N == kStateSize)
       flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
     return flags;

@@ -8,7 +8,8 @@
 //     Stepper   Abm4 (the default: ABM4 PECE with RK4 start-up) or Rk4
 //               (integrate/stepper.hpp)
 //     Model     the model's compile-time options (model/options.hpp);
-//               PaperModel by default
+//               PaperModel by default; Steerable<..., N> adds N control
+//               channels (MODEL.md section 8, control/)
 #ifndef CHUTEDYN_SIM_SIMULATOR_HPP
 #define CHUTEDYN_SIM_SIMULATOR_HPP
 
@@ -18,6 +19,8 @@
 
 #include "chutedyn/aero/grid.hpp"
 #include "chutedyn/aero/table.hpp"
+#include "chutedyn/control/actuators.hpp"
+#include "chutedyn/control/channels.hpp"
 #include "chutedyn/core/state.hpp"
 #include "chutedyn/core/state_limits.hpp"
 #include "chutedyn/core/status.hpp"
@@ -55,11 +58,12 @@ struct EulerView<Scalar, true> {
 // What a snapshot must match: every input of init() but the initial state
 // (a checkpoint restores into a simulator started anywhere), and the types
 // (sim/fingerprint.hpp).
-template <typename Scalar, class Wind, class AeroData>
+template <typename Scalar, class Wind, class AeroData, int Channels>
 std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& aero,
                                  const Wind& wind, Scalar step_s, Scalar t0_s,
                                  std::size_t snapshot_payload_bytes, AttitudeForm form,
-                                 std::uint8_t stepper_id) {
+                                 std::uint8_t stepper_id,
+                                 const ControlSetup<Scalar, Channels>& controls) {
   Fingerprint f;
   f(static_cast<std::uint32_t>(sizeof(Scalar)));
   f(form);
@@ -72,14 +76,37 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& ae
   wind_configuration(wind, f);
   f(step_s);
   f(t0_s);
+  f(controls.count);
+  for (int i = 0; i < controls.count; ++i) {
+    const ControlChannel<Scalar>& c = controls.channel[i];
+    const Scalar fields[9] = {c.time_constant_s, c.cx,      c.cy,      c.cz,
+                              c.cl_apex,         c.cm_apex, c.cn_apex, c.initial_command,
+                              c.initial_position};
+    f(fields);
+  }
   return f.value();
 }
+
+// What a simulator with control channels keeps (MODEL.md section 8): the
+// actuators, their state at the current time, and the commands given for
+// the next step. Without channels, nothing (an empty base: no bytes).
+template <typename Scalar, int N>
+struct SimulatorControls {
+  Actuators<Scalar, N> actuators{};
+  ActuatorState<Scalar, N> actuator_state{};
+  Scalar pending_command[N]{};
+  bool pending_clamped = false;
+};
+template <typename Scalar>
+struct SimulatorControls<Scalar, 0> {};
 }  // namespace detail
 
 template <typename Scalar, class Wind = StillAir<Scalar>, AttitudeForm Form = AttitudeForm::euler,
           class StepperTag = Abm4, class ModelOptions = PaperModel>
-class Simulator {
+class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<ModelOptions>> {
   static constexpr bool kQuaternion = Form == AttitudeForm::quaternion;
+  static constexpr int kControls = control_capacity_v<ModelOptions>;
+  using Controls = detail::SimulatorControls<Scalar, kControls>;
 
  public:
   using State = StateVector<Scalar>;
@@ -88,6 +115,9 @@ class Simulator {
   static constexpr int kIntegratedSize = kQuaternion ? kQuaternionStateSize : kStateSize;
   using Stepper = typename StepperTag::template type<Scalar, kIntegratedSize>;
   using ModelType = Model<Scalar, ModelOptions>;
+  // Room for control channels: the model's (Steerable<..., N>), 0 without.
+  static constexpr int kControlCapacity = kControls;
+  using ControlSetupType = ControlSetup<Scalar, (kControls > 0 ? kControls : 1)>;
 
   // Validates everything, computes the model and evaluates the derivatives
   // at the initial state (which gives the outputs at t0). step_s > 0 is the
@@ -99,6 +129,15 @@ class Simulator {
   Status init(const Parameters<Scalar>& params, const AeroData& aero,
               const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
               Scalar t0_s = Scalar(0)) {
+    return init(params, aero, initial, step_s, ControlSetupType{}, wind, t0_s);
+  }
+  // With control channels (MODEL.md section 8): controls.count of them, at
+  // most kControlCapacity (Status::control_channel_count_invalid beyond;
+  // a simulator without room for channels takes only a count of 0).
+  template <class AeroData>
+  Status init(const Parameters<Scalar>& params, const AeroData& aero,
+              const InitialState<Scalar>& initial, Scalar step_s, const ControlSetupType& controls,
+              const Wind& wind = Wind(), Scalar t0_s = Scalar(0)) {
     initialised_ = false;
     Status s = model_.init(params, aero);
     if (s != Status::ok) return s;
@@ -108,6 +147,15 @@ class Simulator {
     if (s != Status::ok) return s;
     s = check_start_time(t0_s, step_s);
     if (s != Status::ok) return s;
+    if constexpr (kControls > 0) {
+      s = this->actuators.init(controls, params.canopy.nominal_diameter_m,
+                               params.canopy.apex_to_centroid_m, step_s);
+      if (s != Status::ok) return s;
+    } else {
+      s = controls.validate();
+      if (s != Status::ok) return s;
+      if (controls.count != 0) return Status::control_channel_count_invalid;
+    }
     wind_ = wind;
     h_ = step_s;
     t0_ = t0_s;
@@ -115,7 +163,7 @@ class Simulator {
     StateSizer sizer;
     serialize_state(sizer);
     config_hash_ = detail::config_fingerprint(params, aero, wind_, step_s, t0_s, sizer.size(), Form,
-                                              Stepper::kId);
+                                              Stepper::kId, controls);
     initialised_ = true;
     s = reset();
     if (s != Status::ok) initialised_ = false;
@@ -126,12 +174,22 @@ class Simulator {
   Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table,
               const InitialState<Scalar>& initial, Scalar step_s, const Wind& wind = Wind(),
               Scalar t0_s = Scalar(0)) = delete;
+  Status init(const Parameters<Scalar>& params, const AeroTableData<Scalar>&& table,
+              const InitialState<Scalar>& initial, Scalar step_s, const ControlSetupType& controls,
+              const Wind& wind = Wind(), Scalar t0_s = Scalar(0)) = delete;
 
-  // Back to the initial state and time, and the wind source to its start
-  // (its reset(), if it has one); restarts the history.
+  // Back to the initial state and time, the wind source to its start (its
+  // reset(), if it has one) and the actuators to their initial positions
+  // and commands; restarts the history.
   Status reset() {
     if (!initialised_) return Status::not_initialised;
     wind_reset(wind_);
+    if constexpr (kControls > 0) {
+      this->actuator_state = this->actuators.initial_state();
+      for (int i = 0; i < kControls; ++i)
+        this->pending_command[i] = this->actuator_state.command[i];
+      this->pending_clamped = false;
+    }
     const Status s = restart_at(t0_, initial_);
     if (s == Status::ok) steps_ = 0;
     last_ = StepResult<Scalar>{};
@@ -150,8 +208,50 @@ class Simulator {
   }
 
   // One fixed step. On failure the state, time and history stay as they
-  // were before the call.
+  // were before the call (and the commands given for it stay pending).
   StepResult<Scalar> step();
+
+  // Control channels (MODEL.md section 8). A command for channel i in
+  // [0, control_count()) holds from the start of the next step on (the
+  // step that ends now used the previous one). Outside [-1, 1] it is
+  // clamped and the next step reports step_flag::control_command_clamped;
+  // NaN or infinity is refused (Status::control_command_not_finite) and
+  // the previous command stays.
+  int control_count() const {
+    if constexpr (kControls > 0) {
+      return this->actuators.count();
+    } else {
+      return 0;
+    }
+  }
+  Status command(int channel, Scalar value) {
+    if (!initialised_) return Status::not_initialised;
+    if (channel < 0 || channel >= control_count()) return Status::control_channel_invalid;
+    if (!std::isfinite(value)) return Status::control_command_not_finite;
+    if constexpr (kControls > 0) {
+      const Scalar clamped =
+          value < Scalar(-1) ? Scalar(-1) : (value > Scalar(1) ? Scalar(1) : value);
+      this->pending_command[channel] = clamped;
+      this->pending_clamped = this->pending_clamped || clamped != value;
+    }
+    return Status::ok;
+  }
+  // The command in effect at the current time and the actuator's position
+  // there (0 for a channel that does not exist).
+  Scalar control_command(int channel) const {
+    if constexpr (kControls > 0) {
+      if (channel >= 0 && channel < control_count()) return this->actuator_state.command[channel];
+    }
+    (void)channel;
+    return Scalar(0);
+  }
+  Scalar control_position(int channel) const {
+    if constexpr (kControls > 0) {
+      if (channel >= 0 && channel < control_count()) return this->actuator_state.position(channel);
+    }
+    (void)channel;
+    return Scalar(0);
+  }
 
   // The telemetry frame at the current state, with the last step's result.
   Telemetry<Scalar> telemetry() const {
@@ -284,7 +384,25 @@ class Simulator {
   const Wind& wind() const { return wind_; }
 
  private:
-  using System = detail::ModelSystem<Scalar, ModelType, Wind, kIntegratedSize>;
+  using ControlViewType =
+      std::conditional_t<(kControls > 0), ControlView<Scalar, kControls>, NoControls>;
+  using System = detail::ModelSystem<Scalar, ModelType, Wind, kIntegratedSize, ControlViewType>;
+
+  // The actuators' state a step works on (a copy, kept if it succeeds).
+  using ControlStepState =
+      std::conditional_t<(kControls > 0), ActuatorState<Scalar, (kControls > 0 ? kControls : 1)>,
+                         NoControls>;
+  // The controls' view for evaluations in a step that starts at t from
+  // actuator state s.
+  ControlViewType control_view(const ControlStepState* s, Scalar t) const {
+    if constexpr (kControls > 0) {
+      return ControlViewType{&this->actuators, s, t};
+    } else {
+      (void)s;
+      (void)t;
+      return ControlViewType{};
+    }
+  }
 
   // A failed step: nothing changes but the last result (the wind's own
   // step is undone by the caller).
@@ -317,6 +435,14 @@ class Simulator {
     a(last_.flags);
     stepper_.serialize_state(a);
     wind_serialize_state(wind_, a);
+    if constexpr (kControls > 0) {
+      for (int i = 0; i < kControls; ++i) {
+        a.in_range(this->actuator_state.command[i], Scalar(-1), Scalar(1));
+        a.in_range(this->actuator_state.lag[i], Scalar(-2), Scalar(2));
+        a.in_range(this->pending_command[i], Scalar(-1), Scalar(1));
+      }
+      a(this->pending_clamped);
+    }
   }
 
   Status restart_at(Scalar t, const State& y) {
@@ -324,7 +450,7 @@ class Simulator {
     if (plausible != Status::ok) return plausible;
     Diagnostics<Scalar> diag;
     const Scalar sign = detail::cos_theta_sign(y);
-    System sys{&model_, &wind_, &diag, sign};
+    System sys{&model_, &wind_, &diag, sign, true, control_view(controls_state(), t)};
     Integrated integrated;
     if constexpr (kQuaternion) {
       integrated.template head<6>() = y.template head<6>();
@@ -379,6 +505,13 @@ class Simulator {
   }
   Current& now() { return current_[active_]; }
   const Current& now() const { return current_[active_]; }
+  const ControlStepState* controls_state() const {
+    if constexpr (kControls > 0) {
+      return &this->actuator_state;
+    } else {
+      return nullptr;
+    }
+  }
 
   // The members a step touches first, the model last.
   Current current_[2]{};
@@ -415,16 +548,30 @@ StepResult<Scalar> Simulator<Scalar, Wind, Form, StepperTag, ModelOptions>::step
   // The wind's step, once begun, ends with ours: kept or undone.
   const Current& from = now();
   Current& to = current_[active_ ^ 1u];
+  // The commands given for this step hold from its start; a position that
+  // jumps there is a discontinuity, as a wind's is.
+  bool control_jump = false;
+  ControlStepState next{};
+  if constexpr (kControls > 0) {
+    next = this->actuator_state;
+    control_jump = this->actuators.apply_commands(next, this->pending_command);
+    if (this->pending_clamped) flags |= step_flag::control_command_clamped;
+  }
   // Every evaluation fills to.diag; the last one is at the state reached.
-  System sys{&model_, &wind_, &to.diag, cos_sign_, false};
+  System sys{&model_, &wind_, &to.diag, cos_sign_, false, control_view(&next, t)};
   // A wind discontinuity restarts the history as part of the step: a
   // failed step keeps the old one.
-  const bool restart = (flags & step_flag::wind_discontinuity) != 0u;
+  const bool restart = (flags & step_flag::wind_discontinuity) != 0u || control_jump;
   flags |= stepper_.step(sys, t, h_, from.point, to.point, restart);
   const bool failed = (flags & step_flag::error_mask) != 0u;
   if constexpr (detail::has_begin_step<Wind, Scalar>::value) wind_end_step(wind_, !failed);
   if (failed) return fail(result, flags);
   if constexpr (kQuaternion) finish_quaternion_step(from, to);
+  if constexpr (kControls > 0) {
+    this->actuators.advance_one_step(next);
+    this->actuator_state = next;
+    this->pending_clamped = false;
+  }
   active_ ^= 1u;
   ++steps_;
   result.flags = flags;

@@ -69,7 +69,8 @@ inline constexpr bool is_plain_field = std::is_arithmetic<T>::value || std::is_e
 // What every archive shares: a walk hands it plain fields, fixed-size Eigen
 // matrices and arrays, and each of those comes down to field() on one
 // plain value, which each archive defines. bounded() marks an integer that
-// must lie in [0, limit); only the checker looks at the limit.
+// must lie in [0, limit), in_range() a value in [lo, hi]; only the checker
+// looks at the limits.
 template <class Derived>
 class StateArchive {
  public:
@@ -89,6 +90,12 @@ class StateArchive {
   }
   template <typename T>
   void bounded(T& value, T /*limit*/) {
+    derived().field(value);
+  }
+  // A floating-point value that must lie in [lo, hi]; only the checker
+  // looks at the range.
+  template <typename T>
+  void in_range(T& value, T /*lo*/, T /*hi*/) {
     derived().field(value);
   }
 
@@ -153,6 +160,12 @@ class StateChecker : public StateArchive<StateChecker> {
     T value{};
     if (!get(&value, sizeof(T))) return;
     if (value < T(0) || !(value < limit)) bad_ = true;
+  }
+  template <typename T>
+  void in_range(T& /*field*/, T lo, T hi) {
+    T value{};
+    if (!get(&value, sizeof(T))) return;
+    if (!(value >= lo && value <= hi)) bad_ = true;
   }
   // Every value was present and valid, and the buffer had nothing left.
   bool ok() const { return !bad_ && used_ == size_; }

@@ -1,4 +1,4 @@
-// Step-flag bits of the library's wind models (bits 12..15 of the step's
+// Step-flag bits of the library's wind models (bits 12..14 of the step's
 // flags, core/step_flags.hpp). None of them fails a step: each says what a
 // model did instead of returning something it should not.
 #ifndef CHUTEDYN_WIND_FLAGS_HPP
