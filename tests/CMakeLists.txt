@@ -40,6 +40,7 @@ add_executable(chutedyn_tests
   case_file_test.cpp
   conservation_test.cpp
   control_case_test.cpp
+  control_modes_test.cpp
   control_test.cpp
   csv_diff_test.cpp
   dispersion_test.cpp

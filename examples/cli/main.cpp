@@ -6,7 +6,7 @@
 //   chutedyn diff A.csv B.csv [--position-m P] [--velocity-m-s V] [--rate-deg-s R]
 //                 [--angle-deg A]
 //   chutedyn animate RUN.csv -o OUT.svg [--payload-distance L] [--frames N]
-//   chutedyn modes CASE.json
+//   chutedyn modes CASE.json [--controls A1,...,AN]
 //   chutedyn sensitivity CASE.json [--fraction F] [-o OUT.csv]
 //   chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F] [--sigma-theta-deg D]
 //                       [--threads T] [--duration T] [-o OUT.csv] [--plot PREFIX]
@@ -63,9 +63,11 @@ const char* const kUsage =
     "usage: chutedyn animate RUN.csv -o OUT.svg [--payload-distance L] [--frames N]\n"
     "  an animated SVG of the drop (the swing from the side, the trajectory), for any web\n"
     "  browser; L: canopy centroid to payload, m (default 4.5); N: at most N frames (400)\n"
-    "usage: chutedyn modes CASE.json\n"
+    "usage: chutedyn modes CASE.json [--controls A1,...,AN]\n"
     "  the steady descents of the case's canopy in still air (vertical, gliding) and the\n"
-    "  period, damping and growth or decay time of each mode about them\n"
+    "  period, damping and growth or decay time of each mode about them; with control\n"
+    "  channels, each channel's authority (the glide at full deflection) and, with\n"
+    "  --controls, the glides and modes at those positions (one per channel)\n"
     "usage: chutedyn sensitivity CASE.json [--fraction F] [-o OUT.csv]\n"
     "  varies each input (apparent mass, masses, inertia, line length, payload drag, table\n"
     "  scaling, initial w and theta) by +-F (default 0.05) and reports the change in descent\n"
@@ -202,15 +204,41 @@ int animate(int argc, char** argv) {
 
 int modes(int argc, char** argv) {
   using namespace chutedyn::host;
-  if (argc != 3) return usage_error("modes: expected one case file and no options");
+  if (argc != 3 && !(argc == 5 && std::strcmp(argv[3], "--controls") == 0))
+    return usage_error("modes: expected one case file and at most --controls A1,...,AN");
   Case c;
   std::string error;
-  std::vector<TrimModes> trims;
-  if (!load_case(argv[2], c, error) || !find_trims(c, trims, error)) {
+  if (!load_case(argv[2], c, error)) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitUsage;
   }
-  std::fputs(format_modes(c, trims).c_str(), stdout);
+  std::vector<double> positions;
+  if (argc == 5) {
+    const std::string list = argv[4];
+    size_t start = 0;
+    while (start <= list.size()) {
+      const size_t comma = std::min(list.find(',', start), list.size());
+      double a = 0;
+      if (!parse_number(list.substr(start, comma - start).c_str(), a) || !(a >= -1 && a <= 1))
+        return usage_error("modes: --controls: each position a number in [-1, 1]");
+      positions.push_back(a);
+      start = comma + 1;
+    }
+    if (positions.size() != c.controls.channels.size())
+      return usage_error("modes: --controls: give one position per channel of the case (" +
+                         std::to_string(c.controls.channels.size()) + ")");
+  }
+  std::vector<TrimModes> trims;
+  std::vector<Authority> authority;
+  const bool found =
+      positions.empty() ? find_trims(c, trims, error) : find_glides(c, positions, trims, error);
+  if (!found || !control_authority(c, authority, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  std::string report = format_modes(c, trims);
+  if (!authority.empty()) report += format_authority(authority);
+  std::fputs(report.c_str(), stdout);
   return 0;
 }
 

@@ -56,6 +56,101 @@ bool find_trims(const Case& c, std::vector<TrimModes>& out, std::string& error) 
 
 namespace {
 
+// The case's model with its channels held at positions (none if empty).
+bool held_model(const Case& c, const std::vector<double>& positions, StabilityModel<double>& model,
+                CaseAero<double>& aero, std::string& error) {
+  const Parameters<double> params = make_parameters<double>(c);
+  Status s = aero.make(c);
+  if (s == Status::ok) s = aero.with([&](const auto& data) { return model.init(params, data); });
+  if (s == Status::ok && !positions.empty()) {
+    const auto all = make_controls<double>(c);
+    StabilityModel<double>::ControlSetupType setup;
+    setup.count = all.count;
+    double held[kStabilityControlChannels] = {};
+    for (int i = 0; i < all.count; ++i) {
+      setup.channel[i] = all.channel[i];
+      held[i] = positions[static_cast<size_t>(i)];
+    }
+    s = model.hold_controls(setup, held);
+  }
+  if (s != Status::ok) {
+    error = c.path + ": " + status_name(s);
+    return false;
+  }
+  return true;
+}
+
+bool modes_at(const StabilityModel<double>& model, const Case& c, TrimModes& tm) {
+  StateMatrix<double> jac;
+  return linearise(model, tm.trim.state, jac) == Status::ok &&
+         modes_of(jac, tm.trim.state.head<3>().norm(), c.params.payload.distance_m, tm.modes) ==
+             Status::ok;
+}
+
+}  // namespace
+
+bool find_glides(const Case& c, const std::vector<double>& positions, std::vector<TrimModes>& out,
+                 std::string& error) {
+  out.clear();
+  CaseAero<double> aero;  // viewed by the model (the grid): outlives it
+  StabilityModel<double> model;
+  if (!held_model(c, positions, model, aero, error)) return false;
+  for (int theta_deg = -30; theta_deg <= 30; theta_deg += 10) {
+    for (int phi_deg = -30; phi_deg <= 30; phi_deg += 10) {
+      TrimModes tm;
+      tm.glide = true;
+      if (find_glide(model, deg_to_rad(static_cast<double>(theta_deg)),
+                     deg_to_rad(static_cast<double>(phi_deg)), tm.trim) != Status::ok)
+        continue;
+      bool seen = false;
+      for (const TrimModes& o : out)
+        seen = seen || (o.trim.state - tm.trim.state).cwiseAbs().maxCoeff() < 1e-6;
+      if (seen || !modes_at(model, c, tm)) continue;
+      auto at = out.begin();
+      while (at != out.end() && at->trim.alpha_c_rad < tm.trim.alpha_c_rad)
+        ++at;
+      out.insert(at, tm);
+    }
+  }
+  if (out.empty()) {
+    error = c.path + ": " + status_name(Status::trim_not_converged);
+    return false;
+  }
+  return true;
+}
+
+bool control_authority(const Case& c, std::vector<Authority>& out, std::string& error) {
+  out.clear();
+  const size_t n = c.controls.channels.size();
+  for (size_t i = 0; i < n; ++i) {
+    for (const double deflection : {1.0, -1.0}) {
+      std::vector<double> positions(n, 0.0);
+      positions[i] = deflection;
+      CaseAero<double> aero;
+      StabilityModel<double> model;
+      if (!held_model(c, positions, model, aero, error)) return false;
+      Authority a;
+      a.channel = c.controls.channels[i].name;
+      a.position = deflection;
+      // The hanging canopy first, then ever more tilted guesses.
+      for (int tilt = 0; tilt <= 30 && !a.found; tilt += 10)
+        for (const int sign_theta : {1, -1})
+          for (const int sign_phi : {1, -1})
+            for (const bool along_phi : {false, true}) {
+              if (a.found) break;
+              const double theta =
+                  deg_to_rad(static_cast<double>(along_phi ? 0 : sign_theta * tilt));
+              const double phi = deg_to_rad(static_cast<double>(along_phi ? sign_phi * tilt : 0));
+              a.found = find_glide(model, theta, phi, a.glide) == Status::ok;
+            }
+      out.push_back(a);
+    }
+  }
+  return true;
+}
+
+namespace {
+
 std::string text(const char* format, ...) __attribute__((format(printf, 1, 2)));
 std::string text(const char* format, ...) {
   char buf[512];
@@ -95,11 +190,23 @@ std::string format_modes(const Case& c, const std::vector<TrimModes>& trims) {
         "  descent rate %.4f m/s, horizontal speed %.4f m/s, flight path %.2f deg from the "
         "vertical",
         t.descent_rate_m_s, std::abs(t.horizontal_speed_m_s), std::abs(t.glide_angle_rad) * rad);
-    r += line(
-        "  incidence %.3f deg, theta %.3f deg, u %.4f m/s, w %.4f m/s (residual %.1e m/s^2, "
-        "%d iterations)",
-        t.alpha_c_rad * rad, t.state(state::theta) * rad + 0.0, t.state(state::u) + 0.0,
-        t.state(state::w), t.residual_m_s2, t.iterations);
+    if (tm.glide) {
+      r += line(
+          "  track %.2f deg (x1 toward y1), incidence %.3f deg, theta %.3f deg, phi %.3f deg, "
+          "u %.4f, v %.4f, w %.4f m/s (residual %.1e m/s^2, %d iterations)",
+          t.track_rad * rad + 0.0, t.alpha_c_rad * rad, t.state(state::theta) * rad + 0.0,
+          t.state(state::phi) * rad + 0.0, t.state(state::u) + 0.0, t.state(state::v) + 0.0,
+          t.state(state::w), t.residual_m_s2, t.iterations);
+      if (t.yaw_acceleration_rad_s2 != 0)
+        r += line("  not steady in yaw: r grows at %.4f deg/s^2 (no yaw damping in the model)",
+                  t.yaw_acceleration_rad_s2 * rad);
+    } else {
+      r += line(
+          "  incidence %.3f deg, theta %.3f deg, u %.4f m/s, w %.4f m/s (residual %.1e m/s^2, "
+          "%d iterations)",
+          t.alpha_c_rad * rad, t.state(state::theta) * rad + 0.0, t.state(state::u) + 0.0,
+          t.state(state::w), t.residual_m_s2, t.iterations);
+    }
     r += "  mode  Re(1/s)    Im(rad/s)  period(s)  damping  amplitude          dominant  motion\n";
     for (int i = 0; i < tm.modes.count; ++i) {
       const Mode<double>& m = tm.modes.modes[i];
@@ -118,6 +225,24 @@ std::string format_modes(const Case& c, const std::vector<TrimModes>& trims) {
     for (int i = 0; i < tm.modes.count; ++i)
       stable = stable && tm.modes.modes[i].stable();
     r += stable ? "  stable: every mode decays\n" : "  unstable: a disturbance grows\n";
+  }
+  return r;
+}
+
+std::string format_authority(const std::vector<Authority>& table) {
+  const double rad = 180.0 / M_PI;
+  std::string r = "\n# control authority: each channel alone at full deflection, the others at 0\n";
+  r += "  channel           position  horizontal(m/s)  track(deg)  descent(m/s)  "
+       "yaw accel(deg/s^2)\n";
+  for (const Authority& a : table) {
+    if (!a.found) {
+      r += line("  %-16s  %+8.0f  no steady glide found", a.channel.c_str(), a.position);
+      continue;
+    }
+    const Trim<double>& g = a.glide;
+    r += line("  %-16s  %+8.0f  %15.4f  %10.2f  %12.4f  %18.4f", a.channel.c_str(), a.position,
+              g.horizontal_speed_m_s, g.track_rad * rad + 0.0, g.descent_rate_m_s,
+              g.yaw_acceleration_rad_s2 * rad + 0.0);
   }
   return r;
 }

@@ -15,6 +15,7 @@ namespace chutedyn::host {
 struct TrimModes {
   Trim<double> trim;
   ModeSet<double> modes;
+  bool glide = false;  // from find_glide (out of the plane), with controls held
 };
 
 // Every distinct trim with theta >= 0 that Newton's method reaches from the
@@ -26,8 +27,26 @@ struct TrimModes {
 // found.
 bool find_trims(const Case& c, std::vector<TrimModes>& out, std::string& error);
 
+// With the case's control channels held at `positions` (one per channel,
+// in [-1, 1]): every distinct glide (find_glide) from the guesses theta,
+// phi in -30, -20, ..., 30 deg and its modes, by incidence.
+bool find_glides(const Case& c, const std::vector<double>& positions, std::vector<TrimModes>& out,
+                 std::string& error);
+
+// What each channel can do alone: the glide at full deflection, +1 and
+// -1, the others at 0, reached from the hanging canopy (theta = phi = 0;
+// else the least tilted guess that converges).
+struct Authority {
+  std::string channel;
+  double position = 0;
+  bool found = false;
+  Trim<double> glide;
+};
+bool control_authority(const Case& c, std::vector<Authority>& out, std::string& error);
+
 // The report `chutedyn modes` prints: one block per trim, one line per mode.
 std::string format_modes(const Case& c, const std::vector<TrimModes>& trims);
+std::string format_authority(const std::vector<Authority>& table);
 
 }  // namespace chutedyn::host
 

@@ -19,6 +19,8 @@
 #include <utility>
 
 #include "chutedyn/analysis/eigen_small.hpp"
+#include "chutedyn/control/actuators.hpp"
+#include "chutedyn/control/channels.hpp"
 #include "chutedyn/core/state.hpp"
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
@@ -33,17 +35,44 @@ namespace chutedyn {
 template <typename Scalar>
 using StateMatrix = Eigen::Matrix<Scalar, kStateSize, kStateSize>;
 
+// Control channels the analysis can hold at fixed positions.
+inline constexpr int kStabilityControlChannels = 8;
+
 // The model the analysis linearises: every option selectable (the case
 // decides), and the parameters it was made from, which the trim's first
-// guess reads.
+// guess reads; optionally control channels held at fixed positions
+// (MODEL.md section 8).
 template <typename Scalar>
 class StabilityModel {
  public:
+  using ControlSetupType = ControlSetup<Scalar, kStabilityControlChannels>;
+
   template <class AeroData>
   Status init(const Parameters<Scalar>& p, const AeroData& aero) {
     params_ = p;
+    controls_ = 0;
     return model_.init(p, aero);
   }
+  // The channels of setup (its time constants and initial values are not
+  // used), held at positions[i] in [-1, 1] (control_position_invalid
+  // otherwise); a count of 0 removes them. Call after init.
+  Status hold_controls(const ControlSetupType& setup,
+                       const Scalar (&positions)[kStabilityControlChannels]) {
+    if (!model_.initialised()) return Status::not_initialised;
+    ControlSetupType held = setup;
+    for (int i = 0; i < kStabilityControlChannels; ++i) {
+      held.channel[i].time_constant_s = Scalar(0);
+      held.channel[i].initial_position = Scalar(0);
+      held.channel[i].initial_command = i < setup.count ? positions[i] : Scalar(0);
+    }
+    const Status s = actuators_.init(held, params_.canopy.nominal_diameter_m,
+                                     params_.canopy.apex_to_centroid_m, Scalar(1));
+    if (s != Status::ok) return s;
+    held_ = actuators_.initial_state();
+    controls_ = held.count;
+    return Status::ok;
+  }
+  int control_count() const { return controls_; }
   // The data are viewed (Model::init): a temporary table would not outlive it.
   Status init(const Parameters<Scalar>& p, const AeroTableData<Scalar>&& table) = delete;
 
@@ -56,12 +85,17 @@ class StabilityModel {
   template <class Wind>
   std::uint32_t derivatives(Scalar t_s, const StateVector<Scalar>& y, const Wind& wind,
                             StateVector<Scalar>& dydt, Diagnostics<Scalar>& diag) const {
-    return model_.derivatives(t_s, y, wind, dydt, diag);
+    if (controls_ == 0) return model_.derivatives(t_s, y, wind, dydt, diag);
+    const ControlView<Scalar, kStabilityControlChannels> held{&actuators_, &held_, t_s};
+    return model_.derivatives(t_s, y, wind, dydt, diag, true, held);
   }
 
  private:
   Model<Scalar, SelectableModel> model_{};
   Parameters<Scalar> params_{};
+  Actuators<Scalar, kStabilityControlChannels> actuators_{};
+  ActuatorState<Scalar, kStabilityControlChannels> held_{};
+  int controls_ = 0;
 };
 
 // A steady descent in the x1-z1 plane: v = p = q = r = phi = psi = 0 and
@@ -77,6 +111,10 @@ struct Trim {
   Scalar alpha_c_rad = 0;           // incidence at the canopy
   Scalar residual_m_s2 = 0;         // max of |du/dt|, |dw/dt|, |dq/dt| l at the trim
   int iterations = 0;               // Newton iterations taken
+  // find_glide only (out of the plane; 0 from find_trim):
+  Scalar lateral_speed_m_s = 0;        // dy1/dt
+  Scalar track_rad = 0;                // horizontal velocity's direction, x1 toward y1
+  Scalar yaw_acceleration_rad_s2 = 0;  // dr/dt: 0 unless a moment about z is unbalanced
 };
 
 // One eigenvalue of the Jacobian (one entry per complex-conjugate pair, with
@@ -228,6 +266,122 @@ Status find_trim(const StabilityModel<Scalar>& model, Scalar theta_guess_rad, Tr
   t.horizontal_speed_m_s = dydt(state::x1);
   t.glide_angle_rad = std::atan2(dydt(state::x1), dydt(state::z1));
   t.alpha_c_rad = diag.alpha_c_rad;
+  t.residual_m_s2 = norm;
+  t.iterations = iterations;
+  out = t;
+  return Status::ok;
+}
+
+namespace detail {
+// The glide equations' residual at (u, v, w, theta, phi), scaled to m/s^2.
+template <typename Scalar>
+bool glide_residual(const StabilityModel<Scalar>& model, const Eigen::Matrix<Scalar, 5, 1>& x,
+                    Eigen::Matrix<Scalar, 5, 1>& f) {
+  StateVector<Scalar> y = StateVector<Scalar>::Zero();
+  y(state::u) = x(0);
+  y(state::v) = x(1);
+  y(state::w) = x(2);
+  y(state::theta) = x(3);
+  y(state::phi) = x(4);
+  StateVector<Scalar> dydt;
+  if (!still_air_derivatives(model, y, dydt)) return false;
+  const Scalar l = model.parameters().payload.distance_m;
+  f << dydt(state::u), dydt(state::v), dydt(state::w), dydt(state::p) * l, dydt(state::q) * l;
+  return std::isfinite(f.sum());
+}
+}  // namespace detail
+
+// A steady glide in any direction, for a canopy whose controls (or data)
+// push it out of the x1-z1 plane: u, v, w, theta and phi such that du/dt =
+// dv/dt = dw/dt = dp/dt = dq/dt = 0 with p = q = r = psi = 0, by Newton's
+// method from (theta, phi) = the guesses, the speed as find_trim's. The
+// yaw moment is not an unknown: a channel that turns the canopy (cn) leaves
+// dr/dt != 0 at the glide, reported as yaw_acceleration_rad_s2 (the paper's
+// model has no yaw damping: the canopy spins up). horizontal_speed_m_s is
+// |(dx1, dy1)|/dt here, lateral_speed_m_s dy1/dt and glide_angle_rad the
+// flight path's angle from the vertical. Fails as find_trim does.
+template <typename Scalar>
+Status find_glide(const StabilityModel<Scalar>& model, Scalar theta_guess_rad, Scalar phi_guess_rad,
+                  Trim<Scalar>& out) {
+  using Vec5 = Eigen::Matrix<Scalar, 5, 1>;
+  using Mat5 = Eigen::Matrix<Scalar, 5, 5>;
+  if (!model.initialised()) return Status::not_initialised;
+  const Scalar limit = kPi<Scalar> / Scalar(2);
+  if (!std::isfinite(theta_guess_rad) || !std::isfinite(phi_guess_rad) ||
+      !(std::abs(theta_guess_rad) < limit) || !(std::abs(phi_guess_rad) < limit))
+    return Status::trim_not_converged;
+  const Parameters<Scalar>& p = model.parameters();
+  const Scalar g = p.environment.gravity_m_s2;
+  const Scalar rho =
+      p.environment.atmosphere == AtmosphereModel::us1976
+          ? Us1976Atmosphere<Scalar>::at(p.environment.origin_altitude_msl_m).density_kg_m3
+          : p.environment.air_density_kg_m3;
+  const Scalar s0 =
+      kPi<Scalar> * p.canopy.nominal_diameter_m * p.canopy.nominal_diameter_m / Scalar(4);
+  const Scalar drag_area = rho * (model.axial_drag_coefficient() * s0 +
+                                  p.payload.drag_coefficient * p.payload.reference_area_m2);
+  const Scalar mass = p.canopy.mass_kg + p.payload.mass_kg;
+  const Scalar speed = std::sqrt(Scalar(2) * mass * g / std::max(drag_area, Scalar(1e-6)));
+  // The centroid straight down, in body axes.
+  const Scalar st = std::sin(theta_guess_rad), ct = std::cos(theta_guess_rad);
+  const Scalar sf = std::sin(phi_guess_rad), cf = std::cos(phi_guess_rad);
+  Vec5 x;
+  x << -speed * st, speed * sf * ct, speed * cf * ct, theta_guess_rad, phi_guess_rad;
+  const Scalar tolerance = Scalar(256) * std::numeric_limits<Scalar>::epsilon() * g;
+  Vec5 scale;
+  scale << speed, speed, speed, Scalar(1), Scalar(1);
+
+  Vec5 f;
+  if (!detail::glide_residual(model, x, f)) return Status::trim_not_converged;
+  Scalar norm = f.cwiseAbs().maxCoeff();
+  int iterations = 0;
+  while (norm > tolerance) {
+    if (++iterations > 60) return Status::trim_not_converged;
+    Mat5 jac;
+    for (int j = 0; j < 5; ++j) {
+      const Scalar h = detail::difference_step(x(j), scale(j));
+      Vec5 xp = x, xm = x, fp, fm;
+      xp(j) += h;
+      xm(j) -= h;
+      if (!detail::glide_residual(model, xp, fp) || !detail::glide_residual(model, xm, fm))
+        return Status::trim_not_converged;
+      jac.col(j) = (fp - fm) / (Scalar(2) * h);
+    }
+    Mat5 inv = jac;
+    if (!invert_in_place(inv)) return Status::trim_not_converged;
+    Vec5 dx = -(inv * f);
+    if (!std::isfinite(dx.sum())) return Status::trim_not_converged;
+    bool reduced = false;
+    for (int k = 0; k < 30 && !reduced; ++k, dx /= Scalar(2)) {
+      Vec5 fn;
+      const Vec5 xn = x + dx;
+      if (std::abs(xn(3)) < limit && std::abs(xn(4)) < limit &&
+          detail::glide_residual(model, xn, fn) && fn.cwiseAbs().maxCoeff() < norm) {
+        x = xn;
+        f = fn;
+        norm = fn.cwiseAbs().maxCoeff();
+        reduced = true;
+      }
+    }
+    if (!reduced) return Status::trim_not_converged;
+  }
+
+  Trim<Scalar> t;
+  t.state(state::u) = x(0);
+  t.state(state::v) = x(1);
+  t.state(state::w) = x(2);
+  t.state(state::theta) = x(3);
+  t.state(state::phi) = x(4);
+  StateVector<Scalar> dydt;
+  Diagnostics<Scalar> diag;
+  (void)model.derivatives(Scalar(0), t.state, StillAir<Scalar>{}, dydt, diag);
+  t.descent_rate_m_s = dydt(state::z1);
+  t.horizontal_speed_m_s = std::hypot(dydt(state::x1), dydt(state::y1));
+  t.lateral_speed_m_s = dydt(state::y1);
+  t.track_rad = std::atan2(dydt(state::y1), dydt(state::x1));
+  t.glide_angle_rad = std::atan2(t.horizontal_speed_m_s, dydt(state::z1));
+  t.alpha_c_rad = diag.alpha_c_rad;
+  t.yaw_acceleration_rad_s2 = dydt(state::r);
   t.residual_m_s2 = norm;
   t.iterations = iterations;
   out = t;
