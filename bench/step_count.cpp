@@ -11,7 +11,10 @@
 // aeroconical-steerable.json, three channels, two with a lag) with both
 // slip channels deflected from the start, a simulator with room for 4
 // (only in chutedyn_step_count_steered, built with
-// CHUTEDYN_STEP_COUNT_STEERED: bench/CMakeLists.txt says why).
+// CHUTEDYN_STEP_COUNT_STEERED: bench/CMakeLists.txt says why);
+// predict (same binary): STEPS landing predictions of 60 s of descent from
+// the steerable case's state at 20 s, scratch step 0.1 s, a slip planned
+// (guidance/landing_predictor.hpp); run it for two counts by hand.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -38,7 +41,7 @@ int fly(Sim& sim, long steps) {
 }
 
 template <typename S>
-int run(long steps, bool worst, bool steered) {
+int run(long steps, bool worst, bool steered, bool predict) {
   host::Case c;
   std::string error;
   const std::string file = steered ? "aeroconical-steerable.json"
@@ -59,6 +62,33 @@ int run(long steps, bool worst, bool steered) {
   }
 #if defined(CHUTEDYN_STEP_COUNT_STEERED)
   if (!steered) return 2;
+  if (predict) {
+    using Sim = Simulator<S, StillAir<S>, AttitudeForm::euler, Abm4, Steerable<PaperModel, 4>>;
+    typename Sim::ControlSetupType setup;
+    const auto all = host::make_controls<S>(c);
+    setup.count = all.count;
+    for (int i = 0; i < all.count; ++i)
+      setup.channel[i] = all.channel[i];
+    Sim flight, scratch;
+    if (flight.init(host::make_parameters<S>(c), table, x0, S(0.01), setup) != Status::ok ||
+        scratch.init(host::make_parameters<S>(c), table, x0, S(0.1), setup) != Status::ok)
+      return 2;
+    for (int n = 0; n < 2000; ++n)
+      if (!flight.step().ok()) return 3;
+    const S positions[3] = {flight.control_position(0), flight.control_position(1),
+                            flight.control_position(2)};
+    const S plan[3] = {S(1), S(0), S(0)};
+    // The ground 60 s of descent below (6.7 m/s).
+    const S ground = flight.state()(state::z1) + S(402);
+    LandingPrediction<S> p;
+    for (long i = 0; i < steps; ++i)
+      if (predict_landing(scratch, flight.state(), ground, 10000u, p, positions, plan) !=
+          Status::ok)
+        return 3;
+    std::printf("%ld predictions, %u steps, %.6g s to go\n", steps, p.steps,
+                static_cast<double>(p.time_to_go_s));
+    return 0;
+  }
   {
     Simulator<S, StillAir<S>, AttitudeForm::euler, Abm4, Steerable<PaperModel, 4>> sim;
     typename decltype(sim)::ControlSetupType setup;
@@ -71,6 +101,7 @@ int run(long steps, bool worst, bool steered) {
     return fly(sim, steps);
   }
 #else
+  (void)predict;
   if (steered) return 2;
   Simulator<S> sim;
   if (sim.init(host::make_parameters<S>(c), table, x0, S(0.01)) != Status::ok) return 2;
@@ -82,12 +113,14 @@ int run(long steps, bool worst, bool steered) {
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: chutedyn_step_count float|double STEPS typical|worst|steered\n");
+    std::fprintf(stderr,
+                 "usage: chutedyn_step_count float|double STEPS typical|worst|steered|predict\n");
     return 2;
   }
   const long steps = std::atol(argv[2]);
   const bool worst = std::strcmp(argv[3], "worst") == 0;
-  const bool steered = std::strcmp(argv[3], "steered") == 0;
-  return std::strcmp(argv[1], "float") == 0 ? run<float>(steps, worst, steered)
-                                            : run<double>(steps, worst, steered);
+  const bool predict = std::strcmp(argv[3], "predict") == 0;
+  const bool steered = predict || std::strcmp(argv[3], "steered") == 0;
+  return std::strcmp(argv[1], "float") == 0 ? run<float>(steps, worst, steered, predict)
+                                            : run<double>(steps, worst, steered, predict);
 }

@@ -62,6 +62,7 @@ add_executable(chutedyn_tests
   parameters_test.cpp
   quaternion_test.cpp
   plane_symmetry_test.cpp
+  predictor_test.cpp
   cli_hostile_input_test.cpp
   random_test.cpp
   reference_cases_test.cpp

@@ -321,6 +321,34 @@ TYPED_TEST(ControlTest, EverySetupCheckNamesItsField) {
             Status::control_channel_count_invalid);
 }
 
+TYPED_TEST(ControlTest, SetActuatorReplacesTheActuatorAsSetStateReplacesTheState) {
+  using S = TypeParam;
+  const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
+  ControlSetup<S, kChannels> setup = slip_and_turn<S>(S(0.5));
+  setup.channel[2].time_constant_s = S(0);
+  Steered<S> sim;
+  ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), setup), Status::ok);
+  for (int n = 0; n < 100; ++n)
+    ASSERT_TRUE(sim.step().ok());
+  EXPECT_EQ(sim.set_actuator(3, S(0), S(0)), Status::control_channel_invalid);
+  EXPECT_EQ(sim.set_actuator(0, S(1.5), S(0)), Status::control_position_invalid);
+  EXPECT_EQ(sim.set_actuator(0, S(0), std::numeric_limits<S>::quiet_NaN()),
+            Status::control_position_invalid);
+  EXPECT_EQ(sim.control_position(0), S(0));  // nothing changed
+  ASSERT_EQ(sim.set_actuator(0, S(0.3), S(0.8)), Status::ok);
+  // Kept as 0.8 + (0.3 - 0.8): 0.3 to the rounding of that sum.
+  EXPECT_NEAR(d(sim.control_position(0)), 0.3, is_float<S> ? 6e-8 : 1e-16);
+  EXPECT_EQ(sim.control_command(0), S(0.8));
+  ASSERT_EQ(sim.set_actuator(2, S(0.3), S(-0.6)), Status::ok);  // no lag: at its command
+  EXPECT_EQ(sim.control_position(2), S(-0.6));
+  // The history restarts, as after set_state; the lag goes on from 0.3.
+  const StepResult<S> r = sim.step();
+  ASSERT_TRUE(r.ok());
+  EXPECT_NE(r.flags & step_flag::startup, 0u);
+  EXPECT_NEAR(d(sim.control_position(0)), 0.8 + (0.3 - 0.8) * std::exp(-0.01 / 0.5), 1e-6);
+  EXPECT_EQ(sim.control_command(2), S(-0.6));  // the pending command is the new one
+}
+
 // A source whose evaluations turn to NaN while *glitch is set.
 template <typename S>
 struct GlitchWind {

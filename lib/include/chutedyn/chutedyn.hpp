@@ -71,4 +71,6 @@
 #include "chutedyn/sim/step_result.hpp"
 #include "chutedyn/sim/telemetry.hpp"
 
+#include "chutedyn/guidance/landing_predictor.hpp"
+
 #endif  // CHUTEDYN_CHUTEDYN_HPP

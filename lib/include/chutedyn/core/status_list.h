@@ -103,7 +103,10 @@
   X(CONTROL_COEFFICIENT_NOT_FINITE, control_coefficient_not_finite, 73, "controls.channels: a coefficient increment (cx, cy, cz, cl_apex, cm_apex, cn_apex) is not finite") \
   X(CONTROL_POSITION_INVALID, control_position_invalid, 74, "controls.initial: an initial position or command must be finite and in [-1, 1]") \
   X(CONTROL_CHANNEL_INVALID, control_channel_invalid, 75, "control channel: no such channel (index outside 0 .. count - 1); nothing changed") \
-  X(CONTROL_COMMAND_NOT_FINITE, control_command_not_finite, 76, "control command is NaN or infinite; the previous command is kept")
+  X(CONTROL_COMMAND_NOT_FINITE, control_command_not_finite, 76, "control command is NaN or infinite; the previous command is kept") \
+  /* Landing-point prediction (guidance/landing_predictor.hpp) */ \
+  X(PREDICTION_GROUND_INVALID, prediction_ground_invalid, 77, "landing prediction: the ground's z1 must be finite (and the step limit > 0)") \
+  X(PREDICTION_STEP_LIMIT, prediction_step_limit, 78, "landing prediction: the ground was not reached within the step limit")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

@@ -236,6 +236,35 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
     }
     return Status::ok;
   }
+  // Replaces one actuator's position and command at the current time from
+  // outside (a predictor starting a copy where the flight is, say), as
+  // set_state replaces the state: the pending command becomes this one and
+  // the history restarts (the derivatives are evaluated again, as by
+  // set_state, whose rules apply; a refusal changes nothing). Both in
+  // [-1, 1] (with no lag the
+  // position is the command); control_position_invalid otherwise, nothing
+  // changed.
+  Status set_actuator(int channel, Scalar position, Scalar commanded) {
+    if (!initialised_) return Status::not_initialised;
+    if (channel < 0 || channel >= control_count()) return Status::control_channel_invalid;
+    const auto unit = [](Scalar x) { return x >= Scalar(-1) && x <= Scalar(1); };
+    if (!unit(position) || !unit(commanded)) return Status::control_position_invalid;
+    if constexpr (kControls > 0) {
+      const ActuatorState<Scalar, kControls> before = this->actuator_state;
+      const bool lag = this->actuators.lagged(channel);
+      this->actuator_state.command[channel] = commanded;
+      this->actuator_state.lag[channel] = lag ? position - commanded : Scalar(0);
+      const State y = state();  // a copy: restart_at rewrites what state() views
+      const Status s = restart_at(time_s(), y);
+      if (s != Status::ok) {
+        this->actuator_state = before;
+        return s;
+      }
+      this->pending_command[channel] = commanded;
+      last_ = StepResult<Scalar>{Status::ok, 0u};
+    }
+    return Status::ok;
+  }
   // The command in effect at the current time and the actuator's position
   // there (0 for a channel that does not exist).
   Scalar control_command(int channel) const {
