@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Resource report of the core on the Cortex-M targets, per target and scalar:
+# Resource report of the core on the Cortex-M targets, per target and scalar
+# (and a landing prediction and a steered step, bench/target/predict_costs.cpp):
 #   - flash and RAM of the core's object (examples/firmware/core_object.cpp:
 #     the simulator as the firmware uses it, with the sensor adapter), and of
 #     the whole example firmware (arm-none-eabi-size);
@@ -49,6 +50,15 @@ budget_core_flash() {
     *) echo "" ;;
   esac
 }
+# Instructions of a landing prediction of 60 s of descent
+# (bench/target/predict_costs.cpp): the Cortex-M4F float build's budget
+# (about 12 ms at 168 MHz, issue 19); the others are reported.
+budget_predict() {
+  case "$1-$2" in
+    cortex-m4f-float) echo 2000000 ;;
+    *) echo "" ;;
+  esac
+}
 # sizeof(Simulator<float>), the default still-air simulator with the table
 # as the README builds it (bench/target/step_costs.cpp's): the Cortex-M4F
 # float build's budget; the others are reported.
@@ -84,6 +94,7 @@ fi
 rows=""
 costs_rows=""
 grid_rows=""
+steer_rows=""
 failed=0
 for combo in $combos; do
   IFS=: read -r target scalar dir <<<"$combo"
@@ -93,7 +104,7 @@ for combo in $combos; do
   else
     cmake "$dir" >/dev/null  # picks up targets added since it was configured
   fi
-  cmake --build "$dir" -j2 --target drop_firmware chutedyn_core_object step_costs >/dev/null
+  cmake --build "$dir" -j2 --target drop_firmware chutedyn_core_object step_costs predict_costs >/dev/null
   elf="$dir/examples/firmware/drop_firmware.elf"
   obj=$(find "$dir/examples/firmware/CMakeFiles/chutedyn_core_object.dir" -name 'core_object.cpp.obj')
   ci=$(find "$dir/examples/firmware/CMakeFiles/chutedyn_core_object.dir" -name 'core_object.cpp.ci')
@@ -153,6 +164,23 @@ for combo in $combos; do
   if [ -n "$(val 'grid 3-D step mean')" ]; then
     grid_rows+="| $target | $scalar | $(val 'op grid lookup min') / $(val 'op grid lookup max') | $(val 'op table lookup') | $(val 'grid 3-D step mean') | $(val 'grid 3-D steady step min') / $(val 'grid 3-D steady step max') | $(val '3-D step mean') |"$'\n'
   fi
+  # A landing prediction and a steered step (bench/target/predict_costs.cpp).
+  # shellcheck disable=SC2046
+  steer=$(QEMU_ICOUNT=1 toolchains/qemu-run $(machine_of "$target") "$dir/bench/target/predict_costs.elf" | grep '^# ')
+  sval() { sed -n "s/^# $1: \([0-9.]*\).*/\1/p" <<<"$steer"; }
+  predict=$(sval 'predict 60 s')
+  predict_budget=$(budget_predict "$target" "$scalar")
+  predict_cell=$predict
+  if [ -n "$predict_budget" ]; then
+    predict_cell="$predict ($predict_budget)"
+    if [ -z "$predict" ] || [ "$predict" -gt "$predict_budget" ]; then
+      echo "  landing prediction ${predict:-failed} OVER BUDGET ($predict_budget)"; failed=1
+    fi
+  fi
+  printf '  landing prediction of 60 s (predict_costs.elf): %s instructions, %s; steered step mean %s; sizeof steerable simulator %s\n' \
+    "$predict_cell" "$(sed -n 's/^# predict steps: //p' <<<"$steer")" "$(sval 'steered step mean')" \
+    "$(sval 'sizeof steerable simulator')"
+  steer_rows+="| $target | $scalar | $predict_cell | $(sed -n 's/^# predict steps: \([0-9]*\),.*/\1/p' <<<"$steer") | $(sval 'steered step mean') | $(val 'step mean') | $(sval 'sizeof steerable simulator') |"$'\n'
   costs_rows+="| $target | $scalar | $sizeof_cell | $(val 'step mean') | $(val 'steady step min') / $(val 'steady step max') | $(val '3-D steady step min') / $(val '3-D steady step max') | $(val 'both drops steady max\/min') | $(val 'step max') | $(val 'op right-hand side') | $(val 'op sin') / $(val 'op cos') / $(val 'op atan2') | $(val 'op trig::incidence') / $(val 'op trig::sincos') |"$'\n'
 done
 
@@ -179,6 +207,12 @@ if [ $check = 0 ]; then
     echo "| target | scalar | grid lookup min / max over the query kinds | table lookup | 3-D drop step with the grid, mean | steady min / max | 3-D drop step with the table, mean |"
     echo "| --- | --- | --- | --- | --- | --- | --- |"
     printf '%s' "$grid_rows"
+    echo
+    echo "Steering (lib/docs/control.md), \`bench/target/predict_costs.elf\` on the shipped steerable case (examples/cases/aeroconical-steerable.json, its three channels): a landing prediction of 60 s of descent (predict_landing with a scratch simulator at 0.1 s, from the flight's state at 20 s to the ground 402 m below, slip_x planned at +1; one call in one SysTick window; the budget CI enforces on the Cortex-M4F, about 12 ms at 168 MHz), and the steered step (\`Steerable<PaperModel, 4>\`, slip_x at +1 and slip_y at -0.5 from the start, 4000 steps in one window), beside the plain still-air step of the table above."
+    echo
+    echo "| target | scalar | prediction of 60 s, instructions (budget) | scratch steps | steered step, mean | plain step, mean | sizeof(steerable Simulator) |"
+    echo "| --- | --- | --- | --- | --- | --- | --- |"
+    printf '%s' "$steer_rows"
   } > bench/TARGETS.md
   echo "wrote bench/TARGETS.md"
 fi

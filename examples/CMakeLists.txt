@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # Case-file reader, shared by the CLI and the tests.
 add_library(chutedyn_case STATIC cli/case_file.cpp cli/run_case.cpp cli/plot.cpp cli/csv_diff.cpp
             cli/animate.cpp cli/modes.cpp cli/dispersion.cpp cli/output_set.cpp)
-target_include_directories(chutedyn_case PUBLIC cli)
+target_include_directories(chutedyn_case PUBLIC cli guidance)
 find_package(Threads REQUIRED)  # the Monte Carlo mode's workers
 target_link_libraries(chutedyn_case
   PUBLIC chutedyn::chutedyn chutedyn_port_host Threads::Threads
@@ -22,6 +22,10 @@ install(TARGETS chutedyn_cli)
 # The dozen-line use of the library shown in the README.
 add_executable(minimal_drop minimal/minimal_drop.cpp)
 target_link_libraries(minimal_drop PRIVATE chutedyn::chutedyn chutedyn_warnings)
+
+# Guidance in the loop: the shipped guided case on the host (as firmware in
+# cross builds: the same source).
+add_subdirectory(guidance)
 
 # Sensor in the loop: log replay and an NMEA byte stream through the port layer.
 add_executable(sensor_in_the_loop sensor/sensor_in_the_loop.cpp)

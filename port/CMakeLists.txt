@@ -1,10 +1,11 @@
-# port/: the wind-sensor hook and its backends.
-#   chutedyn::port       C99 NMEA 0183 MWV parser and sensor, the C hook, and the
-#                        C++ adapter and log replay (headers); no heap, builds
+# port/: the wind-sensor and actuator hooks, their adapters and backends.
+#   chutedyn::port       C99 NMEA 0183 MWV parser and sensor, the C hooks, the
+#                        actuator adapter (C), and the wind sensor's C++
+#                        adapter and log replay (headers); no heap, builds
 #                        for any target.
 #   chutedyn_port_host   host only: reading text files whole and checked,
 #                        loading wind logs from them.
-add_library(chutedyn_port STATIC src/nmea_mwv.c src/sim_uart.c)
+add_library(chutedyn_port STATIC src/actuator_port.c src/nmea_mwv.c src/sim_uart.c)
 add_library(chutedyn::port ALIAS chutedyn_port)
 target_include_directories(chutedyn_port PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

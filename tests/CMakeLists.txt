@@ -31,6 +31,7 @@ target_compile_options(chutedyn_test_program INTERFACE $<$<CONFIG:RelWithDebInfo
 
 # Everything that needs the case reader, the CLI or both scalars.
 add_executable(chutedyn_tests
+  actuator_port_test.cpp
   aero_grid_test.cpp
   aero_test.cpp
   animate_test.cpp
@@ -52,6 +53,7 @@ add_executable(chutedyn_tests
   free_fall_test.cpp
   fused_test.cpp
   golden_test.cpp
+  guidance_test.cpp
   integrator_test.cpp
   kirchhoff_test.cpp
   lamb_test.cpp
@@ -178,6 +180,19 @@ add_test(NAME Install.FindPackageFromAnInstallPrefix
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_consumer.cmake)
 set_tests_properties(Install.FindPackageFromAnInstallPrefix PROPERTIES TIMEOUT 300)
 
+# Guidance in the loop on the host (examples/guidance/CMakeLists.txt says
+# what the targets check): the guided drop lands within 5 m of the target,
+# the unguided one beyond 50 m, and the program's CSV is the CLI's run of
+# the same case and scalar exactly.
+add_test(NAME Guidance.HostProgramLandsNearTheTargetAsTheCliDoes
+         COMMAND ${CMAKE_COMMAND} -DEMULATOR= -DPROGRAM=$<TARGET_FILE:guided_drop>
+                 -DHOST_CLI=$<TARGET_FILE:chutedyn_cli>
+                 -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/aeroconical-guided.json
+                 -DSCALAR=${CHUTEDYN_SCALAR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/guided
+                 -DMAX_MISS_M=5 -DMIN_UNGUIDED_MISS_M=50
+                 "-DTOLERANCES=--position-m;0;--velocity-m-s;0;--rate-deg-s;0;--angle-deg;0;--control;0"
+                 -P ${PROJECT_SOURCE_DIR}/examples/guidance/check_guided_drop.cmake)
+
 # The port layer from real C: compiled as C99, not C++.
 add_executable(chutedyn_port_c_test c/port_c_test.c)
 target_link_libraries(chutedyn_port_c_test PRIVATE chutedyn_port chutedyn_warnings)
@@ -193,6 +208,14 @@ target_link_libraries(chutedyn_c_api_test PRIVATE chutedyn::c chutedyn_warnings)
 set_target_properties(chutedyn_c_api_test PROPERTIES LINKER_LANGUAGE ${CHUTEDYN_C_LINKER_LANGUAGE})
 add_test(NAME CApi.EveryCallAndErrorPathFromC COMMAND chutedyn_c_api_test)
 set_tests_properties(CApi.EveryCallAndErrorPathFromC PROPERTIES
+  PASS_REGULAR_EXPRESSION "^[0-9]+ checks, 0 failed")
+# The actuator port from real C: flight software's hook, the adapter's
+# checks and faults, through the C API's steerable simulator.
+add_executable(chutedyn_actuator_port_c_test c/actuator_port_c_test.c)
+target_link_libraries(chutedyn_actuator_port_c_test PRIVATE chutedyn::c chutedyn_port chutedyn_warnings)
+set_target_properties(chutedyn_actuator_port_c_test PROPERTIES LINKER_LANGUAGE ${CHUTEDYN_C_LINKER_LANGUAGE})
+add_test(NAME ActuatorPortC.ChecksFaultsAndFallbackFromC COMMAND chutedyn_actuator_port_c_test)
+set_tests_properties(ActuatorPortC.ChecksFaultsAndFallbackFromC PROPERTIES
   PASS_REGULAR_EXPRESSION "^[0-9]+ checks, 0 failed")
 add_executable(chutedyn_c_api_mismatch_test c/c_api_mismatch_test.c)
 target_link_libraries(chutedyn_c_api_mismatch_test PRIVATE chutedyn::c chutedyn_warnings)

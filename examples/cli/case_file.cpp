@@ -693,6 +693,101 @@ bool read_controls(const json& j, Case& c, std::string& err) {
   return true;
 }
 
+// guidance (examples/guidance/README.md). Needs controls, the ground and
+// integration (read first).
+bool read_guidance(const json& j, Case& c, std::string& err) {
+  Reader r(j, "guidance", err);
+  GuidanceSpec& g = c.guidance;
+  g.enabled = true;
+  if (!r.only({"target", "slip_channels", "authority", "gain", "wind_time_constant",
+               "min_time_to_go", "predict_interval", "scratch_step", "gnss", "wind_speed_mean",
+               "wind_speed_sigma"}))
+    return false;
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    err = "guidance." + key + ": " + what;
+    return false;
+  };
+  if (c.controls.channels.empty())
+    return fail("slip_channels", "the case has no controls.channels");
+  if (!(c.origin_altitude > 0))
+    return fail("target", "needs the ground: environment.origin_altitude > 0");
+  if (c.controls.schedule.size() != 1)
+    return fail("slip_channels",
+                "controls.schedule must hold only its row at t = 0: the guidance commands");
+  const auto pair = [&](const char* key, std::array<double, 2>& out) {
+    if (!j.contains(key)) return fail(key, "missing required key");
+    const json& v = j.at(key);
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+      return fail(key, "expected an array of 2 numbers");
+    out = {v[0].get<double>(), v[1].get<double>()};
+    if (!std::isfinite(out[0]) || !std::isfinite(out[1]))
+      return fail(key, "must hold finite numbers");
+    return true;
+  };
+  if (!pair("target", g.target) || !pair("authority", g.authority)) return false;
+  if (!(g.authority[0] > 0 && g.authority[1] > 0)) return fail("authority", "must be > 0 (m/s)");
+  if (!j.contains("slip_channels")) return fail("slip_channels", "missing required key");
+  const json& names = j.at("slip_channels");
+  if (!names.is_array() || names.size() != 2 || !names[0].is_string() || !names[1].is_string())
+    return fail("slip_channels", "expected the names of 2 channels (along body x, along body y)");
+  for (size_t i = 0; i < 2; ++i) {
+    const std::string name = names[i].get<std::string>();
+    int found = -1;
+    for (size_t k = 0; k < c.controls.channels.size(); ++k)
+      if (c.controls.channels[k].name == name) found = static_cast<int>(k);
+    if (found < 0)
+      return fail("slip_channels", "\"" + name + "\" is not a channel of controls.channels");
+    g.slip_channels[i] = found;
+  }
+  if (g.slip_channels[0] == g.slip_channels[1])
+    return fail("slip_channels", "two different channels");
+  if (!(r.number("gain", g.gain, false) &&
+        r.number("wind_time_constant", g.wind_time_constant, false) &&
+        r.number("min_time_to_go", g.min_time_to_go, false) &&
+        r.number("predict_interval", g.predict_interval, false) &&
+        r.number("scratch_step", g.scratch_step, false) &&
+        r.number("wind_speed_mean", g.wind_speed_mean, false) &&
+        r.number("wind_speed_sigma", g.wind_speed_sigma, false)))
+    return false;
+  if (!(g.gain > 0 && g.gain <= 2)) return fail("gain", "must be in (0, 2]");
+  if (!(g.wind_time_constant > 0)) return fail("wind_time_constant", "must be > 0 (s)");
+  if (!(g.min_time_to_go >= 0)) return fail("min_time_to_go", "must be >= 0 (s)");
+  if (!(g.wind_speed_mean >= 0 && g.wind_speed_mean <= 30))
+    return fail("wind_speed_mean", "must be in [0, 30] m/s");
+  if (!(g.wind_speed_sigma >= 0 && g.wind_speed_sigma <= 10))
+    return fail("wind_speed_sigma", "must be in [0, 10] m/s");
+  std::int64_t k = 0;
+  if (!(g.scratch_step >= c.step && g.scratch_step <= 1) ||
+      !whole_multiple(g.scratch_step, c.step, k))
+    return fail("scratch_step", "must be a whole number of integration.step, at most 1 s");
+  if (r.has("gnss")) {
+    const json* gnss = r.object("gnss", false);
+    if (gnss == nullptr) return false;
+    Reader rg(*gnss, "guidance.gnss", err);
+    if (!(rg.only({"interval", "sigma_position", "sigma_velocity", "seed"}) &&
+          rg.number("interval", g.gnss_interval, false) &&
+          rg.number("sigma_position", g.gnss_sigma_position, false) &&
+          rg.number("sigma_velocity", g.gnss_sigma_velocity, false)))
+      return false;
+    if (gnss->contains("seed")) {
+      const json& seed = gnss->at("seed");
+      if (!seed.is_number_unsigned()) return fail("gnss.seed", "expected a non-negative integer");
+      g.gnss_seed = seed.get<std::uint64_t>();
+    }
+  }
+  if (!(g.gnss_interval > 0 && g.gnss_interval <= 10) ||
+      !whole_multiple(g.gnss_interval, c.step, k) || k < 1)
+    return fail("gnss.interval", "must be a whole number of integration.step, at most 10 s");
+  if (!(g.predict_interval > 0 && g.predict_interval <= 60) ||
+      !whole_multiple(g.predict_interval, g.gnss_interval, k) || k < 1)
+    return fail("predict_interval", "must be a whole number of gnss.interval, at most 60 s");
+  if (!(g.gnss_sigma_position >= 0 && g.gnss_sigma_position <= 100))
+    return fail("gnss.sigma_position", "must be in [0, 100] m");
+  if (!(g.gnss_sigma_velocity >= 0 && g.gnss_sigma_velocity <= 10))
+    return fail("gnss.sigma_velocity", "must be in [0, 10] m/s");
+  return true;
+}
+
 bool read_case_json(const json& root, Case& c, std::string& err) {
   if (!root.is_object()) {
     err = std::string("expected a JSON object at the top level, got ") + type_name(root);
@@ -700,7 +795,7 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
   }
   Reader r(root, "", err);
   if (!(r.only({"name", "description", "environment", "model", "canopy", "payload", "initial",
-                "wind", "controls", "integration"}) &&
+                "wind", "controls", "guidance", "integration"}) &&
         r.text("name", c.name, true) && r.text("description", c.description, false)))
     return false;
   if (r.has("environment")) {
@@ -744,9 +839,13 @@ bool read_case_json(const json& root, Case& c, std::string& err) {
   if (wind == nullptr || !read_wind(*wind, c, err)) return false;
   const json* integration = r.object("integration", true);
   if (integration == nullptr || !read_integration(*integration, c, err)) return false;
-  if (!r.has("controls")) return true;
-  const json* controls = r.object("controls", false);
-  return controls != nullptr && read_controls(*controls, c, err);
+  if (r.has("controls")) {
+    const json* controls = r.object("controls", false);
+    if (controls == nullptr || !read_controls(*controls, c, err)) return false;
+  }
+  if (!r.has("guidance")) return true;
+  const json* guidance = r.object("guidance", false);
+  return guidance != nullptr && read_guidance(*guidance, c, err);
 }
 
 }  // namespace

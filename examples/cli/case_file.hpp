@@ -64,6 +64,23 @@ struct ControlsSpec {
   std::vector<double> initial;               // positions at t = 0, one per channel
 };
 
+// Guidance in the loop (guidance.* keys, examples/guidance/): the slip
+// guidance flies the case's slip channels toward a target on the ground
+// (environment.origin_altitude > 0) from a simulated GNSS receiver.
+struct GuidanceSpec {
+  bool enabled = false;                    // the case has a guidance block
+  std::array<double, 2> target{};          // x1, y1 of the aim point, m
+  std::array<int, 2> slip_channels{0, 1};  // indices of the slips along body x and body y
+  std::array<double, 2> authority{};       // horizontal speed of each at +1, m/s
+  double gain = 0.8, wind_time_constant = 4, min_time_to_go = 2;
+  double predict_interval = 1, scratch_step = 0.1;
+  double gnss_interval = 0.2, gnss_sigma_position = 1.5, gnss_sigma_velocity = 0.1;
+  std::uint64_t gnss_seed = 1;
+  // montecarlo: each run's steady wind, speed |N(mean, sigma)| from a
+  // direction uniform in [0, 360) deg, in place of the case's wind.
+  double wind_speed_mean = 2, wind_speed_sigma = 1;
+};
+
 struct Case {
   std::string path;  // the case file as given
   std::string name, description;
@@ -80,6 +97,7 @@ struct Case {
   std::array<double, 12> initial{};
   CaseWindSpec wind;
   ControlsSpec controls;
+  GuidanceSpec guidance;
   double step = 0, duration = 0, output_interval = 0;
 };
 

@@ -296,8 +296,15 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
                          kMaxCampaignSteps, "steps in all (--runs x the steps of a run)");
   if (!error.empty()) return false;
   const std::vector<DropInput> inputs = drop_inputs(base);
-  for (const DropInput& in : inputs)
-    out.input_names.push_back(in.name);
+  if (base.guidance.enabled) {
+    out.guided = true;
+    out.target_x_m = base.guidance.target[0];
+    out.target_y_m = base.guidance.target[1];
+    out.input_names = {"wind_speed_m_s", "wind_from_deg"};
+  } else {
+    for (const DropInput& in : inputs)
+      out.input_names.push_back(in.name);
+  }
   out.runs.resize(static_cast<size_t>(o.runs));
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const int threads = std::min(o.runs, o.threads > 0 ? o.threads : static_cast<int>(hw));
@@ -310,6 +317,25 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
       Xoshiro128StarStar g(mix.next());
       Case x = base;
       MonteCarloRun& run = out.runs[static_cast<size_t>(i)];
+      if (base.guidance.enabled) {
+        double z0 = 0, z1 = 0;
+        normal_pair<double>(g, z0, z1);
+        const double speed =
+            std::abs(base.guidance.wind_speed_mean + base.guidance.wind_speed_sigma * z0);
+        const double from_deg = 360.0 * uniform01<double>(g);
+        const double from = deg_to_rad(from_deg);
+        // Wind from `from` (clockwise from north): the air moves the other way.
+        WindSourceSpec w;
+        w.type = WindType::steady;
+        w.velocity = {-speed * std::cos(from), -speed * std::sin(from), 0.0};
+        x.wind.sources = {w};
+        x.guidance.gnss_seed = mix.next();
+        run.inputs = {speed, from_deg};
+        Case unguided = x;
+        unguided.guidance.enabled = false;
+        run.ok = fly(x, run.metrics, run.error) && fly(unguided, run.unguided, run.error);
+        continue;
+      }
       for (const DropInput& in : inputs) {
         double z0 = 0, z1 = 0;
         normal_pair<double>(g, z0, z1);  // one variate per input (z1 unused): a fixed stream
@@ -336,7 +362,10 @@ std::string format_monte_carlo_csv(const MonteCarloResult& r) {
   std::string s = "run,ok";
   for (const std::string& n : r.input_names)
     s += "," + n;
-  s += ",descent_rate_m_s,amplitude_deg,period_s,drift_m,landing_x_m,landing_y_m,landed\n";
+  s += ",descent_rate_m_s,amplitude_deg,period_s,drift_m,landing_x_m,landing_y_m,landed";
+  s += r.guided
+           ? ",miss_m,unguided_landing_x_m,unguided_landing_y_m,unguided_landed,unguided_miss_m\n"
+           : "\n";
   for (size_t i = 0; i < r.runs.size(); ++i) {
     const MonteCarloRun& run = r.runs[i];
     s += std::to_string(i) + (run.ok ? ",1" : ",0");
@@ -346,7 +375,19 @@ std::string format_monte_carlo_csv(const MonteCarloResult& r) {
     for (double v :
          {m.descent_rate_m_s, m.amplitude_deg, m.period_s, m.drift_m, m.landing_x_m, m.landing_y_m})
       s += "," + (run.ok ? fmt("%.10g", v) : std::string());
-    s += run.ok ? (m.landed ? ",1\n" : ",0\n") : ",\n";
+    s += run.ok ? (m.landed ? ",1" : ",0") : ",";
+    if (r.guided) {
+      const DropMetrics& u = run.unguided;
+      const auto miss = [&](const DropMetrics& d) {
+        return std::hypot(d.landing_x_m - r.target_x_m, d.landing_y_m - r.target_y_m);
+      };
+      if (run.ok)
+        s += "," + fmt("%.10g", miss(m)) + "," + fmt("%.10g", u.landing_x_m) + "," +
+             fmt("%.10g", u.landing_y_m) + (u.landed ? ",1," : ",0,") + fmt("%.10g", miss(u));
+      else
+        s += ",,,,,";
+    }
+    s += "\n";
   }
   return s;
 }
@@ -471,6 +512,28 @@ std::string format_monte_carlo_report(const Case& c, const MonteCarloResult& r) 
                   quantile(0.95));
     s += buf;
   }
+  if (r.guided) {
+    // About the target: where the guidance aims, and the unguided drop
+    // (released above it) would land without wind.
+    const auto cep = [&](bool guided, double q) {
+      std::vector<double> d;
+      for (const MonteCarloRun& run : r.runs)
+        if (run.ok) {
+          const DropMetrics& m = guided ? run.metrics : run.unguided;
+          d.push_back(std::hypot(m.landing_x_m - r.target_x_m, m.landing_y_m - r.target_y_m));
+        }
+      std::sort(d.begin(), d.end());
+      if (d.empty()) return 0.0;
+      return d[std::min(d.size() - 1, static_cast<size_t>(q * static_cast<double>(d.size())))];
+    };
+    const double g50 = cep(true, 0.5), g95 = cep(true, 0.95), u50 = cep(false, 0.5),
+                 u95 = cep(false, 0.95);
+    std::snprintf(buf, sizeof buf,
+                  "about the target (%.3f, %.3f) m: guided CEP50 %.3f m, CEP95 %.3f m; unguided "
+                  "CEP50 %.3f m, CEP95 %.3f m; guided/unguided CEP50 %.4f\n",
+                  r.target_x_m, r.target_y_m, g50, g95, u50, u95, u50 > 0 ? g50 / u50 : 0.0);
+    s += buf;
+  }
   s += "correlation with drift and with descent rate (most important first):\n";
   for (const Importance& im : importance(r)) {
     std::snprintf(buf, sizeof buf, "  %-28s drift %+7.3f  descent %+7.3f\n", im.name.c_str(),
@@ -494,7 +557,21 @@ bool plot_monte_carlo(const std::string& footprint_png, const std::string& impor
       "set title " +
       gnuplot_string(c.name + ": landing footprint, " + std::to_string(r.runs.size()) + " runs") +
       "\nset xlabel 'y1 east (m)'\nset ylabel 'x1 north (m)'\nset size ratio -1\n";
-  script += "set grid\nplot $land using 1:2 with points pt 7 ps 0.5 title 'landing points'\n";
+  if (r.guided) {
+    script += "$unguided << EOD\n";
+    for (const MonteCarloRun& run : r.runs)
+      if (run.ok)
+        script += fmt("%.6g", run.unguided.landing_y_m) + " " +
+                  fmt("%.6g", run.unguided.landing_x_m) + "\n";
+    script += "EOD\n$target << EOD\n" + fmt("%.6g", r.target_y_m) + " " +
+              fmt("%.6g", r.target_x_m) + "\nEOD\n";
+    script +=
+        "set grid\nplot $unguided using 1:2 with points pt 6 ps 0.6 title 'unguided', "
+        "$land using 1:2 with points pt 7 ps 0.5 title 'guided', "
+        "$target using 1:2 with points pt 3 ps 2.5 lw 2 title 'target'\n";
+  } else {
+    script += "set grid\nplot $land using 1:2 with points pt 7 ps 0.5 title 'landing points'\n";
+  }
   script += "set output\nset size noratio\nset size 1,1\n";
   // The inputs' names as an array of string literals (gnuplot_string), the
   // data block numbers only.

@@ -74,8 +74,9 @@ struct MonteCarloOptions {
 };
 
 struct MonteCarloRun {
-  std::vector<double> inputs;  // in drop_inputs() order
-  DropMetrics metrics;
+  std::vector<double> inputs;  // in drop_inputs() order (guided: wind speed and direction)
+  DropMetrics metrics;         // guided: the guided flight
+  DropMetrics unguided;        // guided campaigns: the same drop with the commands neutral
   bool ok = false;
   std::string error;
 };
@@ -84,11 +85,18 @@ struct MonteCarloResult {
   std::vector<std::string> input_names;
   std::vector<MonteCarloRun> runs;  // by run index, whatever the threads
   int threads_used = 0;
+  bool guided = false;  // a case with guidance: each run flown guided and unguided
+  double target_x_m = 0, target_y_m = 0;
 };
 
 // Run i draws its inputs from a generator seeded by (seed, i) alone, so the
 // result is the same on any number of threads. A Dryden source's seed is
-// drawn too (each run its own turbulence).
+// drawn too (each run its own turbulence). A case with guidance
+// (guidance.*): each run's wind is a steady one, its speed |N(mean,
+// sigma)| (guidance.wind_speed_mean, _sigma) from a direction uniform in
+// [0, 360) deg, in place of the case's, unknown to the guidance but
+// through its GNSS; the run is flown guided (its own GNSS noise seed) and
+// unguided; the other inputs are not dispersed.
 bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& out,
                  std::string& error);
 std::string format_monte_carlo_csv(const MonteCarloResult& r);

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "chutedyn/analysis.hpp"
+#include "guided_loop.hpp"
 #include "limits.hpp"
 
 namespace chutedyn::host {
@@ -39,6 +41,31 @@ std::string failure(double t, Status s) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "step to t = %.6g s failed: ", t);
   return std::string(buf) + status_name(s);
+}
+
+// The case's guidance block as the guided loop's configuration.
+template <typename Scalar>
+guidance::GuidedLoopConfig<Scalar> guided_config(const Case& c) {
+  const GuidanceSpec& g = c.guidance;
+  guidance::GuidedLoopConfig<Scalar> k;
+  k.law.target_x1_m = narrow<Scalar>(g.target[0]);
+  k.law.target_y1_m = narrow<Scalar>(g.target[1]);
+  k.law.ground_z1_m = narrow<Scalar>(c.origin_altitude);
+  k.law.channel_x = g.slip_channels[0];
+  k.law.channel_y = g.slip_channels[1];
+  k.law.authority_x_m_s = narrow<Scalar>(g.authority[0]);
+  k.law.authority_y_m_s = narrow<Scalar>(g.authority[1]);
+  k.law.gain = narrow<Scalar>(g.gain);
+  k.law.wind_time_constant_s = narrow<Scalar>(g.wind_time_constant);
+  k.law.min_time_to_go_s = narrow<Scalar>(g.min_time_to_go);
+  // Room for 10 minutes of descent at the scratch step.
+  k.law.max_prediction_steps = static_cast<std::uint32_t>(600.0 / g.scratch_step + 0.5);
+  k.gnss_interval_s = narrow<Scalar>(g.gnss_interval);
+  k.gnss_sigma_position_m = narrow<Scalar>(g.gnss_sigma_position);
+  k.gnss_sigma_velocity_m_s = narrow<Scalar>(g.gnss_sigma_velocity);
+  k.gnss_seed = g.gnss_seed;
+  k.predict_interval_s = narrow<Scalar>(g.predict_interval);
+  return k;
 }
 
 template <typename Scalar, AttitudeForm Form>
@@ -88,6 +115,32 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
     error = std::string("the simulator refused the case's inputs: ") + status_name(s);
     return RunStatus::bad_input;
   }
+  // With a guidance block, the guidance flies the channels (guided_loop.hpp):
+  // its scratch simulator flies the same case at the prediction step.
+  using Plant = decltype(sim);
+  using Scratch = Simulator<Scalar, SteadyWind<Scalar>, Form, Abm4,
+                            Steerable<SelectableModel, kMaxCaseControlChannels>>;
+  std::unique_ptr<Scratch> scratch;
+  std::unique_ptr<guidance::GuidedLoop<Scalar, Plant, Scratch>> guided;
+  if (c.guidance.enabled) {
+    scratch = std::make_unique<Scratch>();
+    guided = std::make_unique<guidance::GuidedLoop<Scalar, Plant, Scratch>>();
+    s = aero.with([&](const auto& data) {
+      return scratch->init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c),
+                           narrow<Scalar>(c.guidance.scratch_step), make_controls<Scalar>(c),
+                           SteadyWind<Scalar>{});
+    });
+    if (s == Status::ok) {
+      // The t = 0 row of the schedule first: the port starts from it.
+      for (int i = 0; i < static_cast<int>(c.controls.channels.size()) && s == Status::ok; ++i)
+        s = sim.command(i, narrow<Scalar>(c.controls.schedule[0].commands[static_cast<size_t>(i)]));
+    }
+    if (s == Status::ok) s = guided->init(guided_config<Scalar>(c), sim, *scratch);
+    if (s != Status::ok) {
+      error = std::string("guidance: the guided loop refused the case: ") + status_name(s);
+      return RunStatus::bad_input;
+    }
+  }
   for (const ControlChannelSpec& ch : c.controls.channels)
     out.control_names.push_back(ch.name);
   const int channels = static_cast<int>(c.controls.channels.size());
@@ -127,7 +180,7 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
       if (table_every > 0 && n % table_every == 0) out.table.push_back(table_row(row));
     }
     if (n == total) break;
-    const StepResult<Scalar> r = sim.step();
+    const StepResult<Scalar> r = guided ? guided->step() : sim.step();
     if (!r.ok()) {
       error = failure(static_cast<double>(n + 1) * h, r.status);
       return RunStatus::failed;
@@ -237,6 +290,12 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
 }  // namespace
 
 RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std::string& error) {
+  if (c.guidance.enabled && options.adaptive_tolerance > 0) {
+    error =
+        "--adaptive: a case with guidance flies at a fixed step (its GNSS and predictions "
+        "come at whole numbers of steps)";
+    return RunStatus::bad_input;
+  }
   out = RunOutput{};
   if (options.step_s < 0 || !std::isfinite(options.step_s)) {
     error = "--step: must be > 0";

@@ -1,6 +1,7 @@
 // The core's structs from the constants that generate_case_header.cmake
 // wrote from the case file (drop_case.hpp, included first): parameters,
-// initial state and table, for the firmware and the target benchmarks.
+// initial state, table and control channels, for the firmware and the
+// target benchmarks.
 #ifndef CHUTEDYN_EXAMPLES_FIRMWARE_CASE_STRUCTS_HPP
 #define CHUTEDYN_EXAMPLES_FIRMWARE_CASE_STRUCTS_HPP
 
@@ -62,6 +63,29 @@ chutedyn::Status aero_table(chutedyn::AeroTableData<S>& out) {
     if (s != chutedyn::Status::ok) return s;
   }
   return out.validate();
+}
+
+// The case's control channels for a simulator with room for N (the
+// count is the case's; more than N is refused by the simulator's init).
+template <typename S, int N>
+chutedyn::ControlSetup<S, N> controls() {
+  const auto c = [](double x) { return static_cast<S>(x); };
+  chutedyn::ControlSetup<S, N> k;
+  k.count = control_channels;
+  for (int i = 0; i < control_channels && i < N; ++i) {
+    const double* r = control[i];
+    chutedyn::ControlChannel<S>& ch = k.channel[i];
+    ch.time_constant_s = c(r[0]);
+    ch.cx = c(r[1]);
+    ch.cy = c(r[2]);
+    ch.cz = c(r[3]);
+    ch.cl_apex = c(r[4]);
+    ch.cm_apex = c(r[5]);
+    ch.cn_apex = c(r[6]);
+    ch.initial_command = c(r[7]);
+    ch.initial_position = c(r[8]);
+  }
+  return k;
 }
 
 }  // namespace drop_case

@@ -23,6 +23,7 @@
 #include "chutedyn/port/nmea_mwv.h"
 #include "chutedyn/port/sensor_wind.hpp"
 #include "chutedyn/port/sim_uart.h"
+#include "csv_row.hpp"
 
 namespace {
 
@@ -39,35 +40,8 @@ constexpr S c(double x) {
   return static_cast<S>(x);
 }
 
-// The row format of the host CLI (examples/cli/run_case.cpp).
 void print_row(double t) {
-  using namespace chutedyn;
-  const StateVector<S>& y = g_sim.state();
-  const Outputs<S> o = g_sim.outputs();
-  const auto d = [](S x) { return static_cast<double>(x); };
-  const auto deg = [](S x) { return static_cast<double>(rad_to_deg(x)); };
-  const double row[16] = {t,
-                          d(y(state::x1)),
-                          d(y(state::y1)),
-                          d(y(state::z1)),
-                          d(y(state::u)),
-                          d(y(state::v)),
-                          d(y(state::w)),
-                          deg(y(state::p)),
-                          deg(y(state::q)),
-                          deg(y(state::r)),
-                          deg(y(state::theta)),
-                          deg(y(state::phi)),
-                          deg(y(state::psi)),
-                          deg(o.attitude_rad),
-                          deg(o.air.alpha_c_rad),
-                          d(o.air.airspeed_c_m_s())};
-  const char* fmt = sizeof(S) == 4 ? "%.9g" : "%.12g";
-  for (int i = 0; i < 16; ++i) {
-    if (i > 0) std::fputc(',', stdout);
-    std::printf(i == 0 ? "%.10g" : fmt, row[i]);
-  }
-  std::fputc('\n', stdout);
+  drop_case::print_csv_row(t, g_sim);
 }
 
 // Stack painting: fill the 16 KiB below the current stack pointer with a

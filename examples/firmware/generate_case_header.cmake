@@ -25,15 +25,26 @@ function(case_value out default)
 endfunction()
 
 case_value(wind_type REQUIRED wind type)
-if(NOT wind_type STREQUAL "still")
-  message(FATAL_ERROR "${case_file}: the firmware example flies still-air cases only (wind.type is ${wind_type})")
-endif()
-
 set(lines "")
+# Still air or a steady wind (wind_velocity: 0 in still air).
+if(wind_type STREQUAL "still")
+  set(wind_velocity "0, 0, 0")
+elseif(wind_type STREQUAL "steady")
+  set(cells "")
+  foreach(i 0 1 2)
+    case_value(v REQUIRED wind velocity ${i})
+    list(APPEND cells "${v}")
+  endforeach()
+  list(JOIN cells ", " wind_velocity)
+else()
+  message(FATAL_ERROR "${case_file}: the firmware examples fly still air or a steady wind only (wind.type is ${wind_type})")
+endif()
+string(APPEND lines "inline constexpr double wind_velocity[3] = {${wind_velocity}};\n")
 macro(emit name)
   case_value(v ${ARGN})
   string(APPEND lines "inline constexpr double ${name} = ${v};\n")
 endmacro()
+emit(origin_altitude 0 environment origin_altitude)
 emit(rho 1.225 environment rho)
 emit(g 9.80665 environment g)
 emit(nominal_diameter REQUIRED canopy nominal_diameter)
@@ -59,6 +70,88 @@ emit(step_s REQUIRED integration step)
 emit(duration_s REQUIRED integration duration)
 emit(output_interval_s REQUIRED integration output_interval)
 case_value(name REQUIRED name)
+
+
+# Control channels (controls.channels, examples/cases/README.md): per
+# channel time_constant, cx, cy, cz, cl_apex, cm_apex, cn_apex, the initial
+# command (the schedule's first row) and position (controls.initial; 0
+# without). The rest of the schedule is the firmware's to fly. No channels:
+# control_channels = 0 and one row of zeros (an array cannot be empty).
+string(JSON channel_count ERROR_VARIABLE err LENGTH "${json}" controls channels)
+if(err)
+  set(channel_count 0)
+endif()
+set(control_rows "")
+set(control_names "")
+if(channel_count GREATER 0)
+  math(EXPR last "${channel_count} - 1")
+  foreach(i RANGE ${last})
+    case_value(v REQUIRED controls channels ${i} name)
+    list(APPEND control_names "\"${v}\"")
+    set(cells "")
+    foreach(k time_constant cx cy cz cl_apex cm_apex cn_apex)
+      case_value(v 0 controls channels ${i} ${k})
+      list(APPEND cells "${v}")
+    endforeach()
+    math(EXPR column "${i} + 1")
+    case_value(v 0 controls schedule 0 ${column})
+    list(APPEND cells "${v}")
+    case_value(v 0 controls initial ${i})
+    list(APPEND cells "${v}")
+    list(JOIN cells ", " joined)
+    string(APPEND control_rows "    {${joined}},\n")
+  endforeach()
+else()
+  set(control_rows "    {0, 0, 0, 0, 0, 0, 0, 0, 0},\n")
+  set(control_names "\"\"")
+endif()
+list(JOIN control_names ", " control_names)
+
+# Guidance (guidance.*, examples/cases/README.md), with the reader's
+# defaults; guidance_enabled 0 without the block. The slip channels by
+# their index in controls.channels.
+string(JSON guidance_type ERROR_VARIABLE err TYPE "${json}" guidance)
+if(err)
+  string(APPEND lines "inline constexpr bool guidance_enabled = false;\n")
+else()
+  string(APPEND lines "inline constexpr bool guidance_enabled = true;\n")
+  case_value(v REQUIRED guidance target 0)
+  string(APPEND lines "inline constexpr double guidance_target[2] = {${v}, ")
+  case_value(v REQUIRED guidance target 1)
+  string(APPEND lines "${v}};\n")
+  case_value(v REQUIRED guidance authority 0)
+  string(APPEND lines "inline constexpr double guidance_authority[2] = {${v}, ")
+  case_value(v REQUIRED guidance authority 1)
+  string(APPEND lines "${v}};\n")
+  set(indices "")
+  foreach(k 0 1)
+    case_value(slip REQUIRED guidance slip_channels ${k})
+    set(found -1)
+    math(EXPR last "${channel_count} - 1")
+    foreach(i RANGE ${last})
+      case_value(n REQUIRED controls channels ${i} name)
+      if(n STREQUAL slip)
+        set(found ${i})
+      endif()
+    endforeach()
+    if(found LESS 0)
+      message(FATAL_ERROR "${case_file}: guidance.slip_channels: ${slip} is not a channel")
+    endif()
+    list(APPEND indices ${found})
+  endforeach()
+  list(JOIN indices ", " joined)
+  string(APPEND lines "inline constexpr int guidance_slip_channels[2] = {${joined}};\n")
+  emit(guidance_gain 0.8 guidance gain)
+  emit(guidance_wind_time_constant_s 4 guidance wind_time_constant)
+  emit(guidance_min_time_to_go_s 2 guidance min_time_to_go)
+  emit(guidance_predict_interval_s 1 guidance predict_interval)
+  emit(guidance_scratch_step_s 0.1 guidance scratch_step)
+  emit(guidance_gnss_interval_s 0.2 guidance gnss interval)
+  emit(guidance_gnss_sigma_position_m 1.5 guidance gnss sigma_position)
+  emit(guidance_gnss_sigma_velocity_m_s 0.1 guidance gnss sigma_velocity)
+  case_value(v 1 guidance gnss seed)
+  string(APPEND lines "inline constexpr unsigned long long guidance_gnss_seed = ${v}u;\n")
+endif()
 
 case_value(table_file REQUIRED canopy aero_table)
 file(STRINGS "${case_dir}/${table_file}" table_lines)
@@ -97,6 +190,12 @@ namespace drop_case {
 
 inline constexpr const char* name = \"${name}\";
 ${lines}
+// time_constant_s, cx, cy, cz, cl_apex, cm_apex, cn_apex, initial command, initial position
+inline constexpr int control_channels = ${channel_count};
+inline constexpr double control[${channel_count} > 0 ? ${channel_count} : 1][9] = {
+${control_rows}};
+inline constexpr const char* control_names[${channel_count} > 0 ? ${channel_count} : 1] = {${control_names}};
+
 // alpha_deg, CL, CD, CM_apex
 inline constexpr int table_rows = ${count};
 inline constexpr double table[table_rows][4] = {

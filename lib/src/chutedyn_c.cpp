@@ -15,6 +15,7 @@
 #endif
 
 #include "chutedyn/chutedyn.hpp"
+#include "chutedyn/sim/command_source.hpp"
 
 #ifndef CHUTEDYN_DEFAULT_SCALAR
 #error "CHUTEDYN_DEFAULT_SCALAR (float or double) comes from the chutedyn target"
@@ -410,6 +411,26 @@ chutedyn_status chutedyn_step(chutedyn_sim* sim, const chutedyn_real wind_earth_
   h->sim.wind().set_sample(
       chutedyn::Vector3<Scalar>(wind_earth_m_s[0], wind_earth_m_s[1], wind_earth_m_s[2]));
   const chutedyn::StepResult<Scalar> r = h->sim.step();
+  seal(h);
+  if (result != nullptr) {
+    result->status = to_c(r.status);
+    result->flags = r.flags;
+  }
+  return to_c(r.status);
+}
+
+chutedyn_status chutedyn_step_commanded(chutedyn_sim* sim, const chutedyn_real wind_earth_m_s[3],
+                                        const chutedyn_command_source* source,
+                                        chutedyn_step_result* result) {
+  if (sim == nullptr || wind_earth_m_s == nullptr || source == nullptr ||
+      source->begin_step == nullptr || source->end_step == nullptr)
+    return CHUTEDYN_STATUS_NULL_ARGUMENT;
+  Handle* h = live(sim);
+  if (h == nullptr) return CHUTEDYN_STATUS_NOT_INITIALISED;
+  h->sim.wind().set_sample(
+      chutedyn::Vector3<Scalar>(wind_earth_m_s[0], wind_earth_m_s[1], wind_earth_m_s[2]));
+  chutedyn::CommandSourceC<Scalar> commands(*source);
+  const chutedyn::StepResult<Scalar> r = h->sim.step(commands);
   seal(h);
   if (result != nullptr) {
     result->status = to_c(r.status);

@@ -4,8 +4,9 @@
 # Each header of lib/include/chutedyn/ (and its layer folders) is inlined
 # once, where it is first included, starting from chutedyn.hpp; its own
 # includes of other chutedyn headers are removed (they were inlined before
-# it). The offline analysis (analysis.hpp, analysis/) and the C API
-# (c_api.h) are not part of it. Everything else (system
+# it). The offline analysis (analysis.hpp, analysis/), the C API
+# (c_api.h) and its command source bridge (sim/command_source.hpp) are not
+# part of it. Everything else (system
 # and Eigen includes, include guards, comments) is kept as written, so the
 # result is the same code in the same order. CI regenerates it and fails if
 # the committed file differs.
@@ -54,7 +55,7 @@ file(GLOB_RECURSE all RELATIVE "${source_dir}/chutedyn" "${source_dir}/chutedyn/
      "${source_dir}/chutedyn/*.h")
 get_property(done GLOBAL PROPERTY amalgamated_done)
 foreach(h IN LISTS all)
-  if(h MATCHES "^analysis" OR h STREQUAL "c_api.h")
+  if(h MATCHES "^analysis" OR h STREQUAL "c_api.h" OR h STREQUAL "sim/command_source.hpp")
     continue()
   endif()
   if(NOT h IN_LIST done)

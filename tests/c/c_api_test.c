@@ -10,17 +10,6 @@
 #include "check.h"
 #include "chutedyn/c_api.h"
 
-#define CHECK_STATUS(expr, expected)                                                      \
-  do {                                                                                    \
-    const chutedyn_status got_ = (expr);                                                  \
-    ++checks;                                                                             \
-    if (got_ != (expected)) {                                                             \
-      ++failures;                                                                         \
-      fprintf(stderr, "%s:%d: %s gave %d (%s), expected %s\n", __FILE__, __LINE__, #expr, \
-              (int)got_, chutedyn_status_name(got_), #expected);                          \
-    }                                                                                     \
-  } while (0)
-
 static const double kPi = 3.14159265358979323846;
 
 /* The flat circular canopy's table at 0, 20, ..., 90 deg (flat-circular.csv). */

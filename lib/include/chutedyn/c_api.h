@@ -29,7 +29,7 @@ extern "C" {
 #endif
 
 /* The version of this interface (lib/docs/c_api.md says what each changed). */
-#define CHUTEDYN_C_API_VERSION 9
+#define CHUTEDYN_C_API_VERSION 10
 
 /* Every chutedyn_status a function returns is meant to be looked at: the
  * compiler warns where one is ignored (GCC and clang). */
@@ -312,6 +312,27 @@ CHUTEDYN_NODISCARD static inline chutedyn_status chutedyn_init_controlled(
 CHUTEDYN_NODISCARD chutedyn_status chutedyn_command(chutedyn_sim* sim, uint32_t channel,
                                                     chutedyn_real command);
 
+/* A source of each step's commands: an actuator adapter
+ * (port/include/chutedyn/port/actuator_port.h: chutedyn_actuator_adapter_source())
+ * or the caller's own. Both functions are required.
+ *   begin_step  called once at the start of the step, at now_us (the step's
+ *               start time in microseconds, rounded): commands[0, count)
+ *               hold the pending commands on entry and this step's on
+ *               return. Returns flags: bits 16..31 (the port's,
+ *               port/flags.hpp) go into the step's result, the others are
+ *               dropped.
+ *   end_step    called once after it: kept is nonzero if the step
+ *               succeeded (keep what begin_step did), 0 if it failed or
+ *               was refused (undo it: the step will be tried again).
+ * A command that is not finite fails the step with
+ * CHUTEDYN_STATUS_CONTROL_COMMAND_NOT_FINITE; one outside [-1, 1] is
+ * clamped and flagged as by chutedyn_command(). */
+typedef struct chutedyn_command_source {
+  void* context;
+  uint32_t (*begin_step)(void* context, uint64_t now_us, uint32_t count, float* commands);
+  void (*end_step)(void* context, int kept);
+} chutedyn_command_source;
+
 /* The channels' positions and commands at the current time (entries past
  * *count are set to 0); any pointer but sim may be NULL. */
 CHUTEDYN_NODISCARD chutedyn_status chutedyn_get_controls(
@@ -329,6 +350,15 @@ CHUTEDYN_NODISCARD chutedyn_status chutedyn_params_defaults(chutedyn_params* par
 CHUTEDYN_NODISCARD chutedyn_status chutedyn_step(chutedyn_sim* sim,
                                                  const chutedyn_real wind_earth_m_s[3],
                                                  chutedyn_step_result* result);
+
+/* As chutedyn_step(), with this step's commands from source (see
+ * chutedyn_command_source). On failure nothing changes: the source's step
+ * is undone (end_step(0)) and the pending commands stay as before the
+ * call. A source with a NULL function: CHUTEDYN_STATUS_NULL_ARGUMENT. */
+CHUTEDYN_NODISCARD chutedyn_status chutedyn_step_commanded(chutedyn_sim* sim,
+                                                           const chutedyn_real wind_earth_m_s[3],
+                                                           const chutedyn_command_source* source,
+                                                           chutedyn_step_result* result);
 
 /* Back to the initial state, time and the initial wind. */
 CHUTEDYN_NODISCARD chutedyn_status chutedyn_reset(chutedyn_sim* sim);

@@ -264,7 +264,14 @@ inline constexpr int z1 = 12;
   X(CONTROL_COMMAND_NOT_FINITE, control_command_not_finite, 76, "control command is NaN or infinite; the previous command is kept") \
   /* Landing-point prediction (guidance/landing_predictor.hpp) */ \
   X(PREDICTION_GROUND_INVALID, prediction_ground_invalid, 77, "landing prediction: the ground's z1 must be finite (and the step limit > 0)") \
-  X(PREDICTION_STEP_LIMIT, prediction_step_limit, 78, "landing prediction: the ground was not reached within the step limit")
+  X(PREDICTION_STEP_LIMIT, prediction_step_limit, 78, "landing prediction: the ground was not reached within the step limit") \
+  /* The actuator port's adapter (port/actuator_port.h) */ \
+  X(ACTUATOR_CHANNELS_INVALID, actuator_channels_invalid, 79, "actuator port: channels must be 1 .. CHUTEDYN_ACTUATOR_MAX_CHANNELS (8)") \
+  X(ACTUATOR_TIMING_INVALID, actuator_timing_invalid, 80, "actuator port: step_s and stale_timeout_s must be finite and > 0") \
+  X(ACTUATOR_FALLBACK_INVALID, actuator_fallback_invalid, 81, "actuator port: fallback must be hold (0) or neutral (1)") \
+  X(ACTUATOR_RATE_INVALID, actuator_rate_invalid, 82, "actuator port: max_rate_per_s must be finite and >= 0 (0: no limit)") \
+  X(ACTUATOR_MISSING_READ, actuator_missing_read, 83, "actuator port: the read function pointer is null") \
+  X(ACTUATOR_FAULT_INVALID, actuator_fault_invalid, 84, "actuator fault: unknown kind, or a value not finite (stuck: in [-1, 1])")
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */
 
@@ -2053,6 +2060,19 @@ struct ControlChannel {
 };
 
 // Up to Capacity channels, the first `count` of them in use.
+// A command or position is in [-1, 1] (NaN is not).
+template <typename Scalar>
+constexpr bool in_unit_range(Scalar x) {
+  return x >= Scalar(-1) && x <= Scalar(1);
+}
+// A finite command clamped to [-1, 1]; clamped says whether it moved.
+template <typename Scalar>
+constexpr Scalar clamp_command(Scalar value, bool& clamped) {
+  const Scalar c = value < Scalar(-1) ? Scalar(-1) : (value > Scalar(1) ? Scalar(1) : value);
+  clamped = c != value;
+  return c;
+}
+
 template <typename Scalar, int Capacity>
 struct ControlSetup {
   static_assert(Capacity >= 1, "a control setup has room for at least one channel");
@@ -2075,9 +2095,6 @@ struct ControlSetup {
     }
     return Status::ok;
   }
-
- private:
-  static bool in_unit_range(Scalar x) { return x >= Scalar(-1) && x <= Scalar(1); }  // NaN: false
 };
 
 }  // namespace chutedyn
@@ -6469,7 +6486,9 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& ae
   wind_configuration(wind, f);
   f(step_s);
   f(t0_s);
-  f(controls.count);
+  // Only with channels: a simulator without them has the fingerprint it
+  // had before channels existed (its snapshots restore).
+  if (controls.count > 0) f(controls.count);
   for (int i = 0; i < controls.count; ++i) {
     const ControlChannel<Scalar>& c = controls.channel[i];
     const Scalar fields[9] = {c.time_constant_s, c.cx,      c.cy,      c.cz,
@@ -6604,6 +6623,56 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
   // were before the call (and the commands given for it stay pending).
   StepResult<Scalar> step();
 
+  // One fixed step with its commands from a command source (an actuator
+  // adapter, port/actuator_port.h, through sim/command_source.hpp; or any
+  // class with these two members):
+  //   std::uint32_t begin_step(Scalar t_s, Scalar step_s, int count, Scalar* commands)
+  //     called once, before the step: commands[0, count) hold the pending
+  //     commands on entry and this step's on return; returns flags, of
+  //     which the port's bits (step_flag::port_mask) go into the result
+  //   void end_step(bool kept)
+  //     called once after it: true if the step succeeded, false if it
+  //     failed or was refused (the source undoes its begin_step)
+  // A returned command is taken as command() takes one (clamped and
+  // flagged outside [-1, 1]); one that is not finite refuses the step
+  // (Status::control_command_not_finite). On failure nothing changes: the
+  // pending commands are those before the call.
+  template <class Source>
+  StepResult<Scalar> step(Source& source) {
+    if (!initialised_) return StepResult<Scalar>{};
+    constexpr int kRoom = kControls > 0 ? kControls : 1;
+    Scalar commands[kRoom]{};
+    const int n = control_count();
+    Scalar before[kRoom]{};
+    bool clamped_before = false;
+    if constexpr (kControls > 0) {
+      for (int i = 0; i < kControls; ++i)
+        before[i] = commands[i] = this->pending_command[i];
+      clamped_before = this->pending_clamped;
+    }
+    const std::uint32_t port = source.begin_step(time_s(), h_, n, commands) & step_flag::port_mask;
+    StepResult<Scalar> r{Status::ok, port};
+    for (int i = 0; i < n && r.status == Status::ok; ++i)
+      r.status = command(i, commands[i]);
+    if (r.status == Status::ok) {
+      r = step();
+      r.flags |= port;
+    }
+    const bool kept = r.status == Status::ok;
+    source.end_step(kept);
+    if constexpr (kControls > 0) {
+      if (!kept) {
+        for (int i = 0; i < kControls; ++i)
+          this->pending_command[i] = before[i];
+        this->pending_clamped = clamped_before;
+      }
+    }
+    (void)before;
+    (void)clamped_before;
+    last_ = r;
+    return r;
+  }
+
   // Control channels (MODEL.md section 8). A command for channel i in
   // [0, control_count()) holds from the start of the next step on (the
   // step that ends now used the previous one). Outside [-1, 1] it is
@@ -6622,10 +6691,9 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
     if (channel < 0 || channel >= control_count()) return Status::control_channel_invalid;
     if (!std::isfinite(value)) return Status::control_command_not_finite;
     if constexpr (kControls > 0) {
-      const Scalar clamped =
-          value < Scalar(-1) ? Scalar(-1) : (value > Scalar(1) ? Scalar(1) : value);
-      this->pending_command[channel] = clamped;
-      this->pending_clamped = this->pending_clamped || clamped != value;
+      bool clamped = false;
+      this->pending_command[channel] = clamp_command(value, clamped);
+      this->pending_clamped = this->pending_clamped || clamped;
     }
     return Status::ok;
   }
@@ -6640,8 +6708,8 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
   Status set_actuator(int channel, Scalar position, Scalar commanded) {
     if (!initialised_) return Status::not_initialised;
     if (channel < 0 || channel >= control_count()) return Status::control_channel_invalid;
-    const auto unit = [](Scalar x) { return x >= Scalar(-1) && x <= Scalar(1); };
-    if (!unit(position) || !unit(commanded)) return Status::control_position_invalid;
+    if (!in_unit_range(position) || !in_unit_range(commanded))
+      return Status::control_position_invalid;
     if constexpr (kControls > 0) {
       const ActuatorState<Scalar, kControls> before = this->actuator_state;
       const bool lag = this->actuators.lagged(channel);
@@ -7041,20 +7109,26 @@ struct LandingPrediction {
   std::uint32_t steps = 0;  // scratch steps taken
 };
 
-// Flies `scratch` from state y (time kept: the scratch's own) with its
-// channels at positions[i] commanded to commands[i] (both arrays of
-// scratch.control_count() entries, or null for a simulator without
-// channels, or to keep the scratch's own), until C reaches ground_z1_m or
-// max_steps steps have been taken. Status::ok with out filled;
-// prediction_step_limit (out holds the last point reached), a failed step's
-// status, or set_state's and set_actuator's refusals (out unchanged). A
-// state already at or below the ground lands where it is, at time 0.
+// Flies `scratch` from state y, at the scratch's start time (reset, then
+// set_state), with its channels at positions[i] commanded to commands[i]
+// (both arrays of scratch.control_count() entries, or null: a simulator
+// without channels, or the scratch's initial positions and commands),
+// until C reaches ground_z1_m or max_steps steps have been taken.
+// Status::ok with out filled; prediction_step_limit (out holds the last
+// point reached), a failed step's status, or reset's, set_state's and
+// set_actuator's refusals (out unchanged). A state already at or below the
+// ground lands where it is, at time 0.
 template <class Sim, typename Scalar>
 Status predict_landing(Sim& scratch, const StateVector<Scalar>& y, Scalar ground_z1_m,
                        std::uint32_t max_steps, LandingPrediction<Scalar>& out,
                        const Scalar* positions = nullptr, const Scalar* commands = nullptr) {
   if (!std::isfinite(ground_z1_m) || max_steps == 0u) return Status::prediction_ground_invalid;
-  Status s = scratch.set_state(y);
+  // From the scratch's start time each time: the time enters the rounding
+  // (the actuators' closed form is evaluated at t - t_command), so a
+  // prediction depends on its inputs alone, not on the predictions before.
+  Status s = scratch.reset();
+  if (s != Status::ok) return s;
+  s = scratch.set_state(y);
   if (s != Status::ok) return s;
   if (positions != nullptr && commands != nullptr) {
     for (int i = 0; i < scratch.control_count(); ++i) {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "chutedyn/control/channels.hpp"
 #include "chutedyn/core/state.hpp"
 #include "chutedyn/core/state_limits.hpp"
 #include "chutedyn/core/status.hpp"
@@ -285,8 +286,7 @@ class VariableStepSimulator {
     if (!initialised_) return Status::not_initialised;
     if (channel < 0 || channel >= actuators_.count()) return Status::control_channel_invalid;
     if (!std::isfinite(value)) return Status::control_command_not_finite;
-    const Scalar c = value < Scalar(-1) ? Scalar(-1) : (value > Scalar(1) ? Scalar(1) : value);
-    command_clamped_ = c != value;
+    const Scalar c = clamp_command(value, command_clamped_);
     // The state at the command's time, then the command.
     const Scalar dt = time_s() - command_time_s_;
     ActuatorState<Scalar, kRoom> now = actuator_state_;

@@ -32,6 +32,19 @@ struct ControlChannel {
 };
 
 // Up to Capacity channels, the first `count` of them in use.
+// A command or position is in [-1, 1] (NaN is not).
+template <typename Scalar>
+constexpr bool in_unit_range(Scalar x) {
+  return x >= Scalar(-1) && x <= Scalar(1);
+}
+// A finite command clamped to [-1, 1]; clamped says whether it moved.
+template <typename Scalar>
+constexpr Scalar clamp_command(Scalar value, bool& clamped) {
+  const Scalar c = value < Scalar(-1) ? Scalar(-1) : (value > Scalar(1) ? Scalar(1) : value);
+  clamped = c != value;
+  return c;
+}
+
 template <typename Scalar, int Capacity>
 struct ControlSetup {
   static_assert(Capacity >= 1, "a control setup has room for at least one channel");
@@ -54,9 +67,6 @@ struct ControlSetup {
     }
     return Status::ok;
   }
-
- private:
-  static bool in_unit_range(Scalar x) { return x >= Scalar(-1) && x <= Scalar(1); }  // NaN: false
 };
 
 }  // namespace chutedyn

@@ -106,7 +106,14 @@
   X(CONTROL_COMMAND_NOT_FINITE, control_command_not_finite, 76, "control command is NaN or infinite; the previous command is kept") \
   /* Landing-point prediction (guidance/landing_predictor.hpp) */ \
   X(PREDICTION_GROUND_INVALID, prediction_ground_invalid, 77, "landing prediction: the ground's z1 must be finite (and the step limit > 0)") \
-  X(PREDICTION_STEP_LIMIT, prediction_step_limit, 78, "landing prediction: the ground was not reached within the step limit")
+  X(PREDICTION_STEP_LIMIT, prediction_step_limit, 78, "landing prediction: the ground was not reached within the step limit") \
+  /* The actuator port's adapter (port/actuator_port.h) */ \
+  X(ACTUATOR_CHANNELS_INVALID, actuator_channels_invalid, 79, "actuator port: channels must be 1 .. CHUTEDYN_ACTUATOR_MAX_CHANNELS (8)") \
+  X(ACTUATOR_TIMING_INVALID, actuator_timing_invalid, 80, "actuator port: step_s and stale_timeout_s must be finite and > 0") \
+  X(ACTUATOR_FALLBACK_INVALID, actuator_fallback_invalid, 81, "actuator port: fallback must be hold (0) or neutral (1)") \
+  X(ACTUATOR_RATE_INVALID, actuator_rate_invalid, 82, "actuator port: max_rate_per_s must be finite and >= 0 (0: no limit)") \
+  X(ACTUATOR_MISSING_READ, actuator_missing_read, 83, "actuator port: the read function pointer is null") \
+  X(ACTUATOR_FAULT_INVALID, actuator_fault_invalid, 84, "actuator fault: unknown kind, or a value not finite (stuck: in [-1, 1])")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

@@ -35,20 +35,26 @@ struct LandingPrediction {
   std::uint32_t steps = 0;  // scratch steps taken
 };
 
-// Flies `scratch` from state y (time kept: the scratch's own) with its
-// channels at positions[i] commanded to commands[i] (both arrays of
-// scratch.control_count() entries, or null for a simulator without
-// channels, or to keep the scratch's own), until C reaches ground_z1_m or
-// max_steps steps have been taken. Status::ok with out filled;
-// prediction_step_limit (out holds the last point reached), a failed step's
-// status, or set_state's and set_actuator's refusals (out unchanged). A
-// state already at or below the ground lands where it is, at time 0.
+// Flies `scratch` from state y, at the scratch's start time (reset, then
+// set_state), with its channels at positions[i] commanded to commands[i]
+// (both arrays of scratch.control_count() entries, or null: a simulator
+// without channels, or the scratch's initial positions and commands),
+// until C reaches ground_z1_m or max_steps steps have been taken.
+// Status::ok with out filled; prediction_step_limit (out holds the last
+// point reached), a failed step's status, or reset's, set_state's and
+// set_actuator's refusals (out unchanged). A state already at or below the
+// ground lands where it is, at time 0.
 template <class Sim, typename Scalar>
 Status predict_landing(Sim& scratch, const StateVector<Scalar>& y, Scalar ground_z1_m,
                        std::uint32_t max_steps, LandingPrediction<Scalar>& out,
                        const Scalar* positions = nullptr, const Scalar* commands = nullptr) {
   if (!std::isfinite(ground_z1_m) || max_steps == 0u) return Status::prediction_ground_invalid;
-  Status s = scratch.set_state(y);
+  // From the scratch's start time each time: the time enters the rounding
+  // (the actuators' closed form is evaluated at t - t_command), so a
+  // prediction depends on its inputs alone, not on the predictions before.
+  Status s = scratch.reset();
+  if (s != Status::ok) return s;
+  s = scratch.set_state(y);
   if (s != Status::ok) return s;
   if (positions != nullptr && commands != nullptr) {
     for (int i = 0; i < scratch.control_count(); ++i) {

@@ -76,7 +76,9 @@ std::uint64_t config_fingerprint(const Parameters<Scalar>& p, const AeroData& ae
   wind_configuration(wind, f);
   f(step_s);
   f(t0_s);
-  f(controls.count);
+  // Only with channels: a simulator without them has the fingerprint it
+  // had before channels existed (its snapshots restore).
+  if (controls.count > 0) f(controls.count);
   for (int i = 0; i < controls.count; ++i) {
     const ControlChannel<Scalar>& c = controls.channel[i];
     const Scalar fields[9] = {c.time_constant_s, c.cx,      c.cy,      c.cz,
@@ -211,6 +213,56 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
   // were before the call (and the commands given for it stay pending).
   StepResult<Scalar> step();
 
+  // One fixed step with its commands from a command source (an actuator
+  // adapter, port/actuator_port.h, through sim/command_source.hpp; or any
+  // class with these two members):
+  //   std::uint32_t begin_step(Scalar t_s, Scalar step_s, int count, Scalar* commands)
+  //     called once, before the step: commands[0, count) hold the pending
+  //     commands on entry and this step's on return; returns flags, of
+  //     which the port's bits (step_flag::port_mask) go into the result
+  //   void end_step(bool kept)
+  //     called once after it: true if the step succeeded, false if it
+  //     failed or was refused (the source undoes its begin_step)
+  // A returned command is taken as command() takes one (clamped and
+  // flagged outside [-1, 1]); one that is not finite refuses the step
+  // (Status::control_command_not_finite). On failure nothing changes: the
+  // pending commands are those before the call.
+  template <class Source>
+  StepResult<Scalar> step(Source& source) {
+    if (!initialised_) return StepResult<Scalar>{};
+    constexpr int kRoom = kControls > 0 ? kControls : 1;
+    Scalar commands[kRoom]{};
+    const int n = control_count();
+    Scalar before[kRoom]{};
+    bool clamped_before = false;
+    if constexpr (kControls > 0) {
+      for (int i = 0; i < kControls; ++i)
+        before[i] = commands[i] = this->pending_command[i];
+      clamped_before = this->pending_clamped;
+    }
+    const std::uint32_t port = source.begin_step(time_s(), h_, n, commands) & step_flag::port_mask;
+    StepResult<Scalar> r{Status::ok, port};
+    for (int i = 0; i < n && r.status == Status::ok; ++i)
+      r.status = command(i, commands[i]);
+    if (r.status == Status::ok) {
+      r = step();
+      r.flags |= port;
+    }
+    const bool kept = r.status == Status::ok;
+    source.end_step(kept);
+    if constexpr (kControls > 0) {
+      if (!kept) {
+        for (int i = 0; i < kControls; ++i)
+          this->pending_command[i] = before[i];
+        this->pending_clamped = clamped_before;
+      }
+    }
+    (void)before;
+    (void)clamped_before;
+    last_ = r;
+    return r;
+  }
+
   // Control channels (MODEL.md section 8). A command for channel i in
   // [0, control_count()) holds from the start of the next step on (the
   // step that ends now used the previous one). Outside [-1, 1] it is
@@ -229,10 +281,9 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
     if (channel < 0 || channel >= control_count()) return Status::control_channel_invalid;
     if (!std::isfinite(value)) return Status::control_command_not_finite;
     if constexpr (kControls > 0) {
-      const Scalar clamped =
-          value < Scalar(-1) ? Scalar(-1) : (value > Scalar(1) ? Scalar(1) : value);
-      this->pending_command[channel] = clamped;
-      this->pending_clamped = this->pending_clamped || clamped != value;
+      bool clamped = false;
+      this->pending_command[channel] = clamp_command(value, clamped);
+      this->pending_clamped = this->pending_clamped || clamped;
     }
     return Status::ok;
   }
@@ -247,8 +298,8 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
   Status set_actuator(int channel, Scalar position, Scalar commanded) {
     if (!initialised_) return Status::not_initialised;
     if (channel < 0 || channel >= control_count()) return Status::control_channel_invalid;
-    const auto unit = [](Scalar x) { return x >= Scalar(-1) && x <= Scalar(1); };
-    if (!unit(position) || !unit(commanded)) return Status::control_position_invalid;
+    if (!in_unit_range(position) || !in_unit_range(commanded))
+      return Status::control_position_invalid;
     if constexpr (kControls > 0) {
       const ActuatorState<Scalar, kControls> before = this->actuator_state;
       const bool lag = this->actuators.lagged(channel);
