@@ -40,6 +40,9 @@ option(CHUTEDYN_BUILD_TOOLS "Build the host command-line tool (needs nlohmann-js
 option(CHUTEDYN_BUILD_TESTS "Build the GoogleTest suite (needs googletest)" ${_chutedyn_host_default})
 option(CHUTEDYN_BUILD_BENCH "Build the Catch2 benchmarks (needs catch2)" ${_chutedyn_host_default})
 option(CHUTEDYN_FUZZ "Build the libFuzzer targets (clang): the NMEA parser; with the tools, the readers (tests/fuzz)" OFF)
+set(CHUTEDYN_PYTHON "AUTO" CACHE STRING
+    "Build the Python module (needs pybind11-dev, python3-dev): AUTO (if found), ON or OFF")
+set_property(CACHE CHUTEDYN_PYTHON PROPERTY STRINGS AUTO ON OFF)
 set(CHUTEDYN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
 option(CHUTEDYN_TEST_DEBUG_INFO
@@ -74,6 +77,10 @@ add_subdirectory(port)
 
 if(CHUTEDYN_BUILD_TOOLS)
   add_subdirectory(examples)
+  # The Python module over the host tools (lib/python, lib/docs/python.md).
+  if(NOT CHUTEDYN_PYTHON STREQUAL "OFF" AND NOT CHUTEDYN_FUZZ AND NOT CHUTEDYN_SANITIZE)
+    add_subdirectory(lib/python)
+  endif()
   if(CHUTEDYN_FUZZ)
     add_subdirectory(tests/fuzz)
   endif()

@@ -234,6 +234,51 @@ add_test(NAME CApi.ObjectHasNoHeapOrExceptionSymbols
                  "-DOBJECTS=$<TARGET_FILE:chutedyn_c>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_object_symbols.cmake)
 
+# The Python module (lib/python, lib/docs/python.md) through pytest: its
+# columns against the CLI's CSV, physics through it, snapshots, errors, the
+# GIL; its installation; the example script. Registered where the module is
+# built and the interpreter has numpy and pytest (python3-numpy,
+# python3-pytest; matplotlib for the example).
+if(CHUTEDYN_PYTHON_BUILT)
+  execute_process(COMMAND ${CHUTEDYN_PYTHON_EXECUTABLE} -c "import numpy, pytest"
+                  RESULT_VARIABLE chutedyn_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  execute_process(COMMAND ${CHUTEDYN_PYTHON_EXECUTABLE} -c "import matplotlib"
+                  RESULT_VARIABLE chutedyn_no_matplotlib OUTPUT_QUIET ERROR_QUIET)
+  set(python_env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+      CHUTEDYN_CLI=$<TARGET_FILE:chutedyn_cli> CHUTEDYN_CASES=${PROJECT_SOURCE_DIR}/examples/cases)
+  if(chutedyn_no_pytest EQUAL 0)
+    foreach(part Run Case Simulator Analyses)
+      string(TOLOWER ${part} file)
+      add_test(NAME Python.${part}
+               COMMAND ${CHUTEDYN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py)
+      # A coverage build (Debug, gcov) flies a few hundred times slower: 900 s.
+      set_tests_properties(Python.${part} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 900
+                           PASS_REGULAR_EXPRESSION " passed" FAIL_REGULAR_EXPRESSION "failed|error")
+    endforeach()
+  else()
+    message(STATUS "chutedyn: no numpy or pytest for ${CHUTEDYN_PYTHON_EXECUTABLE}: the Python "
+                   "tests are not registered (apt-get install python3-numpy python3-pytest)")
+  endif()
+  add_test(NAME Python.InstallsIntoSitePackages
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/python_install.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/scratch/Python.Install ${CHUTEDYN_PYTHON_INSTALL_DIR}
+                   ${CHUTEDYN_PYTHON_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR}/examples/cases/aeroconical-still-air.json)
+  set_tests_properties(Python.InstallsIntoSitePackages PROPERTIES
+    PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 120)
+  if(chutedyn_no_matplotlib EQUAL 0)
+    add_test(NAME Python.ExampleDrawsTheDropStudy
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/python_example.sh
+                     ${CHUTEDYN_PYTHON_EXECUTABLE} ${PROJECT_BINARY_DIR}/python
+                     ${PROJECT_SOURCE_DIR}/examples/python/drop_study.py
+                     ${PROJECT_SOURCE_DIR}/examples/cases/aeroconical-sounding.json
+                     ${CMAKE_CURRENT_BINARY_DIR}/scratch/Python.Example)
+    set_tests_properties(Python.ExampleDrawsTheDropStudy PROPERTIES
+      PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
+  endif()
+endif()
+
 # The cluster scripts (examples/cluster) with Slurm's array environment set
 # by hand: the tasks and the merge against the unsharded campaign.
 add_test(NAME Cluster.ArrayScriptsMergeToTheUnshardedCampaign

@@ -1234,16 +1234,21 @@ bool load_case(const std::string& path, Case& out, std::string& error) {
   if (!(chutedyn::port::host::read_text_file(path, text, error) &&
         parse_case(text, path, c, error)))
     return false;
+  if (!load_case_tables(c, error)) return false;
+  out = std::move(c);
+  return true;
+}
+
+bool load_case_tables(Case& c, std::string& error) {
   if (!c.aero_grid_path.empty()) {
     if (!load_aero_grid(c.aero_grid_path, c.grid, error)) {
-      error = path + ": canopy.aero_grid: " + error;
+      error = c.path + ": canopy.aero_grid: " + error;
       return false;
     }
   } else if (!load_aero_table(c.aero_table_path, c.table, error)) {
-    error = path + ": canopy.aero_table: " + error;
+    error = c.path + ": canopy.aero_table: " + error;
     return false;
   }
-  out = std::move(c);
   return true;
 }
 

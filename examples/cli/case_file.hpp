@@ -154,6 +154,10 @@ bool load_case(const std::string& path, Case& out, std::string& error);
 // the table or grid is left empty (load_case reads it).
 bool parse_case(const std::string& text, const std::string& path, Case& out, std::string& error);
 
+// Reads the table or the grid a parsed case names (c.path names the case
+// in messages).
+bool load_case_tables(Case& c, std::string& error);
+
 // Reads an aerodynamic table CSV (alpha_deg,CL,CD,CM_apex).
 bool load_aero_table(const std::string& path, std::vector<TableRow>& rows, std::string& error);
 // Reads a two-angle grid CSV (kAeroGridHeader), alpha-major.

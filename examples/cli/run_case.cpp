@@ -11,28 +11,6 @@
 namespace chutedyn::host {
 namespace {
 
-template <typename Scalar>
-CsvRow make_row(double t, const StateVector<Scalar>& y, const Outputs<Scalar>& o) {
-  const auto d = [](Scalar x) { return static_cast<double>(x); };
-  const auto deg = [](Scalar x) { return static_cast<double>(rad_to_deg(x)); };
-  return {t,
-          d(y(state::x1)),
-          d(y(state::y1)),
-          d(y(state::z1)),
-          d(y(state::u)),
-          d(y(state::v)),
-          d(y(state::w)),
-          deg(y(state::p)),
-          deg(y(state::q)),
-          deg(y(state::r)),
-          deg(y(state::theta)),
-          deg(y(state::phi)),
-          deg(y(state::psi)),
-          deg(o.attitude_rad),
-          deg(o.air.alpha_c_rad),
-          d(o.air.airspeed_c_m_s())};
-}
-
 TableRow8 table_row(const CsvRow& r) {
   return {r[0], r[1], r[2], r[3], r[10], r[11], r[12], r[13]};
 }
@@ -161,7 +139,7 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
       ++next_row;
     }
     if (n % csv_every == 0 || (table_every > 0 && n % table_every == 0)) {
-      const CsvRow row = make_row(t, sim.state(), sim.outputs());
+      const CsvRow row = csv_row(t, sim.state(), sim.outputs());
       if (n % csv_every == 0) {
         out.rows.push_back(row);
         // The position from t on: a channel without lag is at the command
@@ -273,7 +251,7 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
         }
       }
     }
-    const CsvRow row = make_row(t, sim.state(), sim.outputs());
+    const CsvRow row = csv_row(t, sim.state(), sim.outputs());
     out.rows.push_back(row);
     std::vector<double> positions;
     for (int i = 0; i < channels; ++i)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../firmware/csv_row.hpp"  // the values of a row, as the firmware prints them
 #include "case_file.hpp"
 #include "limits.hpp"
 
@@ -41,6 +42,18 @@ struct RunOutput {
   bool table_range_left = false;  // some step had alpha beyond the table
   std::uint32_t wind_flags = 0;   // wind_flag bits seen in any step (fixed-step mode)
 };
+
+// The CSV's row at time t (s) of a state and its outputs: MODEL.md section
+// 7's units (deg and deg/s for angles and rates).
+template <typename Scalar>
+CsvRow csv_row(double t, const StateVector<Scalar>& y, const Outputs<Scalar>& o) {
+  double values[16];
+  drop_case::csv_values<Scalar>(t, y, o, values);
+  CsvRow row;
+  for (std::size_t i = 0; i < row.size(); ++i)
+    row[i] = values[i];
+  return row;
+}
 
 inline constexpr const char* kCsvHeader =
     "t,x1,y1,z1,u,v,w,p,q,r,theta,phi,psi,attitude,alpha_c,airspeed_c";
