@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # Case-file reader, shared by the CLI and the tests.
 add_library(chutedyn_case STATIC cli/case_file.cpp cli/run_case.cpp cli/plot.cpp cli/csv_diff.cpp
-            cli/animate.cpp cli/modes.cpp cli/dispersion.cpp cli/output_set.cpp cli/shard.cpp
+            cli/animate.cpp cli/modes.cpp cli/dispersion.cpp cli/output_set.cpp cli/shard.cpp cli/campaign_file.cpp cli/campaign_summary.cpp
             cli/usage.cpp cli/progress.cpp cli/map_output.cpp)
 # The usage names the build's default scalar.
 set_source_files_properties(cli/usage.cpp PROPERTIES

@@ -76,6 +76,7 @@ add_executable(chutedyn_tests
   cli_usage_test.cpp
   progress_test.cpp
   shard_test.cpp
+  summary_test.cpp
   sounding_test.cpp
   map_output_test.cpp
   trainer_frame_test.cpp

@@ -280,11 +280,15 @@ std::string format_sensitivity_report(const Case& c, const SensitivityResult& r)
   return s;
 }
 
-bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& out,
-                 std::string& error, const ProgressCallback& progress) {
-  out = MonteCarloResult{};
-  if (!(o.runs >= 1 && o.runs <= 1000000)) {
-    error = "--runs: must be 1 to 1000000";
+namespace {
+
+// The checks of a campaign's options, and the case as each run starts from
+// it (with --duration). max_runs: the campaign's largest --runs.
+bool plan_campaign(const Case& c, const MonteCarloOptions& o, double max_runs, Case& base,
+                   std::string& error) {
+  if (!(o.runs >= 1 && o.runs <= max_runs)) {
+    error = "--runs: must be 1 to " + fmt("%.0f", max_runs);
+    if (max_runs < kMaxSummaryRuns) error += " (to 10^9 with --summary)";
     return false;
   }
   if (!(o.sigma >= 0 && o.sigma < 0.3) || !(o.sigma_theta_deg >= 0 && o.sigma_theta_deg < 45)) {
@@ -304,7 +308,7 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
     error = "--duration: must be > 0";
     return false;
   }
-  Case base = c;
+  base = c;
   if (o.duration_s > 0) {
     std::int64_t k = 0;
     if (!whole_multiple(o.duration_s, c.output_interval, k)) {
@@ -323,8 +327,12 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
         "montecarlo",
         std::ceil(static_cast<double>(o.runs) / o.shard_count) * (base.duration / c.step),
         kMaxCampaignSteps, "steps in all (--runs x the steps of a run)");
-  if (!error.empty()) return false;
-  const std::vector<DropInput> inputs = drop_inputs(base);
+  return error.empty();
+}
+
+// The campaign's description (everything but its runs).
+void describe_campaign(const Case& base, const std::vector<DropInput>& inputs,
+                       MonteCarloResult& out) {
   if (base.guidance.enabled) {
     out.guided = true;
     out.target_x_m = base.guidance.target[0];
@@ -337,56 +345,63 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
   out.duration_s = base.duration;
   out.release_x_m = base.initial[state::x1];
   out.release_y_m = base.initial[state::y1];
-  out.runs.resize(static_cast<size_t>(o.runs));
-  // This shard's runs: shard_index + j shard_count.
-  const int own = (o.runs - o.shard_index + o.shard_count - 1) / o.shard_count;
+}
+
+// Run i of the campaign: its inputs drawn from (seed, i) alone, flown.
+void fly_run(const Case& base, const std::vector<DropInput>& inputs, const MonteCarloOptions& o,
+             int i, MonteCarloRun& run) {
+  // The run's own generator: (seed, i) through splitmix64.
+  SplitMix64 mix{o.seed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(i)};
+  Xoshiro128StarStar g(mix.next());
+  Case x = base;
+  run.flown = true;
+  if (base.guidance.enabled) {
+    double z0 = 0, z1 = 0;
+    normal_pair<double>(g, z0, z1);
+    const double speed =
+        std::abs(base.guidance.wind_speed_mean + base.guidance.wind_speed_sigma * z0);
+    const double from_deg = 360.0 * uniform01<double>(g);
+    const double from = deg_to_rad(from_deg);
+    // Wind from `from` (clockwise from north): the air moves the other way.
+    WindSourceSpec w;
+    w.type = WindType::steady;
+    w.velocity = {-speed * std::cos(from), -speed * std::sin(from), 0.0};
+    x.wind.sources = {w};
+    x.guidance.gnss_seed = mix.next();
+    run.inputs = {speed, from_deg};
+    Case unguided = x;
+    unguided.guidance.enabled = false;
+    run.ok = fly(x, run.metrics, run.error) && fly(unguided, run.unguided, run.error);
+    return;
+  }
+  for (const DropInput& in : inputs) {
+    double z0 = 0, z1 = 0;
+    normal_pair<double>(g, z0, z1);  // one variate per input (z1 unused): a fixed stream
+    const double v = in.wind_direction ? in.base + o.sigma_wind_direction_deg * z0
+                     : in.additive     ? in.base + o.sigma_theta_deg * z0
+                                       : in.base * (1 + o.sigma * z0);
+    in.set(x, v);
+    run.inputs.push_back(v);
+  }
+  for (WindSourceSpec& w : x.wind.sources)
+    if (w.type == WindType::dryden) w.seed = mix.next();
+  run.ok = fly(x, run.metrics, run.error);
+}
+
+// Flies runs[j] = run first + j * stride for j in [0, runs.size()) on up to
+// `threads` threads (0: every hardware thread); the number used.
+int fly_runs(const Case& base, const std::vector<DropInput>& inputs, const MonteCarloOptions& o,
+             int first, int stride, std::vector<MonteCarloRun>& runs,
+             const std::function<void()>& one_done) {
+  const int count = static_cast<int>(runs.size());
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = std::min(own, o.threads > 0 ? o.threads : static_cast<int>(hw));
-  out.threads_used = threads;
+  const int threads =
+      std::max(1, std::min(count, o.threads > 0 ? o.threads : static_cast<int>(hw)));
   std::atomic<int> next{0};
-  std::atomic<std::size_t> done{0};
   const auto worker = [&]() {
-    for (int j = next++; j < own; j = next++) {
-      const int i = o.shard_index + j * o.shard_count;
-      // The run's own generator: (seed, i) through splitmix64.
-      SplitMix64 mix{o.seed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(i)};
-      Xoshiro128StarStar g(mix.next());
-      Case x = base;
-      MonteCarloRun& run = out.runs[static_cast<size_t>(i)];
-      run.flown = true;
-      if (base.guidance.enabled) {
-        double z0 = 0, z1 = 0;
-        normal_pair<double>(g, z0, z1);
-        const double speed =
-            std::abs(base.guidance.wind_speed_mean + base.guidance.wind_speed_sigma * z0);
-        const double from_deg = 360.0 * uniform01<double>(g);
-        const double from = deg_to_rad(from_deg);
-        // Wind from `from` (clockwise from north): the air moves the other way.
-        WindSourceSpec w;
-        w.type = WindType::steady;
-        w.velocity = {-speed * std::cos(from), -speed * std::sin(from), 0.0};
-        x.wind.sources = {w};
-        x.guidance.gnss_seed = mix.next();
-        run.inputs = {speed, from_deg};
-        Case unguided = x;
-        unguided.guidance.enabled = false;
-        run.ok = fly(x, run.metrics, run.error) && fly(unguided, run.unguided, run.error);
-        if (progress) progress(++done, static_cast<std::size_t>(own));
-        continue;
-      }
-      for (const DropInput& in : inputs) {
-        double z0 = 0, z1 = 0;
-        normal_pair<double>(g, z0, z1);  // one variate per input (z1 unused): a fixed stream
-        const double v = in.wind_direction ? in.base + o.sigma_wind_direction_deg * z0
-                         : in.additive     ? in.base + o.sigma_theta_deg * z0
-                                           : in.base * (1 + o.sigma * z0);
-        in.set(x, v);
-        run.inputs.push_back(v);
-      }
-      for (WindSourceSpec& w : x.wind.sources)
-        if (w.type == WindType::dryden) w.seed = mix.next();
-      run.ok = fly(x, run.metrics, run.error);
-      if (progress) progress(++done, static_cast<std::size_t>(own));
+    for (int j = next++; j < count; j = next++) {
+      fly_run(base, inputs, o, first + j * stride, runs[static_cast<std::size_t>(j)]);
+      if (one_done) one_done();
     }
   };
   std::vector<std::thread> pool;
@@ -395,6 +410,63 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
   worker();
   for (std::thread& t : pool)
     t.join();
+  return threads;
+}
+
+// The runs of shard K of M: K, K + M, ...
+int shard_runs(const MonteCarloOptions& o) {
+  return (o.runs - o.shard_index + o.shard_count - 1) / o.shard_count;
+}
+
+}  // namespace
+
+bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& out,
+                 std::string& error, const ProgressCallback& progress) {
+  out = MonteCarloResult{};
+  Case base;
+  if (!plan_campaign(c, o, kMaxCampaignRuns, base, error)) return false;
+  const std::vector<DropInput> inputs = drop_inputs(base);
+  describe_campaign(base, inputs, out);
+  out.runs.resize(static_cast<size_t>(o.runs));
+  // This shard's runs, flown in place: shard_index + j shard_count.
+  const int own = shard_runs(o);
+  std::vector<MonteCarloRun> mine(static_cast<std::size_t>(own));
+  std::atomic<std::size_t> done{0};
+  out.threads_used = fly_runs(base, inputs, o, o.shard_index, o.shard_count, mine, [&]() {
+    const std::size_t d = ++done;
+    if (progress) progress(d, static_cast<std::size_t>(own));
+  });
+  for (int j = 0; j < own; ++j)
+    out.runs[static_cast<std::size_t>(o.shard_index + j * o.shard_count)] =
+        std::move(mine[static_cast<std::size_t>(j)]);
+  return true;
+}
+
+bool monte_carlo_stream(const Case& c, const MonteCarloOptions& o, MonteCarloResult& description,
+                        const std::function<void(int, const MonteCarloRun&)>& take,
+                        std::string& error, const ProgressCallback& progress) {
+  description = MonteCarloResult{};
+  Case base;
+  if (!plan_campaign(c, o, kMaxSummaryRuns, base, error)) return false;
+  const std::vector<DropInput> inputs = drop_inputs(base);
+  describe_campaign(base, inputs, description);
+  const int own = shard_runs(o);
+  // Blocks of runs: flown on the threads, then handed over in order.
+  constexpr int kBlock = 4096;
+  std::atomic<std::size_t> done{0};
+  std::vector<MonteCarloRun> block;
+  for (int start = 0; start < own; start += kBlock) {
+    block.assign(static_cast<std::size_t>(std::min(kBlock, own - start)), MonteCarloRun{});
+    description.threads_used = std::max(
+        description.threads_used, fly_runs(base, inputs, o, o.shard_index + start * o.shard_count,
+                                           o.shard_count, block, [&]() {
+                                             const std::size_t d = ++done;
+                                             if (progress)
+                                               progress(d, static_cast<std::size_t>(own));
+                                           }));
+    for (std::size_t j = 0; j < block.size(); ++j)
+      take(o.shard_index + (start + static_cast<int>(j)) * o.shard_count, block[j]);
+  }
   return true;
 }
 
@@ -599,19 +671,11 @@ std::string format_monte_carlo_report(const Case& c, const MonteCarloResult& r) 
   line("landing y1", ly, "m");
   // The footprint: the radius around the mean point that holds half the
   // landings (CEP50), and 95 %.
-  const Spread sx = spread(lx), sy = spread(ly);
-  std::vector<double> miss;
-  for (size_t i = 0; i < lx.size(); ++i)
-    miss.push_back(std::hypot(lx[i] - sx.mean, ly[i] - sy.mean));
-  std::sort(miss.begin(), miss.end());
-  if (!miss.empty()) {
-    const auto quantile = [&](double q) {
-      return miss[std::min(miss.size() - 1,
-                           static_cast<size_t>(q * static_cast<double>(miss.size())))];
-    };
+  const LandingFootprint f = landing_footprint(r);
+  if (f.count > 0) {
     std::snprintf(buf, sizeof buf,
-                  "footprint: CEP50 %.3f m, 95 %% within %.3f m of the mean point\n", quantile(0.5),
-                  quantile(0.95));
+                  "footprint: CEP50 %.3f m, 95 %% within %.3f m of the mean point\n", f.cep50_m,
+                  f.cep95_m);
     s += buf;
   }
   if (r.guided) {

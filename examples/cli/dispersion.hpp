@@ -113,6 +113,14 @@ struct MonteCarloResult {
 // unguided; the other inputs are not dispersed.
 bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& out,
                  std::string& error, const ProgressCallback& progress = {});
+// The same runs without holding them (a campaign of up to 10^9 runs, for
+// summaries): each run of the shard is flown (on o.threads threads, in
+// blocks of 4,096) and handed to take() with its index, in increasing
+// order, on the calling thread. description gets everything of the
+// campaign but its runs.
+bool monte_carlo_stream(const Case& c, const MonteCarloOptions& o, MonteCarloResult& description,
+                        const std::function<void(int, const MonteCarloRun&)>& take,
+                        std::string& error, const ProgressCallback& progress = {});
 // The CSV and the report are of every run: of a whole campaign (not of a
 // shard alone).
 std::string format_monte_carlo_csv(const MonteCarloResult& r);

@@ -16,8 +16,14 @@ inline constexpr double kMaxStepsPerRun = 1e8;
 // Rows of one run's CSV or OUT table (duration / interval + 1): 10^6 rows
 // are 128 MB in memory and about 150 MB of CSV.
 inline constexpr double kMaxOutputRows = 1e6;
-// Steps of a whole Monte Carlo campaign (runs x steps per run).
+// Steps of a Monte Carlo campaign's process (the runs of its shard x steps
+// per run): 10^9 steps are a few minutes of one core.
 inline constexpr double kMaxCampaignSteps = 1e9;
+// Runs of a campaign that keeps every run (its CSV, its shards): 10^6.
+inline constexpr double kMaxCampaignRuns = 1e6;
+// Runs of a campaign of summaries (campaign_summary.hpp), which keeps none
+// (each shard process within kMaxCampaignSteps): 10^9.
+inline constexpr double kMaxSummaryRuns = 1e9;
 
 // The limit's message when `count` (steps or rows) is beyond `limit`, else
 // empty: "<what>: <count> <unit>, more than the <limit> ...".

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "animate.hpp"
+#include "campaign_summary.hpp"
 #include "case_file.hpp"
 #include "chutedyn/port/host/text_file.hpp"
 #include "csv_diff.hpp"
@@ -70,6 +71,14 @@ bool parse_number(const char* text, double& out) {
 }
 
 // Adds an output to the set; false (its message printed) if it is refused.
+// Reads a case; false after printing the reader's message (exit 2 follows).
+bool read_case(const std::string& path, chutedyn::host::Case& c) {
+  std::string error;
+  if (chutedyn::host::load_case(path, c, error)) return true;
+  std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+  return false;
+}
+
 bool stage(chutedyn::host::OutputSet& outputs, const std::string& target, std::string& staged) {
   std::string error;
   if (outputs.add(target, staged, error)) return true;
@@ -201,10 +210,7 @@ int modes(int argc, char** argv) {
     return usage_error("modes: expected one case file and at most --controls A1,...,AN");
   Case c;
   std::string error;
-  if (!load_case(argv[2], c, error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-    return kExitUsage;
-  }
+  if (!read_case(argv[2], c)) return kExitUsage;
   std::vector<double> positions;
   if (argc == 5) {
     const std::string list = argv[4];
@@ -253,10 +259,7 @@ int sensitivity(int argc, char** argv) {
   Case c;
   std::string error;
   SensitivityResult r;
-  if (!load_case(argv[2], c, error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-    return kExitUsage;
-  }
+  if (!read_case(argv[2], c)) return kExitUsage;
   if (!(fraction > 0 && fraction < 0.5)) return usage_error("--fraction: must be in (0, 0.5)");
   OutputSet outputs;
   add_case_inputs(outputs, c);
@@ -277,12 +280,102 @@ int sensitivity(int argc, char** argv) {
   return 0;
 }
 
+// The staged outputs of a whole campaign: each empty if not asked for.
+struct CampaignOutputs {
+  std::string csv, footprint_png, importance_png;
+};
+
+// Stages -o OUT (a CSV or a shard file) and --plot PREFIX's two PNGs.
+bool stage_campaign(chutedyn::host::OutputSet& outputs, const std::string& out,
+                    const std::string& prefix, CampaignOutputs& staged) {
+  return (out.empty() || stage(outputs, out, staged.csv)) &&
+         (prefix.empty() || (stage(outputs, prefix + "-footprint.png", staged.footprint_png) &&
+                             stage(outputs, prefix + "-importance.png", staged.importance_png)));
+}
+
+// A whole campaign's end (montecarlo unsharded, merge): its CSV, plots and
+// maps (maps: montecarlo's, or none) written and committed as one set,
+// then the report on stdout; the exit code.
+int finish_campaign(chutedyn::host::OutputSet& outputs, const CampaignOutputs& staged,
+                    const MapFiles* maps, const chutedyn::host::Case& c,
+                    const chutedyn::host::MonteCarloResult& r) {
+  using namespace chutedyn::host;
+  std::string error;
+  if (!staged.csv.empty() && !write_staged(staged.csv, format_monte_carlo_csv(r)))
+    return kExitOutput;
+  if (!staged.footprint_png.empty() &&
+      !plot_monte_carlo(staged.footprint_png, staged.importance_png, c, r, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  if (maps != nullptr && maps->any()) {
+    MapLayer layer;
+    if (!footprint_map(c, r, layer, error)) {
+      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+      return kExitRun;
+    }
+    if (!write_maps(*maps, layer)) return kExitOutput;
+  }
+  if (!commit(outputs)) return kExitOutput;
+  std::fputs(format_monte_carlo_report(c, r).c_str(), stdout);
+  return 0;
+}
+
+// montecarlo --summary FILE: the campaign's (or the shard's) statistics
+// into FILE, no run kept; the report on stdout for a whole campaign.
+int montecarlo_summary(const char* case_path, const chutedyn::host::MonteCarloOptions& o,
+                       const std::string& summary, double cell_m, const std::string& out,
+                       const std::string& prefix, const MapFiles& maps) {
+  using namespace chutedyn::host;
+  if (!out.empty() || !prefix.empty() || maps.any())
+    return usage_error(
+        "montecarlo: --summary keeps no run: -o, --plot, --geojson and --kml need the runs");
+  Case c;
+  std::string error;
+  if (!read_case(case_path, c)) return kExitUsage;
+  OutputSet outputs;
+  add_case_inputs(outputs, c);
+  std::string staged;
+  if (!stage(outputs, summary, staged)) return kExitOutput;
+  const auto started = std::chrono::steady_clock::now();
+  Progress progress = Progress::on_stderr("montecarlo", "runs");
+  CampaignSummary s;
+  const bool flown = monte_carlo_summary(
+      c, o, cell_m, s, error,
+      [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+  progress.finish();
+  if (!flown) return usage_error(error);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (s.ok == 0) {
+    std::fprintf(stderr, "chutedyn: montecarlo: all %llu runs failed; run %lld: %s\n",
+                 static_cast<unsigned long long>(s.flown),
+                 static_cast<long long>(s.first_failed_run), s.first_error.c_str());
+    return kExitRun;
+  }
+  std::fprintf(stderr, "chutedyn: montecarlo: %llu runs in %.2f s\n",
+               static_cast<unsigned long long>(s.flown), seconds);
+  if (!write_staged(staged, format_summary_file(s)) || !commit(outputs)) return kExitOutput;
+  if (o.shard_count > 1) {
+    std::printf(
+        "# chutedyn montecarlo: %s, summary of shard %d of %d: %llu of %d runs, %llu "
+        "failed\n",
+        c.name.c_str(), o.shard_index, o.shard_count, static_cast<unsigned long long>(s.flown),
+        o.runs, static_cast<unsigned long long>(s.flown - s.ok));
+    return 0;
+  }
+  std::fputs(format_summary_report(s).c_str(), stdout);
+  return 0;
+}
+
 int montecarlo(int argc, char** argv) {
   using namespace chutedyn::host;
   if (argc < 3) return usage_error("montecarlo: expected a case file");
   MonteCarloOptions o;
   std::string out, prefix;
   bool sharded = false;  // --shard given (0/1 too: a shard file of every run)
+  std::string summary;   // --summary FILE: statistics only (campaign_summary.hpp)
+  double cell_m = 1;
   MapFiles maps;
   for (int i = 3; i < argc; i += 2) {
     const std::string arg = argv[i];
@@ -298,7 +391,11 @@ int montecarlo(int argc, char** argv) {
       maps.geojson = argv[i + 1];
     } else if (arg == "--kml") {
       maps.kml = argv[i + 1];
-    } else if (arg == "--runs" && whole && v >= 1 && v <= 1e6) {
+    } else if (arg == "--summary") {
+      summary = argv[i + 1];
+    } else if (arg == "--cell-m" && number) {
+      cell_m = v;
+    } else if (arg == "--runs" && whole && v >= 1 && v <= kMaxSummaryRuns) {
       o.runs = static_cast<int>(v);
     } else if (arg == "--seed" && whole) {
       o.seed = static_cast<std::uint64_t>(v);
@@ -328,23 +425,18 @@ int montecarlo(int argc, char** argv) {
       return usage_error("montecarlo: unknown option or bad value '" + arg + "'");
     }
   }
+  if (!summary.empty()) return montecarlo_summary(argv[2], o, summary, cell_m, out, prefix, maps);
   if (sharded && out.empty()) return usage_error("montecarlo: --shard needs -o SHARD");
   if (sharded && (!prefix.empty() || maps.any()))
     return usage_error("montecarlo: --plot, --geojson and --kml are for the whole campaign");
   Case c;
   std::string error;
   MonteCarloResult r;
-  if (!load_case(argv[2], c, error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-    return kExitUsage;
-  }
+  if (!read_case(argv[2], c)) return kExitUsage;
   OutputSet outputs;
   add_case_inputs(outputs, c);
-  std::string staged_csv, staged_footprint, staged_importance;
-  if (!out.empty() && !stage(outputs, out, staged_csv)) return kExitOutput;
-  if (!prefix.empty() && (!stage(outputs, prefix + "-footprint.png", staged_footprint) ||
-                          !stage(outputs, prefix + "-importance.png", staged_importance)))
-    return kExitOutput;
+  CampaignOutputs staged;
+  if (!stage_campaign(outputs, out, prefix, staged)) return kExitOutput;
   if (maps.any() && !c.release.given)
     return usage_error("montecarlo: --geojson and --kml need the case's release point (release.*)");
   if (!stage_maps(outputs, maps)) return kExitOutput;
@@ -377,26 +469,44 @@ int montecarlo(int argc, char** argv) {
       std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
       return kExitUsage;
     }
-    if (!write_staged(staged_csv, format_shard(id, o, r)) || !commit(outputs)) return kExitOutput;
+    if (!write_staged(staged.csv, format_shard(id, o, r)) || !commit(outputs)) return kExitOutput;
     std::printf("# chutedyn montecarlo: %s, shard %d of %d: %zu of %d runs, %zu failed\n",
                 c.name.c_str(), o.shard_index, o.shard_count, flown, o.runs, flown - ok_runs);
     return 0;
   }
-  if (!out.empty() && !write_staged(staged_csv, format_monte_carlo_csv(r))) return kExitOutput;
-  if (!prefix.empty() && !plot_monte_carlo(staged_footprint, staged_importance, c, r, error)) {
+  return finish_campaign(outputs, staged, &maps, c, r);
+}
+
+// merge SUMMARY... [-o MERGED]: the campaign's summary from its shards'
+// summaries; the report on stdout, -o the merged summary file.
+int merge_summary_files(const std::vector<std::string>& paths, const std::string& out,
+                        const std::string& prefix) {
+  using namespace chutedyn::host;
+  if (!prefix.empty()) return usage_error("merge: --plot needs the runs; summaries keep none");
+  OutputSet outputs;
+  for (const std::string& p : paths)
+    outputs.add_input(p);
+  std::string staged;
+  if (!out.empty() && !stage(outputs, out, staged)) return kExitOutput;
+  CampaignSummary s;
+  std::string error;
+  Progress progress = Progress::on_stderr("merge", "summaries");
+  const bool merged = merge_summaries(
+      paths, s, error, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+  progress.finish();
+  if (!merged) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  if (s.ok == 0) {
+    std::fprintf(stderr, "chutedyn: merge: all %llu runs failed; run %lld: %s\n",
+                 static_cast<unsigned long long>(s.flown),
+                 static_cast<long long>(s.first_failed_run), s.first_error.c_str());
+    return kExitRun;
+  }
+  if (!out.empty() && (!write_staged(staged, format_summary_file(s)) || !commit(outputs)))
     return kExitOutput;
-  }
-  if (maps.any()) {
-    MapLayer layer;
-    if (!footprint_map(c, r, layer, error)) {
-      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-      return kExitRun;
-    }
-    if (!write_maps(maps, layer)) return kExitOutput;
-  }
-  if (!commit(outputs)) return kExitOutput;
-  std::fputs(format_monte_carlo_report(c, r).c_str(), stdout);
+  std::fputs(format_summary_report(s).c_str(), stdout);
   return 0;
 }
 
@@ -415,14 +525,12 @@ int merge(int argc, char** argv) {
     }
   }
   if (paths.empty()) return usage_error("merge: expected the shard files");
+  if (is_summary_file(paths[0])) return merge_summary_files(paths, out, prefix);
   OutputSet outputs;
   for (const std::string& p : paths)
     outputs.add_input(p);
-  std::string staged_csv, staged_footprint, staged_importance;
-  if (!out.empty() && !stage(outputs, out, staged_csv)) return kExitOutput;
-  if (!prefix.empty() && (!stage(outputs, prefix + "-footprint.png", staged_footprint) ||
-                          !stage(outputs, prefix + "-importance.png", staged_importance)))
-    return kExitOutput;
+  CampaignOutputs staged;
+  if (!stage_campaign(outputs, out, prefix, staged)) return kExitOutput;
   CampaignIdentity id;
   MonteCarloResult r;
   std::string error;
@@ -445,14 +553,7 @@ int merge(int argc, char** argv) {
                  r.runs.front().error.c_str());
     return kExitRun;
   }
-  if (!out.empty() && !write_staged(staged_csv, format_monte_carlo_csv(r))) return kExitOutput;
-  if (!prefix.empty() && !plot_monte_carlo(staged_footprint, staged_importance, c, r, error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-    return kExitOutput;
-  }
-  if (!commit(outputs)) return kExitOutput;
-  std::fputs(format_monte_carlo_report(c, r).c_str(), stdout);
-  return 0;
+  return finish_campaign(outputs, staged, nullptr, c, r);
 }
 
 // A case's name as a part of a file name: ASCII letters, digits, '.', '_'
@@ -496,10 +597,7 @@ int compare(int argc, char** argv, bool use_float) {
   std::vector<std::string> csv_paths(paths.size());
   std::string error;
   for (size_t i = 0; i < paths.size(); ++i) {
-    if (!load_case(paths[i], cases[i], error)) {
-      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-      return kExitUsage;
-    }
+    if (!read_case(paths[i], cases[i])) return kExitUsage;
     csv_paths[i] = prefix + "-" + file_name_part(cases[i].name) + ".csv";
     for (size_t j = 0; j < i; ++j)
       if (csv_paths[j] == csv_paths[i])
@@ -626,10 +724,7 @@ int dispatch(int argc, char** argv) {
 
   Case c;
   std::string error;
-  if (!load_case(case_path, c, error)) {
-    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
-    return kExitUsage;
-  }
+  if (!read_case(case_path, c)) return kExitUsage;
   OutputSet outputs;
   add_case_inputs(outputs, c);
   std::string staged_csv;

@@ -6,24 +6,8 @@
 // byte for byte. Run i's inputs depend on (seed, i) alone (dispersion.hpp),
 // so where it is flown does not matter.
 //
-// The shard file is text, one field per line, every number with 17
-// significant digits (a double's exact round trip) and every text
-// percent-encoded (bytes outside '!'..'~', and '%', as %XX):
-//   chutedyn-montecarlo-shard 1
-//   version V            the library's (CHUTEDYN_VERSION_STRING)
-//   case NAME            the case's name
-//   case_digest HEX      FNV-1a 64 of the bytes of the case's files (case_input_files)
-//   scalar double        the scalar the campaign flies in
-//   seed S
-//   runs N               of the whole campaign
-//   sigma F
-//   sigma_theta_deg D
-//   sigma_wind_direction_deg W
-//   duration T           of each run, s
-//   shard K M
-//   guided G X Y         0 or 1; the target's x1, y1 (m)
-//   release X Y          the release point's x1, y1 (m): the initial position
-//   inputs COUNT NAME... the dispersed inputs' names
+// The shard file (campaign_file.hpp: the text format and the header, with
+// the magic "chutedyn-montecarlo-shard 1"), then:
 //   run I OK INPUTS... METRICS... [UNGUIDED...] ERROR
 //                        for each of its runs in order; METRICS: descent rate,
 //                        amplitude, period, drift, landing x, landing y, landed
@@ -37,23 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "campaign_file.hpp"
 #include "case_file.hpp"
 #include "dispersion.hpp"
 
 namespace chutedyn::host {
-
-// What makes two shards parts of the same campaign.
-struct CampaignIdentity {
-  std::string version, case_name, case_digest, scalar;
-  std::uint64_t seed = 0;
-  int runs = 0;
-  double sigma = 0, sigma_theta_deg = 0, sigma_wind_direction_deg = 0, duration_s = 0;
-};
-
-// The campaign's identity: digest of the case's files (false with a
-// message if one cannot be read again).
-bool campaign_identity(const Case& c, const MonteCarloOptions& o, double duration_s,
-                       CampaignIdentity& id, std::string& error);
 
 // The shard file of a shard's result (monte_carlo with o.shard_index and
 // o.shard_count).

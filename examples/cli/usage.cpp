@@ -57,7 +57,9 @@ const Command kCommands[] = {
      "chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F] [--sigma-theta-deg D]\n"
      "                           [--sigma-wind-direction-deg W] [--threads T] [--duration T]\n"
      "                           [--shard K/M] [-o OUT.csv]\n"
-     "                           [--plot PREFIX] [--geojson FILE] [--kml FILE]",
+     "                           [--plot PREFIX] [--geojson FILE] [--kml FILE]\n"
+     "       chutedyn montecarlo CASE.json [--runs N] ... [--shard K/M] --summary FILE [--cell-m "
+     "H]",
      "  N seeded runs (1000) with every input scaled by 1 + F z (F 0.05) and theta0 + D z\n"
      "  (D 5 deg), z standard normal; on T threads (all); the summary, CSV of every run,\n"
      "  PREFIX-footprint.png and PREFIX-importance.png; --duration to reach the ground;\n"
@@ -66,13 +68,18 @@ const Command kCommands[] = {
      "                       the shard file -o names (required), for `chutedyn merge`\n"
      "  --geojson FILE, --kml FILE  the landing points, their mean, the CEP50 and CEP95\n"
      "                       circles, the 1- and 2-sigma ellipses, the release point and the\n"
-     "                       target on the Earth (the case needs release.*)\n"},
+     "                       target on the Earth (the case needs release.*)\n"
+     "  --summary FILE       keep no run (up to 10^9 runs): counts, means, sd, extremes,\n"
+     "                       co-moments and a histogram of the landings in cells of H m\n"
+     "                       (1) into FILE, for `chutedyn merge`; the report when unsharded\n"},
     {"merge", "join a campaign's shards into its CSV and summary",
-     "chutedyn merge SHARD... [-o OUT.csv] [--plot PREFIX]",
+     "chutedyn merge SHARD... [-o OUT.csv] [--plot PREFIX]\n"
+     "       chutedyn merge SUMMARY... [-o MERGED]",
      "  joins the shard files of one campaign (montecarlo --shard K/M, every K once, in any\n"
      "  order) into the CSV and summary the campaign writes unsharded, byte for byte; a\n"
      "  missing, repeated or foreign shard (another case, seed, runs, sigma, duration,\n"
-     "  scalar or version) is refused, named\n"},
+     "  scalar or version) is refused, named; summaries (montecarlo --summary) merge into\n"
+     "  the campaign's summary report, -o the merged summary file\n"},
     {"help", "a command's options", "chutedyn help [COMMAND]",
      "  a command's full usage (also: chutedyn COMMAND --help); alone, the list of commands\n"},
 };

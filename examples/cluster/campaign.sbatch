@@ -6,6 +6,9 @@
 #   sbatch --array=0-3 campaign.sbatch CASE RUNS OUT [montecarlo options...]
 #
 # CHUTEDYN: the chutedyn program (default: chutedyn on the PATH).
+# CHUTEDYN_SUMMARY=1: a summary of the shard instead of its runs
+# (montecarlo --summary, for campaigns beyond 10^6 runs), into
+# OUT/summary-K-of-M.
 #SBATCH --job-name=chutedyn-campaign
 #SBATCH --cpus-per-task=2
 #SBATCH --output=chutedyn-campaign-%A_%a.log
@@ -27,5 +30,10 @@ if [ "$min" != 0 ] || [ "${SLURM_ARRAY_TASK_MAX:-$((m - 1))}" != $((m - 1)) ]; t
   exit 2
 fi
 mkdir -p "$out"
+if [ "${CHUTEDYN_SUMMARY:-0}" = 1 ]; then
+  target=(--summary "$out/summary-$k-of-$m")
+else
+  target=(-o "$out/shard-$k-of-$m")
+fi
 exec "${CHUTEDYN:-chutedyn}" montecarlo "$case_file" --runs "$runs" \
-  --threads "${SLURM_CPUS_PER_TASK:-1}" --shard "$k/$m" -o "$out/shard-$k-of-$m" "$@"
+  --threads "${SLURM_CPUS_PER_TASK:-1}" --shard "$k/$m" "${target[@]}" "$@"

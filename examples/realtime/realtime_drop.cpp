@@ -46,6 +46,7 @@
 #include "chutedyn/chutedyn.hpp"
 #include "chutedyn/port/actuator_port.h"
 #include "chutedyn/sim/command_source.hpp"
+#include "command_line.hpp"
 #include "fixed_rate_loop.hpp"
 #include "issued_commands.hpp"
 #include "limits.hpp"
@@ -57,11 +58,8 @@ namespace {
 using namespace chutedyn;
 using S = double;
 
-struct Endpoint {
-  bool given = false;
-  std::string host = "127.0.0.1";
-  int port = 0;
-};
+using chutedyn::realtime::Endpoint;
+using chutedyn::realtime::parse_endpoint;
 
 struct Options {
   std::string case_path =
@@ -86,33 +84,8 @@ int usage(const std::string& why) {
   return 2;
 }
 
-// A number that is the whole of text, finite.
 bool parse_number(const char* text, double& v) {
-  char* end = nullptr;
-  v = std::strtod(text, &end);
-  return end != text && *end == '\0' && std::isfinite(v);
-}
-
-bool parse_endpoint(const char* name, const std::string& text, Endpoint& e, std::string& error) {
-  std::string port = text;
-  const auto colon = text.rfind(':');
-  if (colon != std::string::npos) {
-    e.host = text.substr(0, colon);
-    port = text.substr(colon + 1);
-  }
-  double v = 0;
-  if (!parse_number(port.c_str(), v) || v != std::floor(v) || v < 1 || v > 65535) {
-    error = std::string(name) + ": port must be 1..65535";
-    return false;
-  }
-  in_addr a{};
-  if (inet_pton(AF_INET, e.host.c_str(), &a) != 1) {
-    error = std::string(name) + ": '" + e.host + "' is not an IPv4 address";
-    return false;
-  }
-  e.port = static_cast<int>(v);
-  e.given = true;
-  return true;
+  return chutedyn::realtime::parse_number(text, v);
 }
 
 bool parse(int argc, char** argv, Options& o, std::string& error) {

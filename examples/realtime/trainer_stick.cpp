@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "fixed_rate_loop.hpp"
 #include "trainer_frame.hpp"
 
@@ -43,18 +44,13 @@ int usage(const std::string& why) {
   return 2;
 }
 
-// The whole of text as a number; finite unless any is true.
-bool number(const std::string& text, double& v, bool any = false) {
-  char* end = nullptr;
-  v = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && (any || std::isfinite(v));
-}
+using chutedyn::realtime::parse_number;
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string host = "127.0.0.1";
-  int port = 0, channels = 0;
+  chutedyn::realtime::Endpoint to_endpoint;
+  int channels = 0;
   double rate_hz = 50, duration_s = 5, bad_every = 0;
   std::vector<Row> rows;
   std::vector<std::string> at_texts;
@@ -64,34 +60,27 @@ int main(int argc, char** argv) {
     const std::string v = argv[++i];
     double x = 0;
     if (a == "--to") {
-      std::string p = v;
-      const auto colon = v.rfind(':');
-      if (colon != std::string::npos) {
-        host = v.substr(0, colon);
-        p = v.substr(colon + 1);
-      }
-      if (!number(p, x) || x != std::floor(x) || x < 1 || x > 65535)
-        return usage("--to: port must be 1..65535");
-      port = static_cast<int>(x);
+      std::string error;
+      if (!chutedyn::realtime::parse_endpoint("--to", v, to_endpoint, error)) return usage(error);
     } else if (a == "--channels") {
-      if (!number(v, x) || x != std::floor(x) || x < 1 || x > kMaxChannels)
+      if (!parse_number(v, x) || x != std::floor(x) || x < 1 || x > kMaxChannels)
         return usage("--channels must be 1..8");
       channels = static_cast<int>(x);
     } else if (a == "--rate") {
-      if (!number(v, x) || x < 1 || x > 1000) return usage("--rate must be 1..1000 Hz");
+      if (!parse_number(v, x) || x < 1 || x > 1000) return usage("--rate must be 1..1000 Hz");
       rate_hz = x;
     } else if (a == "--duration") {
-      if (!number(v, x) || !(x > 0) || x > 86400)
+      if (!parse_number(v, x) || !(x > 0) || x > 86400)
         return usage("--duration must be in (0, 86400] s");
       duration_s = x;
     } else if (a == "--bad-every") {
-      if (!number(v, x) || x != std::floor(x) || x < 1 || x > 1e6)
+      if (!parse_number(v, x) || x != std::floor(x) || x < 1 || x > 1e6)
         return usage("--bad-every must be a whole number 1..1e6");
       bad_every = x;
     } else if (a == "--at") {
       if (i + 1 >= argc) return usage("--at needs a time and the commands");
       Row r;
-      if (!number(v, r.t_s) || r.t_s < 0 || (!rows.empty() && r.t_s < rows.back().t_s))
+      if (!parse_number(v, r.t_s) || r.t_s < 0 || (!rows.empty() && r.t_s < rows.back().t_s))
         return usage("--at: times must be >= 0 and in order");
       rows.push_back(r);
       at_texts.push_back(argv[++i]);
@@ -99,14 +88,14 @@ int main(int argc, char** argv) {
       return usage("unknown option " + a);
     }
   }
-  if (port == 0 || channels == 0) return usage("--to and --channels are required");
+  if (!to_endpoint.given || channels == 0) return usage("--to and --channels are required");
   for (size_t k = 0; k < rows.size(); ++k) {
     std::string list = at_texts[k] + ",";
     int n = 0;
     for (size_t start = 0, comma; (comma = list.find(',', start)) != std::string::npos;
          start = comma + 1, ++n) {
       double x = 0;
-      if (n >= channels || !number(list.substr(start, comma - start), x, true))
+      if (n >= channels || !parse_number(list.substr(start, comma - start), x, true))
         return usage("--at " + at_texts[k] + ": expected " + std::to_string(channels) +
                      " numbers separated by commas");
       rows[k].command[n] = static_cast<float>(x);
@@ -117,9 +106,9 @@ int main(int argc, char** argv) {
   const int sock = socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in to{};
   to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<std::uint16_t>(port));
-  if (sock < 0 || inet_pton(AF_INET, host.c_str(), &to.sin_addr) != 1)
-    return usage("--to: cannot send to " + host + " (IPv4 address expected)");
+  to.sin_port = htons(static_cast<std::uint16_t>(to_endpoint.port));
+  if (sock < 0 || inet_pton(AF_INET, to_endpoint.host.c_str(), &to.sin_addr) != 1)
+    return usage("--to: cannot send to " + to_endpoint.host);
 
   std::uint64_t sent = 0, corrupted = 0, errors = 0;
   chutedyn::realtime::LoopOptions lo;

@@ -33,16 +33,7 @@ using Plant = Simulator<S, StillAir<S>, AttitudeForm::euler, Abm4,
                         Steerable<SelectableModel, host::kMaxCaseControlChannels>>;
 
 const host::Case& steerable_case() {
-  static const host::Case c = [] {
-    host::Case r;
-    std::string error;
-    if (!host::load_case(CHUTEDYN_SOURCE_DIR "/examples/cases/aeroconical-steerable.json", r,
-                         error)) {
-      std::fprintf(stderr, "%s\n", error.c_str());
-      std::abort();
-    }
-    return r;
-  }();
+  static const host::Case c = fuzz::load_shipped_case("aeroconical-steerable.json");
   return c;
 }
 

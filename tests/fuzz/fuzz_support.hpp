@@ -21,17 +21,20 @@ namespace chutedyn::fuzz {
   std::abort();
 }
 
+// A shipped case (examples/cases/NAME), read once; the fuzzer stops if it
+// cannot be (not a finding: the build is broken).
+inline host::Case load_shipped_case(const char* name) {
+  host::Case r;
+  std::string error;
+  if (!host::load_case(std::string(CHUTEDYN_SOURCE_DIR "/examples/cases/") + name, r, error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    std::abort();
+  }
+  return r;
+}
+
 inline const host::Case& reference_case() {
-  static const host::Case c = [] {
-    host::Case r;
-    std::string error;
-    if (!host::load_case(CHUTEDYN_SOURCE_DIR "/examples/cases/flat-circular-still-air.json", r,
-                         error)) {
-      std::fprintf(stderr, "%s\n", error.c_str());
-      std::abort();
-    }
-    return r;
-  }();
+  static const host::Case c = load_shipped_case("flat-circular-still-air.json");
   return c;
 }
 
