@@ -38,7 +38,8 @@ target_compile_definitions(sensor_in_the_loop PRIVATE CHUTEDYN_SOURCE_DIR="${PRO
 
 # Real time: a fixed-rate loop against the monotonic clock, the trainer
 # datagram and its receiver (Linux/POSIX host code).
-add_library(chutedyn_realtime STATIC realtime/fixed_rate_loop.cpp realtime/trainer_frame.cpp)
+add_library(chutedyn_realtime STATIC realtime/fixed_rate_loop.cpp realtime/trainer_frame.cpp
+            realtime/dis_entity_state.cpp)
 target_include_directories(chutedyn_realtime PUBLIC realtime)
 target_link_libraries(chutedyn_realtime PUBLIC chutedyn::chutedyn PRIVATE chutedyn_warnings)
 add_executable(realtime_drop realtime/realtime_drop.cpp)

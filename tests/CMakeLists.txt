@@ -80,6 +80,7 @@ add_executable(chutedyn_tests
   sounding_test.cpp
   map_output_test.cpp
   trainer_frame_test.cpp
+  dis_entity_state_test.cpp
   wgs84_test.cpp
   trig_test.cpp
   version_test.cpp
@@ -340,6 +341,30 @@ set_tests_properties(Realtime.FixedRateLoopAt100HzAnd1kHz Realtime.StopsCleanlyO
                      Realtime.ControlTrainerTurnsTheCanopyThroughTheDatagrams PROPERTIES
   PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 60
   RUN_SERIAL TRUE)
+
+# The drop on a DIS network, decoded by a DIS implementation that is not
+# ours: npm's open-dis (pinned), installed into the build tree by the
+# fixture Npm.InstallOpenDis (the npm registry, as the brief allows for
+# tests), then realtime_drop --dis and a Node receiver over loopback.
+find_program(CHUTEDYN_NPM npm)
+find_program(CHUTEDYN_NODE node)
+if(CHUTEDYN_NPM AND CHUTEDYN_NODE)
+  set(npm_dir ${CMAKE_CURRENT_BINARY_DIR}/npm)
+  add_test(NAME Npm.InstallOpenDis
+           COMMAND ${CHUTEDYN_NPM} install --no-audit --no-fund --prefix ${npm_dir} open-dis@1.3.6)
+  set_tests_properties(Npm.InstallOpenDis PROPERTIES FIXTURES_SETUP open_dis TIMEOUT 300
+                       RESOURCE_LOCK npm)
+  add_test(NAME Dis.OpenDisDecodesTheDropsEntityStatePdus
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/dis_open_dis.sh $<TARGET_FILE:realtime_drop>
+                   ${PROJECT_SOURCE_DIR}/examples/cases/aeroconical-sounding.json ${npm_dir} 49530
+                   ${CMAKE_CURRENT_SOURCE_DIR}/dis/receive_entity_state.js)
+  set_tests_properties(Dis.OpenDisDecodesTheDropsEntityStatePdus PROPERTIES
+    FIXTURES_REQUIRED open_dis PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:"
+    TIMEOUT 60 RUN_SERIAL TRUE)
+else()
+  message(STATUS "chutedyn: no npm or node: the DIS test against open-dis is not built "
+                 "(apt-get install npm)")
+endif()
 
 # The physics tests with fused multiply-add (fused.hpp), as the Cortex-M
 # targets compute: on this host std::fma, correctly rounded like the

@@ -58,13 +58,14 @@ TEST(CampaignSummary, ComomentsMergedInShardsAreTheTwoPassStatistics) {
   std::vector<long double> mean(d, 0), cov(d * d, 0);
   for (const auto& x : xs)
     for (std::size_t i = 0; i < d; ++i)
-      mean[i] += x[i];
+      mean[i] += static_cast<long double>(x[i]);
   for (auto& m : mean)
     m /= static_cast<long double>(xs.size());
   for (const auto& x : xs)
     for (std::size_t i = 0; i < d; ++i)
       for (std::size_t j = 0; j < d; ++j)
-        cov[i * d + j] += (x[i] - mean[i]) * (x[j] - mean[j]);
+        cov[i * d + j] +=
+            (static_cast<long double>(x[i]) - mean[i]) * (static_cast<long double>(x[j]) - mean[j]);
   for (auto& c : cov)
     c /= static_cast<long double>(xs.size() - 1);
   // One pass, and in uneven strided shards merged in order (as the CLI's).

@@ -19,9 +19,14 @@
 // flight as flown (the commands the simulator took, at their steps), which
 // `chutedyn run` replays.
 //
+// With --dis it also puts the drop on a DIS network: an Entity State PDU
+// (DIS 7, dis_entity_state.hpp) to [HOST:]PORT 20 times a second (every
+// frame below 20 Hz), its position on the WGS84 Earth from the case's
+// release point.
+//
 //   realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]
 //                 [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]
-//                 [--record FILE] [--realtime] [--quiet]
+//                 [--dis [HOST:]PORT] [--record FILE] [--realtime] [--quiet]
 // Prints the state once per simulated second, and at the end the deadline
 // misses, the step-time histogram, the datagram counts and the final
 // state. Ctrl-C stops it cleanly (with the report). Exit 0; 2 on a bad
@@ -31,6 +36,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +53,7 @@
 #include "chutedyn/port/actuator_port.h"
 #include "chutedyn/sim/command_source.hpp"
 #include "command_line.hpp"
+#include "dis_entity_state.hpp"
 #include "fixed_rate_loop.hpp"
 #include "issued_commands.hpp"
 #include "limits.hpp"
@@ -66,7 +73,7 @@ struct Options {
       std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/flat-circular-still-air.json";
   double rate_hz = 100;
   double duration_s = -1;  // default: the case's duration
-  Endpoint send, listen;
+  Endpoint send, listen, dis;
   double stale_s = 0.5;
   bool fallback_hold = false;
   std::string record_path;
@@ -77,7 +84,7 @@ struct Options {
 const char* const kUsage =
     "usage: realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]\n"
     "                     [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]\n"
-    "                     [--record FILE] [--realtime] [--quiet]\n";
+    "                     [--dis [HOST:]PORT] [--record FILE] [--realtime] [--quiet]\n";
 
 int usage(const std::string& why) {
   std::fprintf(stderr, "realtime_drop: %s\n%s", why.c_str(), kUsage);
@@ -114,6 +121,8 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       o.duration_s = x;
     } else if (a == "--send") {
       if (!parse_endpoint("--send", v, o.send, error)) return false;
+    } else if (a == "--dis") {
+      if (!parse_endpoint("--dis", v, o.dis, error)) return false;
     } else if (a == "--listen") {
       if (!parse_endpoint("--listen", v, o.listen, error)) return false;
     } else if (a == "--stale") {
@@ -224,6 +233,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double duration = o.duration_s > 0 ? o.duration_s : c.duration;
+  dis::DropOnEarth on_earth;
+  if (o.dis.given) {
+    if (!c.release.given)
+      return usage("--dis: the case " + o.case_path + " has no release point (release.*)");
+    earth::Geodetic<double> g;
+    g.latitude_rad = deg_to_rad(c.release.latitude_deg);
+    g.longitude_rad = deg_to_rad(c.release.longitude_deg);
+    g.height_m = c.release.height_m;
+    if (on_earth.plane.init(g) != Status::ok)
+      return usage("--dis: the case's release point is not a WGS84 position");
+    on_earth.x0_m = c.initial[state::x1];
+    on_earth.y0_m = c.initial[state::y1];
+    on_earth.z0_m = c.initial[state::z1];
+  }
   const S step_s = S(1) / S(o.rate_hz);
   const int channels = static_cast<int>(c.controls.channels.size());
   if (o.listen.given && channels == 0)
@@ -297,8 +320,16 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  int send_sock = -1, listen_sock = -1;
-  sockaddr_in to{};
+  int send_sock = -1, listen_sock = -1, dis_sock = -1;
+  sockaddr_in to{}, dis_to{};
+  if (o.dis.given) {
+    dis_sock = socket(AF_INET, SOCK_DGRAM, 0);
+    dis_to = address_of(o.dis);
+    if (dis_sock < 0) {
+      std::fprintf(stderr, "realtime_drop: cannot open a UDP socket\n");
+      return 2;
+    }
+  }
   if (o.send.given) {
     send_sock = socket(AF_INET, SOCK_DGRAM, 0);
     to = address_of(o.send);
@@ -319,6 +350,7 @@ int main(int argc, char** argv) {
 
   std::printf("%s at %.0f Hz, step %.4g s, %.1f s", c.name.c_str(), o.rate_hz, step_s, duration);
   if (o.send.given) std::printf(", sending to %s:%d", o.send.host.c_str(), o.send.port);
+  if (o.dis.given) std::printf(", DIS to %s:%d", o.dis.host.c_str(), o.dis.port);
   if (o.listen.given)
     std::printf(", commands from %s:%d (stale after %g s: %s)", o.listen.host.c_str(),
                 o.listen.port, o.stale_s, o.fallback_hold ? "hold" : "neutral");
@@ -327,6 +359,9 @@ int main(int argc, char** argv) {
   const auto frames_per_report = static_cast<std::uint64_t>(o.rate_hz + 0.5);
   StepResult<S> failed{};
   bool step_failed = false;
+  // DIS: 20 PDUs a second at most.
+  const auto dis_every = static_cast<std::uint64_t>(std::max(1.0, std::floor(o.rate_hz / 20.0)));
+  std::uint64_t dis_sent = 0, dis_errors = 0;
   std::uint64_t send_errors = 0, commands_taken = 0, commands_old = 0, commands_wrong_count = 0;
   std::uint64_t rejected[6] = {};  // per trainer::DecodeResult
   std::uint32_t last_sequence = 0;
@@ -433,6 +468,17 @@ int main(int argc, char** argv) {
                  reinterpret_cast<const sockaddr*>(&to), sizeof to) < 0)
         ++send_errors;
     }
+    if (o.dis.given && frame % dis_every == 0) {
+      StateVector<double> y;
+      for (int i = 0; i < kStateSize; ++i)
+        y(i) = static_cast<double>(tm.state[i]);
+      const auto pdu = dis::encode_entity_state(dis::EntityIdentity{}, on_earth, tm.time_s, y);
+      if (sendto(dis_sock, pdu.data(), pdu.size(), MSG_DONTWAIT,
+                 reinterpret_cast<const sockaddr*>(&dis_to), sizeof dis_to) < 0)
+        ++dis_errors;
+      else
+        ++dis_sent;
+    }
     if (!o.quiet && (frame + 1) % frames_per_report == 0) {
       std::printf("t %6.2f s  z1 %8.2f m  x1 %7.2f m  attitude %5.1f deg  airspeed %5.2f m/s",
                   tm.time_s, tm.state[state::z1], tm.state[state::x1],
@@ -449,12 +495,17 @@ int main(int argc, char** argv) {
   });
   if (send_sock >= 0) close(send_sock);
   if (listen_sock >= 0) close(listen_sock);
+  if (dis_sock >= 0) close(dis_sock);
 
   std::printf("%s", realtime::format_report(report, o.rate_hz).c_str());
   if (o.send.given)
     std::printf("datagrams sent %llu, send errors %llu\n",
                 static_cast<unsigned long long>(report.frames - send_errors),
                 static_cast<unsigned long long>(send_errors));
+  if (o.dis.given)
+    std::printf("DIS entity state PDUs sent %llu, send errors %llu\n",
+                static_cast<unsigned long long>(dis_sent),
+                static_cast<unsigned long long>(dis_errors));
   if (o.listen.given) {
     unsigned long long bad = 0;
     for (const std::uint64_t n : rejected)

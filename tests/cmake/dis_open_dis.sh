@@ -1,0 +1,27 @@
+#!/bin/bash
+# Dis.OpenDisDecodesTheDropsEntityStatePdus: realtime_drop --dis sends the
+# sounding case's drop as DIS 7 Entity State PDUs over loopback; a Node
+# receiver decodes them with npm's open-dis (tests/dis/receive_entity_state.js).
+#   dis_open_dis.sh REALTIME_DROP CASE NPM_DIR PORT SCRIPT
+set -u
+drop=$1 case_file=$2 npm_dir=$3 port=$4 script=$5
+fail() { echo "FAIL: $*"; exit 1; }
+[ -f "$npm_dir/node_modules/open-dis/dist/dis7.min.js" ] || fail "open-dis is not installed in $npm_dir"
+# The release point, from the case (51.2 N, 1.8 W, 720 m).
+out=$(mktemp -d)
+node "$script" "$npm_dir" "$port" 35 51.2 -1.8 720 > "$out/receiver.log" 2>&1 &
+receiver=$!
+for _ in $(seq 50); do grep -q listening "$out/receiver.log" && break; sleep 0.1; done
+"$drop" --case "$case_file" --rate 100 --duration 2 --dis "127.0.0.1:$port" --quiet \
+  > "$out/drop.log" 2>&1 || { cat "$out/drop.log"; kill $receiver; fail "realtime_drop exited $?"; }
+cat "$out/drop.log"
+grep -q "^DIS entity state PDUs sent 40, send errors 0" "$out/drop.log" || fail "not 40 PDUs sent"
+wait $receiver
+rc=$?
+cat "$out/receiver.log"
+rm -rf "$out"
+[ $rc -eq 0 ] || fail "the receiver exited $rc"
+# A case without a release point is refused by name.
+"$drop" --dis "127.0.0.1:$port" --duration 0.1 --quiet > /dev/null 2> "$npm_dir/../dis-refusal.txt"
+[ $? -eq 2 ] && grep -q "no release point" "$npm_dir/../dis-refusal.txt" || fail "--dis without a release point"
+echo "PASS"
