@@ -26,7 +26,8 @@
 //
 //   realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]
 //                 [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]
-//                 [--dis [HOST:]PORT] [--record FILE] [--realtime] [--quiet]
+//                 [--dis [HOST:]PORT] [--dis-id SITE:APP:ENTITY] [--dis-exercise N]
+//                 [--record FILE] [--realtime] [--quiet]
 // Prints the state once per simulated second, and at the end the deadline
 // misses, the step-time histogram, the datagram counts and the final
 // state. Ctrl-C stops it cleanly (with the report). Exit 0; 2 on a bad
@@ -74,6 +75,7 @@ struct Options {
   double rate_hz = 100;
   double duration_s = -1;  // default: the case's duration
   Endpoint send, listen, dis;
+  dis::EntityIdentity dis_id;
   double stale_s = 0.5;
   bool fallback_hold = false;
   std::string record_path;
@@ -84,7 +86,8 @@ struct Options {
 const char* const kUsage =
     "usage: realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]\n"
     "                     [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]\n"
-    "                     [--dis [HOST:]PORT] [--record FILE] [--realtime] [--quiet]\n";
+    "                     [--dis [HOST:]PORT] [--dis-id SITE:APP:ENTITY] [--dis-exercise N]\n"
+    "                     [--record FILE] [--realtime] [--quiet]\n";
 
 int usage(const std::string& why) {
   std::fprintf(stderr, "realtime_drop: %s\n%s", why.c_str(), kUsage);
@@ -123,6 +126,34 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       if (!parse_endpoint("--send", v, o.send, error)) return false;
     } else if (a == "--dis") {
       if (!parse_endpoint("--dis", v, o.dis, error)) return false;
+    } else if (a == "--dis-id") {
+      // SITE:APP:ENTITY, each 1..65534 (0 is "none" and 65535 "all" in DIS).
+      unsigned long part[3] = {};
+      int n = 0;
+      std::string rest = std::string(v) + ":";
+      for (std::size_t start = 0, colon;
+           n < 4 && (colon = rest.find(':', start)) != std::string::npos; start = colon + 1, ++n) {
+        double number = 0;
+        if (n >= 3 || !parse_number(rest.substr(start, colon - start).c_str(), number) ||
+            number != std::floor(number) || number < 1 || number > 65534) {
+          n = -1;
+          break;
+        }
+        part[n] = static_cast<unsigned long>(number);
+      }
+      if (n != 3) {
+        error = "--dis-id: expected SITE:APP:ENTITY, each a whole number 1..65534";
+        return false;
+      }
+      o.dis_id.site = static_cast<std::uint16_t>(part[0]);
+      o.dis_id.application = static_cast<std::uint16_t>(part[1]);
+      o.dis_id.entity = static_cast<std::uint16_t>(part[2]);
+    } else if (a == "--dis-exercise") {
+      if (!parse_number(v, x) || x != std::floor(x) || x < 1 || x > 255) {
+        error = "--dis-exercise must be a whole number 1..255";
+        return false;
+      }
+      o.dis_id.exercise = static_cast<std::uint8_t>(x);
     } else if (a == "--listen") {
       if (!parse_endpoint("--listen", v, o.listen, error)) return false;
     } else if (a == "--stale") {
@@ -472,7 +503,7 @@ int main(int argc, char** argv) {
       StateVector<double> y;
       for (int i = 0; i < kStateSize; ++i)
         y(i) = static_cast<double>(tm.state[i]);
-      const auto pdu = dis::encode_entity_state(dis::EntityIdentity{}, on_earth, tm.time_s, y);
+      const auto pdu = dis::encode_entity_state(o.dis_id, on_earth, tm.time_s, y);
       if (sendto(dis_sock, pdu.data(), pdu.size(), MSG_DONTWAIT,
                  reinterpret_cast<const sockaddr*>(&dis_to), sizeof dis_to) < 0)
         ++dis_errors;

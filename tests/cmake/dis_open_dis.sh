@@ -9,10 +9,11 @@ fail() { echo "FAIL: $*"; exit 1; }
 [ -f "$npm_dir/node_modules/open-dis/dist/dis7.min.js" ] || fail "open-dis is not installed in $npm_dir"
 # The release point, from the case (51.2 N, 1.8 W, 720 m).
 out=$(mktemp -d)
-node "$script" "$npm_dir" "$port" 35 51.2 -1.8 720 > "$out/receiver.log" 2>&1 &
+node "$script" "$npm_dir" "$port" 35 51.2 -1.8 720 7:8:9 3 > "$out/receiver.log" 2>&1 &
 receiver=$!
 for _ in $(seq 50); do grep -q listening "$out/receiver.log" && break; sleep 0.1; done
-"$drop" --case "$case_file" --rate 100 --duration 2 --dis "127.0.0.1:$port" --quiet \
+"$drop" --case "$case_file" --rate 100 --duration 2 --dis "127.0.0.1:$port" --dis-id 7:8:9 \
+  --dis-exercise 3 --quiet \
   > "$out/drop.log" 2>&1 || { cat "$out/drop.log"; kill $receiver; fail "realtime_drop exited $?"; }
 cat "$out/drop.log"
 grep -q "^DIS entity state PDUs sent 40, send errors 0" "$out/drop.log" || fail "not 40 PDUs sent"
@@ -24,4 +25,11 @@ rm -rf "$out"
 # A case without a release point is refused by name.
 "$drop" --dis "127.0.0.1:$port" --duration 0.1 --quiet > /dev/null 2> "$npm_dir/../dis-refusal.txt"
 [ $? -eq 2 ] && grep -q "no release point" "$npm_dir/../dis-refusal.txt" || fail "--dis without a release point"
+# Identities DIS reserves (0: none, 65535: all) and malformed ones are refused.
+for bad in 0:1:1 1:1:65535 1:1 1:1:1:1 a:b:c; do
+  "$drop" --case "$case_file" --dis "127.0.0.1:$port" --dis-id "$bad" --duration 0.1 --quiet \
+    > /dev/null 2> "$npm_dir/../dis-id.txt"
+  [ $? -eq 2 ] && grep -q -- "--dis-id: expected SITE:APP:ENTITY" "$npm_dir/../dis-id.txt" ||
+    fail "--dis-id $bad was not refused by name"
+done
 echo "PASS"

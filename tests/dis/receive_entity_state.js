@@ -4,12 +4,13 @@
 // a DIS receiver sees: the header, the entity, the marking, the dead
 // reckoning algorithm, and the location on the WGS84 Earth near the
 // release point and descending.
-//   node receive_entity_state.js NPM_DIR PORT COUNT LAT_DEG LON_DEG HEIGHT_M
+//   node receive_entity_state.js NPM_DIR PORT COUNT LAT_DEG LON_DEG HEIGHT_M SITE:APP:ENTITY EXERCISE
 // Prints one line per check that fails ("FAIL: ...") or "PASS" at the end.
 'use strict';
 const dgram = require('dgram');
 const path = require('path');
-const [npmDir, port, count, lat0, lon0, h0] = process.argv.slice(2);
+const [npmDir, port, count, lat0, lon0, h0, entity, exercise] = process.argv.slice(2);
+const [site, application, number] = entity.split(':').map(Number);
 global.dis = {};  // open-dis's DIS 7 bundle fills this namespace
 require(path.join(npmDir, 'node_modules', 'open-dis', 'dist', 'dis7.min.js'));
 
@@ -49,8 +50,9 @@ sock.on('message', (msg) => {
     fail(`header ${pdu.protocolVersion}/${pdu.pduType}/${pdu.protocolFamily}`);
   if (pdu.length !== 144) fail(`length field ${pdu.length}`);
   const id = pdu.entityID;
-  if (id.siteID !== 1 || id.applicationID !== 1 || id.entityID !== 1)
-    fail(`entity ${id.siteID}:${id.applicationID}:${id.entityID}`);
+  if (id.siteID !== site || id.applicationID !== application || id.entityID !== number)
+    fail(`entity ${id.siteID}:${id.applicationID}:${id.entityID}, not ${entity}`);
+  if (pdu.exerciseID !== Number(exercise)) fail(`exercise ${pdu.exerciseID}, not ${exercise}`);
   if (pdu.entityType.entityKind !== 1 || pdu.entityType.domain !== 2)
     fail(`entity type ${pdu.entityType.entityKind}/${pdu.entityType.domain}`);
   const marking = String.fromCharCode(...pdu.marking.characters.filter((c) => c !== 0));

@@ -64,6 +64,15 @@ def test_simulator_commands_steer_the_canopy():
         s.command(0, float("nan"))
 
 
+def test_simulator_refuses_a_call_beyond_the_step_limit():
+    s = chutedyn.Simulator(STILL_AIR)
+    with pytest.raises(chutedyn.CaseError, match="limit"):
+        s.step(10 ** 8 + 1)
+    with pytest.raises(TypeError):
+        s.step(-1)
+    assert s.steps == 0
+
+
 def test_simulator_failed_step_changes_nothing():
     # A 1.5 s step cannot follow the canopy: a step fails, and the state is
     # the one before it.

@@ -126,6 +126,11 @@ class SimulatorObject {
   }
 
   void step(std::uint64_t n) {
+    // A call the GIL cannot interrupt is bounded as a run is (README,
+    // "Input limits"): 10^8 steps, about a minute.
+    if (static_cast<double>(n) > host::kMaxStepsPerRun)
+      throw CaseError("step: " + std::to_string(n) + " steps in one call, more than the limit of " +
+                      "1e+08 (call step() again)");
     std::uint64_t taken = 0;
     Status s = Status::ok;
     {
