@@ -151,5 +151,16 @@ TEST(DisEntityState, LocationAndVelocityAreThePlanesInEcef) {
   EXPECT_EQ(be(p, 4, 4), 0x80000000u);
 }
 
+TEST(DisEntityState, MarkingsAreOneToElevenPrintableAsciiCharacters) {
+  EXPECT_TRUE(dis::valid_marking("C"));
+  EXPECT_TRUE(dis::valid_marking("DROP 7 ~!{}"));  // 11, space and punctuation
+  EXPECT_FALSE(dis::valid_marking(""));
+  EXPECT_FALSE(dis::valid_marking("TWELVE CHARS"));
+  EXPECT_FALSE(dis::valid_marking("A\tB"));
+  EXPECT_FALSE(dis::valid_marking("A\x7f"));
+  EXPECT_FALSE(dis::valid_marking("caf\xc3\xa9"));
+  EXPECT_FALSE(dis::valid_marking(std::string("A\0B", 3)));
+}
+
 }  // namespace
 }  // namespace chutedyn

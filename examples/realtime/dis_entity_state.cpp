@@ -61,6 +61,13 @@ std::array<double, 3> ecef_euler_angles(const Matrix3<double>& c) {
   return {std::atan2(c(1, 0), c(0, 0)), std::asin(s), std::atan2(c(2, 1), c(2, 2))};
 }
 
+bool valid_marking(const std::string& text) {
+  if (text.empty() || text.size() > 11) return false;
+  for (const char c : text)
+    if (c < 0x20 || c > 0x7e) return false;
+  return true;
+}
+
 std::array<unsigned char, kEntityStateBytes> encode_entity_state(const EntityIdentity& id,
                                                                  const DropOnEarth& drop,
                                                                  double t_s,

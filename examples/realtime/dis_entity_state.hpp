@@ -51,8 +51,12 @@ struct EntityIdentity {
   std::uint8_t kind = 1, domain = 2;
   std::uint16_t country = 0;
   std::uint8_t category = 0, subcategory = 0, specific = 0, extra = 0;
-  std::string marking = "CHUTEDYN";  // up to 11 ASCII characters, more are cut
+  std::string marking = "CHUTEDYN";  // valid_marking(); the encoder writes 11 at most
 };
+
+// A marking a DIS receiver can show: 1 to 11 printable ASCII characters
+// (character set 1), no more (the field is 11 bytes; nothing is cut).
+bool valid_marking(const std::string& text);
 
 // Where the drop is: the tangent plane at the release point and the
 // model's position there at t = 0 (the Earth axes' offset).

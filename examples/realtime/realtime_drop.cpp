@@ -27,6 +27,7 @@
 //   realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]
 //                 [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]
 //                 [--dis [HOST:]PORT] [--dis-id SITE:APP:ENTITY] [--dis-exercise N]
+//                 [--dis-marking TEXT] [--dis-force N]
 //                 [--record FILE] [--realtime] [--quiet]
 // Prints the state once per simulated second, and at the end the deadline
 // misses, the step-time histogram, the datagram counts and the final
@@ -87,6 +88,7 @@ const char* const kUsage =
     "usage: realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]\n"
     "                     [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]\n"
     "                     [--dis [HOST:]PORT] [--dis-id SITE:APP:ENTITY] [--dis-exercise N]\n"
+    "                     [--dis-marking TEXT] [--dis-force N]\n"
     "                     [--record FILE] [--realtime] [--quiet]\n";
 
 int usage(const std::string& why) {
@@ -154,6 +156,19 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.dis_id.exercise = static_cast<std::uint8_t>(x);
+    } else if (a == "--dis-marking") {
+      if (!dis::valid_marking(v)) {
+        error = "--dis-marking must be 1 to 11 printable ASCII characters";
+        return false;
+      }
+      o.dis_id.marking = v;
+    } else if (a == "--dis-force") {
+      // SISO-REF-010 force ID: 0 other, 1 friendly, 2 opposing, 3 neutral, ...
+      if (!parse_number(v, x) || x != std::floor(x) || x < 0 || x > 255) {
+        error = "--dis-force must be a whole number 0..255";
+        return false;
+      }
+      o.dis_id.force = static_cast<std::uint8_t>(x);
     } else if (a == "--listen") {
       if (!parse_endpoint("--listen", v, o.listen, error)) return false;
     } else if (a == "--stale") {

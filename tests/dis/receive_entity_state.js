@@ -4,12 +4,13 @@
 // a DIS receiver sees: the header, the entity, the marking, the dead
 // reckoning algorithm, and the location on the WGS84 Earth near the
 // release point and descending.
-//   node receive_entity_state.js NPM_DIR PORT COUNT LAT_DEG LON_DEG HEIGHT_M SITE:APP:ENTITY EXERCISE
+//   node receive_entity_state.js NPM_DIR PORT COUNT LAT_DEG LON_DEG HEIGHT_M SITE:APP:ENTITY EXERCISE MARKING FORCE
 // Prints one line per check that fails ("FAIL: ...") or "PASS" at the end.
 'use strict';
 const dgram = require('dgram');
 const path = require('path');
-const [npmDir, port, count, lat0, lon0, h0, entity, exercise] = process.argv.slice(2);
+const [npmDir, port, count, lat0, lon0, h0, entity, exercise, expectedMarking, force] =
+  process.argv.slice(2);
 const [site, application, number] = entity.split(':').map(Number);
 global.dis = {};  // open-dis's DIS 7 bundle fills this namespace
 require(path.join(npmDir, 'node_modules', 'open-dis', 'dist', 'dis7.min.js'));
@@ -56,7 +57,9 @@ sock.on('message', (msg) => {
   if (pdu.entityType.entityKind !== 1 || pdu.entityType.domain !== 2)
     fail(`entity type ${pdu.entityType.entityKind}/${pdu.entityType.domain}`);
   const marking = String.fromCharCode(...pdu.marking.characters.filter((c) => c !== 0));
-  if (pdu.marking.characterSet !== 1 || marking !== 'CHUTEDYN') fail(`marking '${marking}'`);
+  if (pdu.marking.characterSet !== 1 || marking !== expectedMarking)
+    fail(`marking '${marking}', not '${expectedMarking}'`);
+  if (pdu.forceId !== Number(force)) fail(`force ${pdu.forceId}, not ${force}`);
   if (pdu.deadReckoningParameters.deadReckoningAlgorithm !== 3)
     fail(`dead reckoning ${pdu.deadReckoningParameters.deadReckoningAlgorithm}`);
   const loc = pdu.entityLocation;
