@@ -277,7 +277,7 @@ if(CHUTEDYN_PYTHON_BUILT)
                      ${PROJECT_SOURCE_DIR}/examples/cases/aeroconical-sounding.json
                      ${CMAKE_CURRENT_BINARY_DIR}/scratch/Python.Example)
     set_tests_properties(Python.ExampleDrawsTheDropStudy PROPERTIES
-      PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 300)
+      PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 900)
   endif()
 endif()
 

@@ -76,6 +76,7 @@ def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case")
     parser.add_argument("--runs", type=int, default=400)
+    parser.add_argument("--threads", type=int, default=0, help="0: every hardware thread")
     parser.add_argument("--out", default="out/study")
     args = parser.parse_args(argv)
     try:
@@ -94,7 +95,7 @@ def main(argv):
     top, change = draw_sensitivity(se, case.name, f"{prefix}-sensitivity.png")
     print(f"sensitivity: {len(se)} inputs, the descent rate most sensitive to {top} ({change:+.3f})")
 
-    mc = chutedyn.montecarlo(case, runs=args.runs)
+    mc = chutedyn.montecarlo(case, runs=args.runs, threads=args.threads)
     draw_footprint(mc, case.name, f"{prefix}-footprint.png")
     fp = mc.footprint
     print(f"montecarlo: {int(mc.ok.sum())} of {len(mc)} runs, CEP50 {fp['cep50_m']:.2f} m, "
