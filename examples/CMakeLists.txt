@@ -51,6 +51,12 @@ target_link_libraries(trainer_receiver PRIVATE chutedyn_realtime chutedyn_warnin
 add_executable(trainer_stick realtime/trainer_stick.cpp)
 target_link_libraries(trainer_stick PRIVATE chutedyn_realtime chutedyn_warnings)
 
+# The FMI 2.0 co-simulation FMU over the C API (fmu/, lib/docs/integration.md).
+# Not in fuzzing builds (nothing there loads a shared object).
+if(NOT CHUTEDYN_FUZZ)
+  add_subdirectory(fmu)
+endif()
+
 # The C API example of examples/README.md, compiled as C99. Written as a
 # user writes it, with plain double literals: with a float library they
 # narrow to float, which -Wconversion would flag, so it gets -Wall -Wextra.

@@ -366,6 +366,32 @@ else()
                  "(apt-get install npm)")
 endif()
 
+# The FMU (examples/fmu, lib/docs/integration.md): unpacked from
+# chutedyn.fmu, its modelDescription.xml checked by xmllint, its exports
+# listed, and driven by an importer in C (dlopen) against the CLI's CSV of
+# the same case with the case's command schedule as inputs.
+if(TARGET chutedyn_fmu)
+  add_executable(fmu_importer fmu/fmu_importer.c)
+  target_include_directories(fmu_importer PRIVATE ${PROJECT_SOURCE_DIR}/examples/fmu)
+  target_link_libraries(fmu_importer PRIVATE ${CMAKE_DL_LIBS} m)
+  target_compile_options(fmu_importer PRIVATE -Wall -Wextra $<$<BOOL:${CHUTEDYN_WERROR}>:-Werror>)
+  # malloc is counted where no sanitizer replaces it.
+  if(NOT CHUTEDYN_SANITIZE)
+    target_compile_definitions(fmu_importer PRIVATE CHUTEDYN_FMU_COUNT_ALLOCATIONS=1)
+  endif()
+  # Linked as C++: the FMU it loads needs the C++ runtime (and, under
+  # sanitizers, their C++ parts).
+  set_target_properties(fmu_importer PROPERTIES ENABLE_EXPORTS ON LINKER_LANGUAGE CXX)
+  add_dependencies(fmu_importer chutedyn_fmu_package)
+  add_test(NAME Fmu.ImporterFliesRewindsAndRefusesMisuse
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/fmu_check.sh ${CHUTEDYN_FMU_FILE}
+                   $<TARGET_FILE:fmu_importer> $<TARGET_FILE:chutedyn_cli>
+                   ${PROJECT_SOURCE_DIR}/examples/cases/aeroconical-steerable.json
+                   ${CMAKE_CURRENT_BINARY_DIR}/fmu-check ${CMAKE_COMMAND} ${CHUTEDYN_SCALAR})
+  set_tests_properties(Fmu.ImporterFliesRewindsAndRefusesMisuse PROPERTIES
+    PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 120)
+endif()
+
 # The physics tests with fused multiply-add (fused.hpp), as the Cortex-M
 # targets compute: on this host std::fma, correctly rounded like the
 # targets' instruction (and the target suite below, fused, for the same).
