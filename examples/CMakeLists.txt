@@ -57,6 +57,9 @@ if(NOT CHUTEDYN_FUZZ)
   add_subdirectory(fmu)
 endif()
 
+# The browser trainer: the core in WebAssembly and its page (web/).
+add_subdirectory(web)
+
 # The C API example of examples/README.md, compiled as C99. Written as a
 # user writes it, with plain double literals: with a float library they
 # narrow to float, which -Wconversion would flag, so it gets -Wall -Wextra.

@@ -366,6 +366,35 @@ else()
                  "(apt-get install npm)")
 endif()
 
+# The browser trainer (examples/web) and chutedyn animate's SVG in Debian's
+# Chromium, driven by npm's puppeteer-core (pinned; for Node 18 and later),
+# installed into the build tree by the fixture Npm.InstallPuppeteerCore.
+# The test serves the files itself and stops its server and the browser.
+find_program(CHUTEDYN_CHROMIUM chromium)
+if(CHUTEDYN_NPM AND CHUTEDYN_NODE AND CHUTEDYN_CHROMIUM AND TARGET web_trainer)
+  set(browser_npm ${CMAKE_CURRENT_BINARY_DIR}/npm-browser)
+  set(browser_out ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  add_test(NAME Npm.InstallPuppeteerCore
+           COMMAND ${CHUTEDYN_NPM} install --no-audit --no-fund --prefix ${browser_npm}
+                   puppeteer-core@24.43.1)
+  set_tests_properties(Npm.InstallPuppeteerCore PROPERTIES FIXTURES_SETUP puppeteer TIMEOUT 300
+                       RESOURCE_LOCK npm)
+  add_test(NAME Browser.TrainerFliesInRealTimeAndTurns
+           COMMAND ${CHUTEDYN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.js
+                   ${browser_npm} ${CHUTEDYN_CHROMIUM} ${browser_out} trainer ${CHUTEDYN_WEB_DIR})
+  add_test(NAME Browser.AnimateSvgRendersAndPlays
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/browser_svg.sh $<TARGET_FILE:chutedyn_cli>
+                   ${PROJECT_SOURCE_DIR}/examples/cases/aeroconical-steerable.json ${browser_out}
+                   ${CHUTEDYN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.js
+                   ${browser_npm} ${CHUTEDYN_CHROMIUM})
+  set_tests_properties(Browser.TrainerFliesInRealTimeAndTurns Browser.AnimateSvgRendersAndPlays
+    PROPERTIES FIXTURES_REQUIRED puppeteer PASS_REGULAR_EXPRESSION "\nPASS"
+    FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 180 RUN_SERIAL TRUE)
+else()
+  message(STATUS "chutedyn: no browser tests (they need npm, node, chromium and em++: "
+                 "apt-get install npm chromium emscripten)")
+endif()
+
 # The FMU (examples/fmu, lib/docs/integration.md): unpacked from
 # chutedyn.fmu, its modelDescription.xml checked by xmllint, its exports
 # listed, and driven by an importer in C (dlopen) against the CLI's CSV of
