@@ -20,14 +20,14 @@
 // `chutedyn run` replays.
 //
 // With --dis it also puts the drop on a DIS network: an Entity State PDU
-// (DIS 7, dis_entity_state.hpp) to [HOST:]PORT 20 times a second (every
-// frame below 20 Hz), its position on the WGS84 Earth from the case's
-// release point.
+// (DIS 7, dis_entity_state.hpp) to [HOST:]PORT --dis-rate times a second
+// (20; every frame when the loop's rate is lower), its position on the
+// WGS84 Earth from the case's release point.
 //
 //   realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]
 //                 [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]
 //                 [--dis [HOST:]PORT] [--dis-id SITE:APP:ENTITY] [--dis-exercise N]
-//                 [--dis-marking TEXT] [--dis-force N]
+//                 [--dis-rate HZ] [--dis-marking TEXT] [--dis-force N]
 //                 [--record FILE] [--realtime] [--quiet]
 // Prints the state once per simulated second, and at the end the deadline
 // misses, the step-time histogram, the datagram counts and the final
@@ -77,6 +77,7 @@ struct Options {
   double duration_s = -1;  // default: the case's duration
   Endpoint send, listen, dis;
   dis::EntityIdentity dis_id;
+  double dis_rate_hz = 20;
   double stale_s = 0.5;
   bool fallback_hold = false;
   std::string record_path;
@@ -88,7 +89,7 @@ const char* const kUsage =
     "usage: realtime_drop [--case FILE] [--rate HZ] [--duration S] [--send [HOST:]PORT]\n"
     "                     [--listen [HOST:]PORT] [--stale S] [--fallback neutral|hold]\n"
     "                     [--dis [HOST:]PORT] [--dis-id SITE:APP:ENTITY] [--dis-exercise N]\n"
-    "                     [--dis-marking TEXT] [--dis-force N]\n"
+    "                     [--dis-rate HZ] [--dis-marking TEXT] [--dis-force N]\n"
     "                     [--record FILE] [--realtime] [--quiet]\n";
 
 int usage(const std::string& why) {
@@ -156,6 +157,12 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
         return false;
       }
       o.dis_id.exercise = static_cast<std::uint8_t>(x);
+    } else if (a == "--dis-rate") {
+      if (!parse_number(v, x) || !(x >= 0.1 && x <= 1000)) {
+        error = "--dis-rate must be 0.1..1000 PDUs a second";
+        return false;
+      }
+      o.dis_rate_hz = x;
     } else if (a == "--dis-marking") {
       if (!dis::valid_marking(v)) {
         error = "--dis-marking must be 1 to 11 printable ASCII characters";
@@ -405,8 +412,10 @@ int main(int argc, char** argv) {
   const auto frames_per_report = static_cast<std::uint64_t>(o.rate_hz + 0.5);
   StepResult<S> failed{};
   bool step_failed = false;
-  // DIS: 20 PDUs a second at most.
-  const auto dis_every = static_cast<std::uint64_t>(std::max(1.0, std::floor(o.rate_hz / 20.0)));
+  // DIS: a PDU every dis_every frames, --dis-rate a second at most (every
+  // frame when the loop is slower).
+  const auto dis_every =
+      static_cast<std::uint64_t>(std::max(1.0, std::floor(o.rate_hz / o.dis_rate_hz)));
   std::uint64_t dis_sent = 0, dis_errors = 0;
   std::uint64_t send_errors = 0, commands_taken = 0, commands_old = 0, commands_wrong_count = 0;
   std::uint64_t rejected[6] = {};  // per trainer::DecodeResult

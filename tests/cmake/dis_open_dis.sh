@@ -46,4 +46,15 @@ for bad in -1 256 1.5; do
   [ $? -eq 2 ] && grep -q -- "--dis-force must be a whole number 0..255" "$npm_dir/../dis-force.txt" ||
     fail "--dis-force $bad was not refused by name"
 done
+# The rate: 5 PDUs a second over 2 s are 10; a rate out of range is refused.
+"$drop" --case "$case_file" --rate 100 --duration 2 --dis "127.0.0.1:$port" --dis-rate 5 --quiet \
+  > "$npm_dir/../dis-rate.txt" 2>&1 || fail "--dis-rate 5"
+grep -q "^DIS entity state PDUs sent 10, send errors 0" "$npm_dir/../dis-rate.txt" ||
+  fail "--dis-rate 5 over 2 s did not send 10 PDUs: $(cat "$npm_dir/../dis-rate.txt")"
+for bad in 0 2000 x; do
+  "$drop" --case "$case_file" --dis "127.0.0.1:$port" --dis-rate "$bad" --duration 0.1 --quiet \
+    > /dev/null 2> "$npm_dir/../dis-rate.txt"
+  [ $? -eq 2 ] && grep -q -- "--dis-rate must be" "$npm_dir/../dis-rate.txt" ||
+    fail "--dis-rate $bad was not refused by name"
+done
 echo "PASS"
