@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # Case-file reader, shared by the CLI and the tests.
 add_library(chutedyn_case STATIC cli/case_file.cpp cli/run_case.cpp cli/plot.cpp cli/csv_diff.cpp
             cli/animate.cpp cli/modes.cpp cli/dispersion.cpp cli/output_set.cpp cli/shard.cpp cli/campaign_file.cpp cli/campaign_summary.cpp
-            cli/usage.cpp cli/progress.cpp cli/map_output.cpp)
+            cli/usage.cpp cli/progress.cpp cli/map_output.cpp cli/recorded_drop.cpp)
 # The usage names the build's default scalar.
 set_source_files_properties(cli/usage.cpp PROPERTIES
   COMPILE_DEFINITIONS CHUTEDYN_SCALAR_NAME="${CHUTEDYN_SCALAR}")
@@ -17,6 +17,20 @@ target_link_libraries(chutedyn_case
 
 add_executable(chutedyn_cli cli/main.cpp)
 target_link_libraries(chutedyn_cli PRIVATE chutedyn_case chutedyn_warnings)
+
+# chutedyn identify (lib/docs/identification.md): Ceres Solver from Debian's
+# libceres-dev, where it is found (the command says so where it is not).
+find_package(Ceres 2 QUIET)
+if(Ceres_FOUND)
+  add_library(chutedyn_identify STATIC cli/identify.cpp)
+  target_include_directories(chutedyn_identify PUBLIC cli)
+  target_link_libraries(chutedyn_identify PUBLIC chutedyn_case Ceres::ceres
+                        PRIVATE nlohmann_json::nlohmann_json chutedyn_warnings)
+  target_link_libraries(chutedyn_cli PRIVATE chutedyn_identify)
+  target_compile_definitions(chutedyn_cli PRIVATE CHUTEDYN_HAVE_CERES=1)
+else()
+  message(STATUS "chutedyn: no Ceres Solver: chutedyn identify is not built (apt-get install libceres-dev)")
+endif()
 target_compile_definitions(chutedyn_cli PRIVATE CHUTEDYN_SCALAR_NAME="${CHUTEDYN_SCALAR}")
 set_target_properties(chutedyn_cli PROPERTIES
   OUTPUT_NAME chutedyn

@@ -65,6 +65,7 @@ add_executable(chutedyn_tests
   quaternion_test.cpp
   plane_symmetry_test.cpp
   predictor_test.cpp
+  pitch_damping_test.cpp
   cli_hostile_input_test.cpp
   random_test.cpp
   reference_cases_test.cpp
@@ -104,6 +105,19 @@ add_dependencies(chutedyn_tests chutedyn_cli sensor_in_the_loop)
 # 600 s: the Monte Carlo tests take 240 s under ASan with the fake stacks CI
 # uses to find a view that outlived its table (.ci/run), 4 s in a plain build.
 gtest_discover_tests(chutedyn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# chutedyn identify (Ceres Solver: where libceres-dev is found).
+if(TARGET chutedyn_identify)
+  add_executable(chutedyn_identify_tests identify_test.cpp)
+  target_link_libraries(chutedyn_identify_tests PRIVATE chutedyn_identify nlohmann_json::nlohmann_json
+                        GTest::gtest_main chutedyn_warnings chutedyn_test_program)
+  target_compile_definitions(chutedyn_identify_tests PRIVATE
+    CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CHUTEDYN_CLI="$<TARGET_FILE:chutedyn_cli>"
+    CHUTEDYN_TEST_SCRATCH="${scratch}")
+  add_dependencies(chutedyn_identify_tests chutedyn_cli)
+  gtest_discover_tests(chutedyn_identify_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
 
 # Allocation counting replaces malloc and operator new for the whole process,
 # which the sanitizers' runtimes also do: only without sanitizers.

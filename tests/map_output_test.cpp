@@ -21,6 +21,7 @@ namespace chutedyn {
 namespace {
 
 using json = nlohmann::json;
+using test::case_path;
 using test::CliResult;
 using test::read_text;
 using test::run_cli;

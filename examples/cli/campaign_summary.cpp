@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "chutedyn/port/host/text_file.hpp"
+#include "formatted.hpp"
 #include "limits.hpp"
 
 namespace chutedyn::host {
@@ -17,12 +18,6 @@ constexpr std::size_t kResultCount = 6;
 // A cell index beyond this is no landing point a drop reaches (2^53: the
 // indices are exact in a double).
 constexpr double kMaxCellIndex = 9007199254740992.0;
-
-std::string text(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 void lay_out(CampaignSummary& s, const MonteCarloResult& d) {
   s.header.guided = d.guided;
@@ -581,10 +576,10 @@ std::string format_summary_report(const CampaignSummary& s) {
   const CampaignIdentity& id = s.header.id;
   std::string r = "# chutedyn montecarlo summary: " + id.case_name + "\n";
   r += "# " + std::to_string(id.runs) + " runs, seed " + std::to_string(id.seed) + ", sigma " +
-       text("%g", id.sigma) + ", sigma_theta " + text("%g", id.sigma_theta_deg) + " deg";
+       formatted("%g", id.sigma) + ", sigma_theta " + formatted("%g", id.sigma_theta_deg) + " deg";
   if (s.header.count > 1 || s.shards_merged > 1)
     r += ", " + std::to_string(std::max(s.header.count, s.shards_merged)) + " shards";
-  r += "; duration " + text("%g", id.duration_s) + " s; no per-run records (summary)\n";
+  r += "; duration " + formatted("%g", id.duration_s) + " s; no per-run records (summary)\n";
   if (s.header.count > 1)
     r += "# shard " + std::to_string(s.header.index) + " of " + std::to_string(s.header.count) +
          " alone\n";
@@ -613,19 +608,21 @@ std::string format_summary_report(const CampaignSummary& s) {
     const double angle = rad_to_deg(0.5 * std::atan2(2 * b, a - d));  // from north toward east
     r += std::string("\n") + (unguided ? "unguided " : "") +
          "landing footprint (x1 north, y1 east; m):\n";
-    r += "  mean point " + text("%.3f", f.mean_x_m) + ", " + text("%.3f", f.mean_y_m) + "; sd " +
-         text("%.3f", std::sqrt(a)) + ", " + text("%.3f", std::sqrt(d)) + "; covariance xy " +
-         text("%.6g", b) + " m^2\n";
-    r += "  1-sigma ellipse: semi-axes " + text("%.3f", major) + " and " + text("%.3f", minor) +
-         ", the major " + text("%.1f", angle) + " deg from north toward east\n";
+    r += "  mean point " + formatted("%.3f", f.mean_x_m) + ", " + formatted("%.3f", f.mean_y_m) +
+         "; sd " + formatted("%.3f", std::sqrt(a)) + ", " + formatted("%.3f", std::sqrt(d)) +
+         "; covariance xy " + formatted("%.6g", b) + " m^2\n";
+    r += "  1-sigma ellipse: semi-axes " + formatted("%.3f", major) + " and " +
+         formatted("%.3f", minor) + ", the major " + formatted("%.1f", angle) +
+         " deg from north toward east\n";
     if (s.header.guided)
       r += "  mean point from the target " +
-           text("%.3f",
-                std::hypot(f.mean_x_m - s.header.target_x_m, f.mean_y_m - s.header.target_y_m)) +
+           formatted("%.3f", std::hypot(f.mean_x_m - s.header.target_x_m,
+                                        f.mean_y_m - s.header.target_y_m)) +
            "\n";
-    r += "  CEP50 " + text("%.2f", f.cep50_m) + ", CEP95 " + text("%.2f", f.cep95_m) +
-         " about the mean point (histogram of " + text("%g", s.cell_m) + " m cells: each within " +
-         text("%.3g", s.cell_m / std::sqrt(2.0)) + " m of the value from every run)\n";
+    r += "  CEP50 " + formatted("%.2f", f.cep50_m) + ", CEP95 " + formatted("%.2f", f.cep95_m) +
+         " about the mean point (histogram of " + formatted("%g", s.cell_m) +
+         " m cells: each within " + formatted("%.3g", s.cell_m / std::sqrt(2.0)) +
+         " m of the value from every run)\n";
   }
   // Correlations of each input with the drift and the descent rate.
   const std::size_t k = s.header.input_names.size();

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "formatted.hpp"
 #include "limits.hpp"
 #include "plot.hpp"
 #include "run_case.hpp"
@@ -16,12 +17,6 @@ namespace {
 
 // CSV row columns (run_case.hpp): angles in degrees.
 constexpr size_t kT = 0, kX1 = 1, kY1 = 2, kZ1 = 3, kTheta = 10, kAttitude = 13;
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 }  // namespace
 
@@ -194,7 +189,7 @@ bool sensitivity(const Case& c, double fraction, SensitivityResult& out, std::st
       input.set(hi, row.plus);
       std::string e;
       if (!fly(lo, row.low, e) || !fly(hi, row.high, e)) {
-        error = input.name + " varied by " + fmt("%g", fraction) + ": " + e;
+        error = input.name + " varied by " + formatted("%g", fraction) + ": " + e;
         return false;
       }
     }
@@ -223,7 +218,7 @@ std::string format_sensitivity_csv(const SensitivityResult& r) {
     s += std::string(",") + mv.name + "_minus," + mv.name + "_plus," + mv.name + "_per_unit";
   s += "\n";
   for (const SensitivityRow& row : r.rows) {
-    s += row.input + "," + fmt("%.10g", row.base);
+    s += row.input + "," + formatted("%.10g", row.base);
     if (!row.varied) {
       s += ",,";
       for (size_t k = 0; k < 4; ++k)
@@ -231,11 +226,11 @@ std::string format_sensitivity_csv(const SensitivityResult& r) {
       s += "\n";
       continue;
     }
-    s += "," + fmt("%.10g", row.minus) + "," + fmt("%.10g", row.plus);
+    s += "," + formatted("%.10g", row.minus) + "," + formatted("%.10g", row.plus);
     for (const MetricView& mv : kMetrics) {
       const double lo = row.low.*mv.field, hi = row.high.*mv.field;
-      s += "," + fmt("%.10g", lo) + "," + fmt("%.10g", hi) + "," +
-           fmt("%.10g", (hi - lo) / (2 * r.fraction));
+      s += "," + formatted("%.10g", lo) + "," + formatted("%.10g", hi) + "," +
+           formatted("%.10g", (hi - lo) / (2 * r.fraction));
     }
     s += "\n";
   }
@@ -244,11 +239,11 @@ std::string format_sensitivity_csv(const SensitivityResult& r) {
 
 std::string format_sensitivity_report(const Case& c, const SensitivityResult& r) {
   std::string s = "# chutedyn sensitivity: " + c.name + ", each input by +-" +
-                  fmt("%g", 100 * r.fraction) + " % (central differences, double)\n";
-  s += "# base: descent rate " + fmt("%.4f", r.base.descent_rate_m_s) + " m/s, amplitude " +
-       fmt("%.3f", r.base.amplitude_deg) + " deg, period " + fmt("%.3f", r.base.period_s) +
-       " s, drift " + fmt("%.3f", r.base.drift_m) + " m" +
-       (r.base.landed ? " (at the ground)\n" : " (at the end of the run)\n");
+                  formatted("%g", 100 * r.fraction) + " % (central differences, double)\n";
+  s += "# base: descent rate " + formatted("%.4f", r.base.descent_rate_m_s) + " m/s, amplitude " +
+       formatted("%.3f", r.base.amplitude_deg) + " deg, period " +
+       formatted("%.3f", r.base.period_s) + " s, drift " + formatted("%.3f", r.base.drift_m) +
+       " m" + (r.base.landed ? " (at the ground)\n" : " (at the end of the run)\n");
   s += "# per input: the change of each result for +-1 (100 %) of the input, i.e.\n";
   s += "# (result(+f) - result(-f)) / 2f, in the result's unit, and (elasticity) that\n";
   s += "# divided by the base result: % per %\n";
@@ -287,7 +282,7 @@ namespace {
 bool plan_campaign(const Case& c, const MonteCarloOptions& o, double max_runs, Case& base,
                    std::string& error) {
   if (!(o.runs >= 1 && o.runs <= max_runs)) {
-    error = "--runs: must be 1 to " + fmt("%.0f", max_runs);
+    error = "--runs: must be 1 to " + formatted("%.0f", max_runs);
     if (max_runs < kMaxSummaryRuns) error += " (to 10^9 with --summary)";
     return false;
   }
@@ -313,7 +308,7 @@ bool plan_campaign(const Case& c, const MonteCarloOptions& o, double max_runs, C
     std::int64_t k = 0;
     if (!whole_multiple(o.duration_s, c.output_interval, k)) {
       error = "--duration: must be a whole number of output intervals (" +
-              fmt("%g", c.output_interval) + " s)";
+              formatted("%g", c.output_interval) + " s)";
       return false;
     }
     base.duration = o.duration_s;
@@ -482,11 +477,11 @@ std::string format_monte_carlo_csv(const MonteCarloResult& r) {
     const MonteCarloRun& run = r.runs[i];
     s += std::to_string(i) + (run.ok ? ",1" : ",0");
     for (double v : run.inputs)
-      s += "," + fmt("%.10g", v);
+      s += "," + formatted("%.10g", v);
     const DropMetrics& m = run.metrics;
     for (double v :
          {m.descent_rate_m_s, m.amplitude_deg, m.period_s, m.drift_m, m.landing_x_m, m.landing_y_m})
-      s += "," + (run.ok ? fmt("%.10g", v) : std::string());
+      s += "," + (run.ok ? formatted("%.10g", v) : std::string());
     s += run.ok ? (m.landed ? ",1" : ",0") : ",";
     if (r.guided) {
       const DropMetrics& u = run.unguided;
@@ -494,8 +489,9 @@ std::string format_monte_carlo_csv(const MonteCarloResult& r) {
         return std::hypot(d.landing_x_m - r.target_x_m, d.landing_y_m - r.target_y_m);
       };
       if (run.ok)
-        s += "," + fmt("%.10g", miss(m)) + "," + fmt("%.10g", u.landing_x_m) + "," +
-             fmt("%.10g", u.landing_y_m) + (u.landed ? ",1," : ",0,") + fmt("%.10g", miss(u));
+        s += "," + formatted("%.10g", miss(m)) + "," + formatted("%.10g", u.landing_x_m) + "," +
+             formatted("%.10g", u.landing_y_m) + (u.landed ? ",1," : ",0,") +
+             formatted("%.10g", miss(u));
       else
         s += ",,,,,";
     }
@@ -715,8 +711,8 @@ bool plot_monte_carlo(const std::string& footprint_png, const std::string& impor
   script += "$land << EOD\n";
   for (const MonteCarloRun& run : r.runs)
     if (run.ok)
-      script +=
-          fmt("%.6g", run.metrics.landing_y_m) + " " + fmt("%.6g", run.metrics.landing_x_m) + "\n";
+      script += formatted("%.6g", run.metrics.landing_y_m) + " " +
+                formatted("%.6g", run.metrics.landing_x_m) + "\n";
   script += "EOD\n";
   script += "set output " + gnuplot_string(footprint_png) + "\n";
   script +=
@@ -745,28 +741,29 @@ bool plot_monte_carlo(const std::string& footprint_png, const std::string& impor
     for (const auto& sh : shapes) {
       rings += std::string(sh.block) + " << EOD\n";
       for (const auto& v : footprint_ring(fp, sh.shape, sh.value))
-        rings += fmt("%.6g", v[1]) + " " + fmt("%.6g", v[0]) + "\n";
+        rings += formatted("%.6g", v[1]) + " " + formatted("%.6g", v[0]) + "\n";
       rings += "EOD\n";
-      ring_plots += std::string(", ") + sh.block + " using 1:2 with lines " + sh.style +
-                    " title '" + sh.title +
-                    (sh.shape == RingShape::circle ? " " + fmt("%.1f", sh.value) + " m'" : "'");
+      ring_plots +=
+          std::string(", ") + sh.block + " using 1:2 with lines " + sh.style + " title '" +
+          sh.title +
+          (sh.shape == RingShape::circle ? " " + formatted("%.1f", sh.value) + " m'" : "'");
     }
-    rings +=
-        "$mean << EOD\n" + fmt("%.6g", fp.mean_y_m) + " " + fmt("%.6g", fp.mean_x_m) + "\nEOD\n";
+    rings += "$mean << EOD\n" + formatted("%.6g", fp.mean_y_m) + " " +
+             formatted("%.6g", fp.mean_x_m) + "\nEOD\n";
     ring_plots += ", $mean using 1:2 with points pt 2 ps 2.5 lw 2 lc rgb 'black' title 'mean'";
   }
-  rings += "$release << EOD\n" + fmt("%.6g", r.release_y_m) + " " + fmt("%.6g", r.release_x_m) +
-           "\nEOD\n";
+  rings += "$release << EOD\n" + formatted("%.6g", r.release_y_m) + " " +
+           formatted("%.6g", r.release_x_m) + "\nEOD\n";
   ring_plots += ", $release using 1:2 with points pt 5 ps 1.5 lc rgb 'orange' title 'release'";
   script += rings;
   if (r.guided) {
     script += "$unguided << EOD\n";
     for (const MonteCarloRun& run : r.runs)
       if (run.ok)
-        script += fmt("%.6g", run.unguided.landing_y_m) + " " +
-                  fmt("%.6g", run.unguided.landing_x_m) + "\n";
-    script += "EOD\n$target << EOD\n" + fmt("%.6g", r.target_y_m) + " " +
-              fmt("%.6g", r.target_x_m) + "\nEOD\n";
+        script += formatted("%.6g", run.unguided.landing_y_m) + " " +
+                  formatted("%.6g", run.unguided.landing_x_m) + "\n";
+    script += "EOD\n$target << EOD\n" + formatted("%.6g", r.target_y_m) + " " +
+              formatted("%.6g", r.target_x_m) + "\nEOD\n";
     script +=
         "set grid\nplot $unguided using 1:2 with points pt 6 ps 0.6 title 'unguided', "
         "$land using 1:2 with points pt 7 ps 0.5 title 'guided', "
@@ -785,8 +782,8 @@ bool plot_monte_carlo(const std::string& footprint_png, const std::string& impor
     script += "names[" + std::to_string(i + 1) + "] = " + gnuplot_string(im[i].name) + "\n";
   script += "$imp << EOD\n";
   for (size_t i = 0; i < im.size(); ++i)
-    script += std::to_string(i) + " " + fmt("%.6g", im[i].with_drift) + " " +
-              fmt("%.6g", im[i].with_descent) + "\n";
+    script += std::to_string(i) + " " + formatted("%.6g", im[i].with_drift) + " " +
+              formatted("%.6g", im[i].with_descent) + "\n";
   script += "EOD\n";
   script += "set output " + gnuplot_string(importance_png) + "\n";
   script +=

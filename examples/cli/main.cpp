@@ -11,6 +11,9 @@
 //   chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F] [--sigma-theta-deg D]
 //                       [--threads T] [--duration T] [--shard K/M] [-o OUT.csv] [--plot PREFIX]
 //   chutedyn merge SHARD... [-o OUT.csv] [--plot PREFIX]
+//   chutedyn identify CASE.json DROP.csv --fit NAME[,NAME...] [--sigma COLUMN=V,...]
+//                     [--bounds NAME=LO:HI,...] [--loss huber|cauchy|none[:K]] [-o FIT.json]
+//                     [--plot PREFIX]
 //   chutedyn help [COMMAND]
 // (usage.cpp has each command's usage.)
 //
@@ -26,6 +29,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -35,6 +39,9 @@
 #include "chutedyn/port/host/text_file.hpp"
 #include "csv_diff.hpp"
 #include "dispersion.hpp"
+#ifdef CHUTEDYN_HAVE_CERES
+#include "identify.hpp"
+#endif
 #include "map_output.hpp"
 #include "modes.hpp"
 #include "output_set.hpp"
@@ -278,6 +285,135 @@ int sensitivity(int argc, char** argv) {
     return kExitOutput;
   std::fputs(format_sensitivity_report(c, r).c_str(), stdout);
   return 0;
+}
+
+// chutedyn identify CASE.json DROP.csv --fit NAME[,NAME...] [--sigma COLUMN=V,...]
+//   [--bounds NAME=LO:HI,...] [--loss huber|cauchy|none[:K]] [--no-continuation]
+//   [--max-iterations N] [-o FIT.json] [--plot PREFIX]
+int identify(int argc, char** argv) {
+#ifdef CHUTEDYN_HAVE_CERES
+  using namespace chutedyn::host;
+  if (argc < 4) return usage_error("identify: expected a case file and a recorded drop");
+  IdentifyOptions o;
+  std::string out, plot;
+  const auto list = [](const std::string& text) {
+    std::vector<std::string> items;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = text.find(',', start);
+      items.push_back(text.substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos) return items;
+      start = comma + 1;
+    }
+  };
+  for (int i = 4; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--no-continuation") {
+      o.continuation = false;
+      continue;
+    }
+    if (i + 1 >= argc) return usage_error("identify: " + arg + " needs a value");
+    const std::string v = argv[++i];
+    if (arg == "--fit") {
+      o.fit = list(v);
+    } else if (arg == "--sigma" || arg == "--bounds") {
+      for (const std::string& item : list(v)) {
+        const std::size_t eq = item.find('=');
+        const std::string name = item.substr(0, eq == std::string::npos ? item.size() : eq);
+        const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
+        if (arg == "--sigma") {
+          double x = 0;
+          if (!parse_number(value.c_str(), x) || !(x > 0))
+            return usage_error("--sigma: expected COLUMN=VALUE with VALUE > 0, not '" + item + "'");
+          o.sigma[name] = x;
+        } else {
+          const std::size_t colon = value.find(':');
+          double lo = 0, hi = 0;
+          if (colon == std::string::npos || !parse_number(value.substr(0, colon).c_str(), lo) ||
+              !parse_number(value.substr(colon + 1).c_str(), hi))
+            return usage_error("--bounds: expected NAME=LO:HI, not '" + item + "'");
+          o.bounds[name] = {lo, hi};
+        }
+      }
+    } else if (arg == "--loss") {
+      const std::size_t colon = v.find(':');
+      o.loss = v.substr(0, colon);
+      if (colon != std::string::npos &&
+          (!parse_number(v.substr(colon + 1).c_str(), o.loss_scale) || !(o.loss_scale > 0)))
+        return usage_error("--loss: the scale after ':' must be a positive number");
+    } else if (arg == "--max-iterations") {
+      double x = 0;
+      if (!parse_number(v.c_str(), x) || x != std::floor(x) || x < 1 || x > 10000)
+        return usage_error("--max-iterations: a whole number 1..10000");
+      o.max_iterations = static_cast<int>(x);
+    } else if (arg == "-o") {
+      out = v;
+    } else if (arg == "--plot") {
+      plot = v;
+    } else {
+      return usage_error("identify: unknown option '" + arg + "'");
+    }
+  }
+  Case c;
+  if (!read_case(argv[2], c)) return kExitUsage;
+  RecordedDrop drop;
+  std::string error;
+  if (!load_recorded_drop(argv[3], drop, error)) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  // FIT.json, the fitted case beside it (FIT.case.json) and its table.
+  const std::string stem = out.size() > 5 && out.compare(out.size() - 5, 5, ".json") == 0
+                               ? out.substr(0, out.size() - 5)
+                               : out;
+  const std::string case_out = stem + ".case.json", table_out = stem + ".table.csv";
+  OutputSet outputs;
+  add_case_inputs(outputs, c);
+  outputs.add_input(argv[3]);
+  std::string staged_fit, staged_case, staged_table, staged_fit_png, staged_residuals_png;
+  if (!out.empty() && !(stage(outputs, out, staged_fit) && stage(outputs, case_out, staged_case)))
+    return kExitOutput;
+  if (!plot.empty() && !(stage(outputs, plot + "-fit.png", staged_fit_png) &&
+                         stage(outputs, plot + "-residuals.png", staged_residuals_png)))
+    return kExitOutput;
+  IdentifyResult r;
+  // The inputs' checks are named input errors (exit 2); a fit that could
+  // not fly is a run failure (exit 3).
+  if (!identify(c, drop, o, r, error, [](const std::string& line) {
+        std::fprintf(stderr, "identify: %s\n", line.c_str());
+      })) {
+    std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+    return error.rfind("the fitted case", 0) == 0 || error.rfind("the case with", 0) == 0
+               ? kExitRun
+               : kExitUsage;
+  }
+  if (!out.empty()) {
+    std::string case_json, table_csv;
+    const std::string table_name = std::filesystem::path(table_out).filename().string();
+    if (!fitted_case_text(c, r, table_name, case_json, table_csv, error)) {
+      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+      return kExitOutput;
+    }
+    if (!table_csv.empty() && !stage(outputs, table_out, staged_table)) return kExitOutput;
+    if (!write_staged(staged_fit, format_fit_json(r)) || !write_staged(staged_case, case_json) ||
+        (!table_csv.empty() && !write_staged(staged_table, table_csv)))
+      return kExitOutput;
+  }
+  if (!plot.empty() && !write_fit_plots(drop, r, staged_fit_png, staged_residuals_png, error)) {
+    std::fprintf(stderr, "chutedyn: --plot: %s\n", error.c_str());
+    return kExitOutput;
+  }
+  if (!commit(outputs)) return kExitOutput;
+  std::fputs(format_fit_report(r).c_str(), stdout);
+  return 0;
+#else
+  (void)argc;
+  (void)argv;
+  std::fprintf(stderr,
+               "chutedyn: identify: this build has no Ceres Solver (apt-get install "
+               "libceres-dev, then configure again)\n");
+  return kExitUsage;
+#endif
 }
 
 // The staged outputs of a whole campaign: each empty if not asked for.
@@ -679,6 +815,7 @@ int dispatch(int argc, char** argv) {
   if (command == "sensitivity") return sensitivity(argc, argv);
   if (command == "montecarlo") return montecarlo(argc, argv);
   if (command == "merge") return merge(argc, argv);
+  if (command == "identify") return identify(argc, argv);
   if (command == "compare")
     return compare(argc, argv, std::strcmp(CHUTEDYN_SCALAR_NAME, "float") == 0);
   if (argc < 3) return usage_error("run: expected a case file");

@@ -1,8 +1,9 @@
 #include "modes.hpp"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
+
+#include "formatted.hpp"
 
 namespace chutedyn::host {
 
@@ -151,16 +152,7 @@ bool control_authority(const Case& c, std::vector<Authority>& out, std::string& 
 
 namespace {
 
-std::string text(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string text(const char* format, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buf, sizeof buf, format, args);
-  va_end(args);
-  return buf;
-}
-#define line(...) (text(__VA_ARGS__) + "\n")
+#define line(...) (formatted(__VA_ARGS__) + "\n")
 
 const char* describe(const Mode<double>& m) {
   if (m.oscillatory()) return m.stable() ? "damped oscillation" : "growing oscillation";
@@ -211,8 +203,8 @@ std::string format_modes(const Case& c, const std::vector<TrimModes>& trims) {
     for (int i = 0; i < tm.modes.count; ++i) {
       const Mode<double>& m = tm.modes.modes[i];
       const std::string amp = m.real_per_s == 0 ? std::string("constant")
-                                                : text("%.2f s to %s", m.amplitude_time_s(),
-                                                       m.stable() ? "half" : "double");
+                                                : formatted("%.2f s to %s", m.amplitude_time_s(),
+                                                            m.stable() ? "half" : "double");
       r += line("  %-4d  %+9.5f  %9.5f  %9.3f  %+7.4f  %-17s  %-8s  %s", i + 1, m.real_per_s,
                 m.imag_rad_s, m.period_s(), m.damping_ratio(), amp.c_str(),
                 state_name(m.dominant_state), describe(m));

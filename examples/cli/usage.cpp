@@ -80,6 +80,18 @@ const Command kCommands[] = {
      "  missing, repeated or foreign shard (another case, seed, runs, sigma, duration,\n"
      "  scalar or version) is refused, named; summaries (montecarlo --summary) merge into\n"
      "  the campaign's summary report, -o the merged summary file\n"},
+    {"identify", "fit a case's parameters to a recorded drop",
+     "chutedyn identify CASE.json DROP.csv --fit NAME[,NAME...] [--sigma COLUMN=V,...]\n"
+     "                         [--bounds NAME=LO:HI,...] [--loss huber|cauchy|none[:K]]\n"
+     "                         [--no-continuation] [--max-iterations N] [-o FIT.json]\n"
+     "                         [--plot PREFIX]",
+     "  nonlinear least squares (Ceres Solver): the NAMEs (the sensitivity tool's inputs,\n"
+     "  wind.velocity.x/y/z, initial.u ... initial.z1) that make the case fly like DROP.csv\n"
+     "  (t and any of MODEL.md section 7's columns, its units; empty cells missing), with\n"
+     "  standard errors, correlations and identifiability; sigma: each column's noise\n"
+     "  (defaults: 1 m, 0.2 m/s, 2 deg/s, 1 deg); loss: robust, K standard deviations (huber:3);\n"
+     "  -o: FIT.json and the fitted case FIT.case.json; PREFIX-fit.png, PREFIX-residuals.png\n"
+     "  (lib/docs/identification.md)\n"},
     {"help", "a command's options", "chutedyn help [COMMAND]",
      "  a command's full usage (also: chutedyn COMMAND --help); alone, the list of commands\n"},
 };

@@ -6,7 +6,8 @@
 // skipped line has a message. As a sounding (a case's wind.file): refused
 // with a message naming wind.file, or read into a profile of finite,
 // strictly increasing heights and speeds within the documented 200 m/s,
-// which flies (fly_briefly's invariants).
+// which flies (fly_briefly's invariants). As identify's recorded drop:
+// refused by name, or sorted times and section 7's columns.
 #include <unistd.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "chutedyn/port/host/wind_log.hpp"
 #include "csv_diff.hpp"
 #include "fuzz_support.hpp"
+#include "recorded_drop.hpp"
 
 namespace {
 const std::string& reference_csv() {
@@ -83,6 +85,39 @@ void check_sounding(const std::string& text) {
   fuzz::fly_briefly(c);
 }
 
+// As identify's recorded drop: refused with a message naming the file, or
+// read into sorted, finite times from 0, section 7's columns (each once, t
+// apart) and values finite or missing, counted.
+void check_recorded_drop(const std::string& text) {
+  using namespace chutedyn;
+  host::RecordedDrop d;
+  std::string error;
+  if (!host::parse_recorded_drop(text, "drop.csv", d, error)) {
+    if (error.rfind("drop.csv", 0) != 0) chutedyn::fuzz::fail("a refused recorded drop not named");
+    return;
+  }
+  if (d.columns.empty() || d.columns.size() != d.column_index.size())
+    chutedyn::fuzz::fail("a recorded drop without its columns");
+  for (std::size_t j = 0; j < d.columns.size(); ++j) {
+    if (d.column_index[j] < 1 || d.column_index[j] > 15 ||
+        host::section7_column(d.columns[j]) != d.column_index[j])
+      chutedyn::fuzz::fail("a recorded column that is not section 7's");
+    for (std::size_t k = 0; k < j; ++k)
+      if (d.columns[k] == d.columns[j]) chutedyn::fuzz::fail("a recorded column twice");
+  }
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < d.t.size(); ++i) {
+    if (!(std::isfinite(d.t[i]) && d.t[i] >= 0 && (i == 0 || d.t[i] > d.t[i - 1])))
+      chutedyn::fuzz::fail("recorded times not finite, from 0 and increasing");
+    if (d.values[i].size() != d.columns.size()) chutedyn::fuzz::fail("a recorded row's width");
+    for (const double v : d.values[i]) {
+      if (std::isinf(v)) chutedyn::fuzz::fail("an infinite recorded value");
+      if (!std::isnan(v)) ++count;
+    }
+  }
+  if (count != d.count || count == 0) chutedyn::fuzz::fail("the recorded values miscounted");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -109,5 +144,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const port::host::WindLogProblem& p : log.problems)
     if (p.message.empty()) fuzz::fail("a skipped line without a message");
   check_sounding(text);
+  check_recorded_drop(text);
   return 0;
 }

@@ -29,7 +29,7 @@ extern "C" {
 #endif
 
 /* The version of this interface (lib/docs/c_api.md says what each changed). */
-#define CHUTEDYN_C_API_VERSION 10
+#define CHUTEDYN_C_API_VERSION 11
 
 /* Every chutedyn_status a function returns is meant to be looked at: the
  * compiler warns where one is ignored (GCC and clang). */

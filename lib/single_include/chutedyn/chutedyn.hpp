@@ -273,7 +273,9 @@ inline constexpr int z1 = 12;
   X(ACTUATOR_MISSING_READ, actuator_missing_read, 83, "actuator port: the read function pointer is null") \
   X(ACTUATOR_FAULT_INVALID, actuator_fault_invalid, 84, "actuator fault: unknown kind, or a value not finite (stuck: in [-1, 1])") \
   /* WGS84 positions (earth/wgs84.hpp) */ \
-  X(GEODETIC_INVALID, geodetic_invalid, 85, "geodetic position: latitude in [-90, 90] deg, longitude in [-180, 180] deg, height in [-10, 1000] km, finite; an ECEF point more than 100 km from the centre")
+  X(GEODETIC_INVALID, geodetic_invalid, 85, "geodetic position: latitude in [-90, 90] deg, longitude in [-180, 180] deg, height in [-10, 1000] km, finite; an ECEF point more than 100 km from the centre") \
+  /* The unsteady damping term (model/parameters.hpp) */ \
+  X(CANOPY_PITCH_DAMPING_INVALID, canopy_pitch_damping_invalid, 86, "canopy pitch_damping (C_mq) must be finite")
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */
 
@@ -1641,7 +1643,8 @@ struct Us1976Atmosphere {
   X(canopy.plane_symmetry.enabled, FLAG, plane_symmetric, "canopy.plane_symmetry", ANY, ok, OPTIONAL) \
   X(canopy.plane_symmetry.inertia_y_kg_m2, REAL, canopy_inertia_y_kg_m2, "canopy.plane_symmetry.inertia_y", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED) \
   X(canopy.plane_symmetry.k2, REAL, k2, "canopy.plane_symmetry.k2", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED) \
-  X(canopy.plane_symmetry.k2p, REAL, k2p, "canopy.plane_symmetry.k2p", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED)
+  X(canopy.plane_symmetry.k2p, REAL, k2p, "canopy.plane_symmetry.k2p", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED) \
+  X(canopy.pitch_damping, REAL, canopy_pitch_damping, "canopy.pitch_damping", FINITE, canopy_pitch_damping_invalid, OPTIONAL)
 
 #endif /* CHUTEDYN_MODEL_PARAMETER_LIST_H */
 
@@ -1777,6 +1780,11 @@ struct CanopyParameters {
   bool override_apparent_mass = false;
   ApparentMassCoefficients<Scalar> apparent_mass{};
   PlaneSymmetry<Scalar> plane_symmetry{};
+  // C_mq, the damping of the swing (an unsteady term beyond the paper's
+  // quasi-static aerodynamics, lib/docs/identification.md): a moment about
+  // C of q_c S0 D0 C_mq (D0 / 2 V_c) (p, q, 0); negative damps. 0 (the
+  // default) is the paper's model, with nothing of it computed.
+  Scalar pitch_damping = 0;
 };
 
 template <typename Scalar>
@@ -4153,6 +4161,8 @@ class Model {
     if (s != Status::ok) return s;
     s = weight_.init(params, mass);
     if (s != Status::ok) return s;
+    const Scalar d0 = params.canopy.nominal_diameter_m;
+    damping_ = params.canopy.pitch_damping * d0 * d0 / Scalar(2);
     initialised_ = true;
     return Status::ok;
   }
@@ -4205,6 +4215,16 @@ class Model {
       canopy.force_n += control.force_n;
       canopy.moment_n_m += control.moment_n_m;
     }
+    // The unsteady term (off unless a case sets canopy.pitch_damping): the
+    // moment q_c S0 D0 C_mq (D0 / 2 V_c) (p, q, 0) = (rho S0 / 2) V_c
+    // (C_mq D0^2 / 2) (p, q, 0) about C.
+    if (damping_ != Scalar(0)) {
+      const Vector3<Scalar>& v = air.rel_c;
+      const Scalar speed = std::sqrt(mul_add(v.z(), v.z(), mul_add(v.x(), v.x(), v.y() * v.y())));
+      const Scalar k = rho.half_rho_s0 * speed * damping_;
+      canopy.moment_n_m.x() = mul_add(k, y(state::p), canopy.moment_n_m.x());
+      canopy.moment_n_m.y() = mul_add(k, y(state::q), canopy.moment_n_m.y());
+    }
     const Loads<Scalar> payload = payload_.loads(air.rel_p, rho.half_rho_cdp_sp);
     const WeightLoad<Scalar> weight = weight_.load(f);
     // (X, Y, Z) = F_g + F_c + F_p; (L, M, N) the three moments.
@@ -4242,6 +4262,7 @@ class Model {
   AirDataStage<Scalar> air_{};
   Equations equations_{};
   Density density_{};
+  Scalar damping_ = 0;  // C_mq D0^2 / 2 (0: the paper's model)
   bool initialised_ = false;
   Canopy canopy_{};
 };

@@ -115,7 +115,9 @@
   X(ACTUATOR_MISSING_READ, actuator_missing_read, 83, "actuator port: the read function pointer is null") \
   X(ACTUATOR_FAULT_INVALID, actuator_fault_invalid, 84, "actuator fault: unknown kind, or a value not finite (stuck: in [-1, 1])") \
   /* WGS84 positions (earth/wgs84.hpp) */ \
-  X(GEODETIC_INVALID, geodetic_invalid, 85, "geodetic position: latitude in [-90, 90] deg, longitude in [-180, 180] deg, height in [-10, 1000] km, finite; an ECEF point more than 100 km from the centre")
+  X(GEODETIC_INVALID, geodetic_invalid, 85, "geodetic position: latitude in [-90, 90] deg, longitude in [-180, 180] deg, height in [-10, 1000] km, finite; an ECEF point more than 100 km from the centre") \
+  /* The unsteady damping term (model/parameters.hpp) */ \
+  X(CANOPY_PITCH_DAMPING_INVALID, canopy_pitch_damping_invalid, 86, "canopy pitch_damping (C_mq) must be finite")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

@@ -53,7 +53,8 @@
   X(canopy.plane_symmetry.enabled, FLAG, plane_symmetric, "canopy.plane_symmetry", ANY, ok, OPTIONAL) \
   X(canopy.plane_symmetry.inertia_y_kg_m2, REAL, canopy_inertia_y_kg_m2, "canopy.plane_symmetry.inertia_y", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED) \
   X(canopy.plane_symmetry.k2, REAL, k2, "canopy.plane_symmetry.k2", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED) \
-  X(canopy.plane_symmetry.k2p, REAL, k2p, "canopy.plane_symmetry.k2p", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED)
+  X(canopy.plane_symmetry.k2p, REAL, k2p, "canopy.plane_symmetry.k2p", NON_NEGATIVE, plane_symmetry_invalid, REQUIRED) \
+  X(canopy.pitch_damping, REAL, canopy_pitch_damping, "canopy.pitch_damping", FINITE, canopy_pitch_damping_invalid, OPTIONAL)
 /* clang-format on */
 
 #endif /* CHUTEDYN_MODEL_PARAMETER_LIST_H */

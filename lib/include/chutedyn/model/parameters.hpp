@@ -39,6 +39,11 @@ struct CanopyParameters {
   bool override_apparent_mass = false;
   ApparentMassCoefficients<Scalar> apparent_mass{};
   PlaneSymmetry<Scalar> plane_symmetry{};
+  // C_mq, the damping of the swing (an unsteady term beyond the paper's
+  // quasi-static aerodynamics, lib/docs/identification.md): a moment about
+  // C of q_c S0 D0 C_mq (D0 / 2 V_c) (p, q, 0); negative damps. 0 (the
+  // default) is the paper's model, with nothing of it computed.
+  Scalar pitch_damping = 0;
 };
 
 template <typename Scalar>
