@@ -57,16 +57,12 @@ void update_view() {
   g_view[kAttitude] = o.attitude_rad;
   g_view[kAlpha] = o.air.alpha_c_rad;
   g_view[kAirspeed] = o.air.airspeed_c_m_s();
-  // Body to Earth: the 3-2-1 rotation's transpose applied to (u, v, w).
-  const S ct = std::cos(y(state::theta)), st = std::sin(y(state::theta));
-  const S cf = std::cos(y(state::phi)), sf = std::sin(y(state::phi));
-  const S cp = std::cos(y(state::psi)), sp = std::sin(y(state::psi));
-  const S u = y(state::u), v = y(state::v), w = y(state::w);
-  g_view[kEarthVelocity] =
-      ct * cp * u + (sf * st * cp - cf * sp) * v + (cf * st * cp + sf * sp) * w;
-  g_view[kEarthVelocity + 1] =
-      ct * sp * u + (sf * st * sp + cf * cp) * v + (cf * st * sp - sf * cp) * w;
-  g_view[kEarthVelocity + 2] = -st * u + sf * ct * v + cf * ct * w;
+  // Body to Earth (the 3-2-1 rotation of math/rotation.hpp) applied to (u, v, w).
+  const Vector3<S> earth =
+      body_to_earth(EulerTrig<S>::from_angles(y(state::theta), y(state::phi), y(state::psi))) *
+      Vector3<S>(y(state::u), y(state::v), y(state::w));
+  for (int i = 0; i < 3; ++i)
+    g_view[kEarthVelocity + i] = earth(i);
   g_view[kHeight] = drop_case::origin_altitude - y(state::z1);
   for (int i = 0; i < kRoom; ++i)
     g_view[kPositions + i] = i < g_sim.control_count() ? g_sim.control_position(i) : 0.0;
