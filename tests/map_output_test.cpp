@@ -4,10 +4,13 @@
 // circles at the report's radii, the sigma ellipses at Mahalanobis
 // distance 1 and 2 of the landings' own covariance (computed here from the
 // CSV), rings closed and counterclockwise, well-formed KML, and the
-// refusals of the release keys.
+// refusals of the release keys; the KML's placemarks and coordinates are the
+// GeoJSON's, with heights above the ground.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -45,6 +48,86 @@ Vector3<double> ned_of(const earth::LocalTangentPlane<double>& p, const json& c)
                               ned),
             Status::ok);
   return ned;
+}
+
+// A KML placemark as the file has it: its name, geometry element,
+// altitude mode and coordinates (longitude, latitude, altitude each).
+struct KmlPlacemark {
+  std::string name, geometry, altitude_mode;
+  std::vector<std::array<double, 3>> coordinates;
+};
+
+// The text between open and close after `from` (advanced past close).
+std::string between(const std::string& s, const std::string& open, const std::string& close,
+                    std::size_t& from) {
+  const std::size_t a = s.find(open, from);
+  if (a == std::string::npos) return {};
+  const std::size_t b = s.find(close, a + open.size());
+  if (b == std::string::npos) return {};
+  from = b + close.size();
+  return s.substr(a + open.size(), b - a - open.size());
+}
+
+std::vector<KmlPlacemark> kml_placemarks(const std::string& kml) {
+  std::vector<KmlPlacemark> out;
+  std::size_t at = 0;
+  for (std::string pm; !(pm = between(kml, "<Placemark>", "</Placemark>", at)).empty();) {
+    KmlPlacemark p;
+    std::size_t k = 0;
+    p.name = between(pm, "<name>", "</name>", k);
+    const std::size_t g = pm.find('<', k);
+    p.geometry = pm.substr(g + 1, pm.find('>', g) - g - 1);
+    p.altitude_mode = between(pm, "<altitudeMode>", "</altitudeMode>", k);
+    std::istringstream coords(between(pm, "<coordinates>", "</coordinates>", k));
+    for (std::string t; coords >> t;) {
+      std::array<double, 3> c{};
+      EXPECT_EQ(std::sscanf(t.c_str(), "%lf,%lf,%lf", &c[0], &c[1], &c[2]), 3) << t;
+      p.coordinates.push_back(c);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+// The KML of a layer against its GeoJSON, feature by feature: the names
+// (KML's with the flight and run appended), the geometry, each vertex's
+// longitude and latitude, and its altitude as KML's mode says: a ring's on
+// the ground, a point or line's the height above the model's flat ground,
+// release_above_ground_m - z1 with z1 the GeoJSON vertex's down coordinate
+// on the release point's tangent plane (not the ellipsoid height less the
+// ground's: the tangent plane leaves the ellipsoid by d^2 / 2R, 2 mm at
+// 160 m).
+void expect_kml_is_the_geojson(const std::string& kml, const json& fc,
+                               const earth::LocalTangentPlane<double>& plane,
+                               double release_above_ground_m) {
+  const std::vector<KmlPlacemark> placemarks = kml_placemarks(kml);
+  ASSERT_EQ(placemarks.size(), fc["features"].size());
+  ASSERT_GT(placemarks.size(), 2u);
+  for (std::size_t i = 0; i < placemarks.size(); ++i) {
+    const KmlPlacemark& p = placemarks[i];
+    const json& f = fc["features"][i];
+    std::string name = f["properties"]["name"].get<std::string>();
+    if (f["properties"].contains("flight"))
+      name += " (" + f["properties"]["flight"].get<std::string>() + ")";
+    if (f["properties"].contains("run"))
+      name += " " + std::to_string(f["properties"]["run"].get<long>());
+    EXPECT_EQ(p.name, name);
+    const std::string type = f["geometry"]["type"].get<std::string>();
+    json vertices = f["geometry"]["coordinates"];
+    if (type == "Point") vertices = json::array({vertices});
+    if (type == "Polygon") vertices = vertices[0];
+    const bool ring = type == "Polygon";
+    EXPECT_EQ(p.geometry, type) << name;
+    EXPECT_EQ(p.altitude_mode, ring ? "clampToGround" : "relativeToGround") << name;
+    ASSERT_EQ(p.coordinates.size(), vertices.size()) << name;
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      EXPECT_NEAR(p.coordinates[k][0], vertices[k][0].get<double>(), 1e-12) << name;
+      EXPECT_NEAR(p.coordinates[k][1], vertices[k][1].get<double>(), 1e-12) << name;
+      const double height = release_above_ground_m - ned_of(plane, vertices[k])(2);
+      // Both files to 1 mm (1e-9 deg is 0.1 mm): 1.5 mm.
+      EXPECT_NEAR(p.coordinates[k][2], ring ? 0.0 : height, ring ? 0.0 : 1.5e-3) << name;
+    }
+  }
 }
 
 const json& feature(const json& fc, const std::string& name) {
@@ -97,6 +180,15 @@ TEST(GeodeticMap, RunTrajectoryIsTheCsvOnTheTangentPlaneAtTheRelease) {
   // The KML: well-formed, the same placemarks.
   ASSERT_EQ(std::system(("xmllint --noout " + q(dir + "/r.kml")).c_str()), 0);
   const std::string kml = read_text(dir + "/r.kml");
+  // Every placemark's coordinates are the GeoJSON's, its heights above the
+  // ground (the release 340 m above it); the trajectory's are the CSV's
+  // 340 - z1.
+  expect_kml_is_the_geojson(kml, fc, plane, 340.0);
+  const std::vector<KmlPlacemark> placemarks = kml_placemarks(kml);
+  ASSERT_FALSE(placemarks.empty());
+  ASSERT_EQ(placemarks.front().coordinates.size(), csv.rows.size());
+  for (std::size_t i = 0; i < csv.rows.size(); i += 37)
+    EXPECT_NEAR(placemarks.front().coordinates[i][2], 340.0 - csv.rows[i][test::Csv::z1], 2e-3);
   EXPECT_NE(kml.find("<name>trajectory</name><LineString>"), std::string::npos);
   EXPECT_NE(kml.find("relativeToGround"), std::string::npos);
   // The release point in the KML is 340 m above the ground.
@@ -198,13 +290,15 @@ TEST(GeodeticMap, FootprintCirclesAndEllipsesAreTheCampaignsOwn) {
   }
   ASSERT_EQ(std::system(("xmllint --noout " + q(dir + "/mc.kml")).c_str()), 0);
   EXPECT_NE(read_text(dir + "/mc.kml").find("<name>CEP95</name><Polygon>"), std::string::npos);
+  expect_kml_is_the_geojson(read_text(dir + "/mc.kml"), fc, plane, 340.0);
 }
 
 TEST(GeodeticMap, GuidedFootprintHasBothFlightsAndTheTarget) {
   const std::string dir = scratch_dir("guided");
-  const CliResult r = run_cli("montecarlo " + q(case_path("aeroconical-guided.json")) +
-                                  " --runs 4 --geojson " + q(dir + "/g.geojson"),
-                              dir);
+  const CliResult r =
+      run_cli("montecarlo " + q(case_path("aeroconical-guided.json")) + " --runs 4 --geojson " +
+                  q(dir + "/g.geojson") + " --kml " + q(dir + "/g.kml"),
+              dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json fc = json::parse(read_text(dir + "/g.geojson"));
   int guided = 0, unguided = 0;
@@ -220,6 +314,8 @@ TEST(GeodeticMap, GuidedFootprintHasBothFlightsAndTheTarget) {
   EXPECT_NEAR(target(0), 0.0, 1e-3);  // guidance.target: below the release
   EXPECT_NEAR(target(1), 0.0, 1e-3);
   EXPECT_NEAR(target(2), 400.0, 1e-3);
+  // The KML's placemarks, "landing (guided) 3" and the like, are the GeoJSON's.
+  expect_kml_is_the_geojson(read_text(dir + "/g.kml"), fc, release_plane(51.2, -1.8, 500.0), 400.0);
 }
 
 TEST(GeodeticMap, ReleaseKeysAreCheckedAndMapsNeedThem) {

@@ -208,6 +208,68 @@ TEST(ShardMerge, RefusesMissingRepeatedAndForeignShardsByName) {
             2);  // more shards than runs
 }
 
+// merge --case: the maps of the unsharded campaign, byte for byte; a map
+// without the case, the case without a map, and another case (its name,
+// or the same name with other bytes) are refused, nothing written.
+TEST(ShardMerge, MergeWithTheCaseWritesTheUnshardedMaps) {
+  const std::string dir = scratch_dir("merge-maps");
+  const std::string shear = case_path("aeroconical-shear.json");
+  const std::string options = " --runs 7 --seed 4 --duration 30";
+  const CliResult whole = run_cli("montecarlo " + chutedyn::quoted(shear) + options + " -o " +
+                                      chutedyn::quoted(dir + "/whole.csv") + " --geojson " +
+                                      chutedyn::quoted(dir + "/whole.geojson") + " --kml " +
+                                      chutedyn::quoted(dir + "/whole.kml"),
+                                  dir);
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  std::vector<std::string> shards;
+  for (int k = 0; k < 3; ++k) {
+    shards.push_back(dir + "/p" + std::to_string(k));
+    const CliResult r = run_cli("montecarlo " + chutedyn::quoted(shear) + options + " --shard " +
+                                    std::to_string(k) + "/3 -o " + chutedyn::quoted(shards.back()),
+                                dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string parts = " " + chutedyn::quoted(shards[1]) + " " + chutedyn::quoted(shards[2]) +
+                            " " + chutedyn::quoted(shards[0]);
+  const std::string maps = " --geojson " + chutedyn::quoted(dir + "/m.geojson") + " --kml " +
+                           chutedyn::quoted(dir + "/m.kml");
+  const CliResult merged = run_cli("merge" + parts + " --case " + chutedyn::quoted(shear) + maps +
+                                       " -o " + chutedyn::quoted(dir + "/m.csv"),
+                                   dir);
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(merged.out, whole.out);
+  EXPECT_EQ(read_text(dir + "/m.csv"), read_text(dir + "/whole.csv"));
+  const std::string geojson = read_text(dir + "/whole.geojson");
+  EXPECT_GT(geojson.size(), 1000u);
+  EXPECT_EQ(read_text(dir + "/m.geojson"), geojson);
+  EXPECT_EQ(read_text(dir + "/m.kml"), read_text(dir + "/whole.kml"));
+  // Refusals: exit 2, the reason, no file.
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    const std::string out = dir + "/r.geojson";
+    const CliResult r = run_cli("merge" + parts + args, dir);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(test::exists(out)) << args;
+    EXPECT_FALSE(test::exists(dir + "/r.csv")) << args;
+  };
+  const std::string to_r = " --geojson " + chutedyn::quoted(dir + "/r.geojson") + " -o " +
+                           chutedyn::quoted(dir + "/r.csv");
+  refused(to_r, "--geojson and --kml need --case CASE.json");
+  refused(" --case " + chutedyn::quoted(shear) + " -o " + chutedyn::quoted(dir + "/r.csv"),
+          "--case is for --geojson and --kml");
+  refused(" --case " + chutedyn::quoted(case_path("aeroconical-guided.json")) + to_r,
+          "is not the shards' case: name aeroconical-guided, not aeroconical-shear");
+  // The same name, another description: another digest.
+  write_text(dir + "/aeroconical.csv", read_text(case_path("aeroconical.csv")));
+  std::string text = read_text(shear);
+  const std::size_t at = text.find("Salisbury Plain");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 9, "Somewhere");
+  write_text(dir + "/edited.json", text);
+  refused(" --case " + chutedyn::quoted(dir + "/edited.json") + to_r,
+          "is not the shards' case: case_digest ");
+}
+
 TEST(ShardMerge, ShardKeepsEveryNumberAndTextExactly) {
   host::MonteCarloResult r;
   r.input_names = {"a b", "100%", ""};

@@ -10,7 +10,7 @@
 //   chutedyn sensitivity CASE.json [--fraction F] [-o OUT.csv]
 //   chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F] [--sigma-theta-deg D]
 //                       [--threads T] [--duration T] [--shard K/M] [-o OUT.csv] [--plot PREFIX]
-//   chutedyn merge SHARD... [-o OUT.csv] [--plot PREFIX]
+//   chutedyn merge SHARD... [-o OUT.csv] [--plot PREFIX] [--case CASE.json --geojson F --kml F]
 //   chutedyn identify CASE.json DROP.csv --fit NAME[,NAME...] [--sigma COLUMN=V,...]
 //                     [--bounds NAME=LO:HI,...] [--loss huber|cauchy|none[:K]] [-o FIT.json]
 //                     [--plot PREFIX]
@@ -649,11 +649,19 @@ int merge_summary_files(const std::vector<std::string>& paths, const std::string
 int merge(int argc, char** argv) {
   using namespace chutedyn::host;
   std::vector<std::string> paths;
-  std::string out, prefix;
+  std::string out, prefix, case_file;
+  MapFiles maps;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    if ((arg == "-o" || arg == "--plot") && i + 1 < argc) {
+    const bool has_value = i + 1 < argc;
+    if ((arg == "-o" || arg == "--plot") && has_value) {
       (arg == "-o" ? out : prefix) = argv[++i];
+    } else if (arg == "--case" && has_value) {
+      case_file = argv[++i];
+    } else if (arg == "--geojson" && has_value) {
+      maps.geojson = argv[++i];
+    } else if (arg == "--kml" && has_value) {
+      maps.kml = argv[++i];
     } else if (!arg.empty() && arg[0] == '-') {
       return usage_error("merge: unknown or incomplete option '" + arg + "'");
     } else {
@@ -661,12 +669,27 @@ int merge(int argc, char** argv) {
     }
   }
   if (paths.empty()) return usage_error("merge: expected the shard files");
-  if (is_summary_file(paths[0])) return merge_summary_files(paths, out, prefix);
+  if (maps.any() && case_file.empty())
+    return usage_error("merge: --geojson and --kml need --case CASE.json (the shards' case)");
+  if (!case_file.empty() && !maps.any())
+    return usage_error("merge: --case is for --geojson and --kml");
+  if (is_summary_file(paths[0])) {
+    if (maps.any()) return usage_error("merge: maps need the runs; summaries keep none");
+    return merge_summary_files(paths, out, prefix);
+  }
+  // The case of the maps: its release point and ground (the shards keep
+  // its digest, which it must match).
+  Case map_case;
+  if (!case_file.empty() && !read_case(case_file, map_case)) return kExitUsage;
+  if (maps.any() && !map_case.release.given)
+    return usage_error("merge: --geojson and --kml need the case's release point (release.*)");
   OutputSet outputs;
   for (const std::string& p : paths)
     outputs.add_input(p);
+  if (!case_file.empty()) add_case_inputs(outputs, map_case);
   CampaignOutputs staged;
-  if (!stage_campaign(outputs, out, prefix, staged)) return kExitOutput;
+  if (!stage_campaign(outputs, out, prefix, staged) || !stage_maps(outputs, maps))
+    return kExitOutput;
   CampaignIdentity id;
   MonteCarloResult r;
   std::string error;
@@ -679,6 +702,18 @@ int merge(int argc, char** argv) {
     std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
     return kExitUsage;
   }
+  if (!case_file.empty()) {
+    CampaignIdentity case_id;
+    if (!campaign_identity(map_case, MonteCarloOptions{}, 0, case_id, error)) {
+      std::fprintf(stderr, "chutedyn: %s\n", error.c_str());
+      return kExitUsage;
+    }
+    if (case_id.case_name != id.case_name || case_id.case_digest != id.case_digest)
+      return usage_error("merge: --case " + case_file + " is not the shards' case: " +
+                         (case_id.case_name != id.case_name
+                              ? "name " + case_id.case_name + ", not " + id.case_name
+                              : "case_digest " + case_id.case_digest + ", not " + id.case_digest));
+  }
   Case c;  // what the report and the plots show of the case: its name
   c.name = id.case_name;
   std::size_t ok_runs = 0;
@@ -689,6 +724,7 @@ int merge(int argc, char** argv) {
                  r.runs.front().error.c_str());
     return kExitRun;
   }
+  if (maps.any()) return finish_campaign(outputs, staged, &maps, map_case, r);
   return finish_campaign(outputs, staged, nullptr, c, r);
 }
 

@@ -74,12 +74,15 @@ const Command kCommands[] = {
      "                       (1) into FILE, for `chutedyn merge`; the report when unsharded\n"},
     {"merge", "join a campaign's shards into its CSV and summary",
      "chutedyn merge SHARD... [-o OUT.csv] [--plot PREFIX]\n"
+     "                      [--case CASE.json [--geojson FILE] [--kml FILE]]\n"
      "       chutedyn merge SUMMARY... [-o MERGED]",
      "  joins the shard files of one campaign (montecarlo --shard K/M, every K once, in any\n"
      "  order) into the CSV and summary the campaign writes unsharded, byte for byte; a\n"
      "  missing, repeated or foreign shard (another case, seed, runs, sigma, duration,\n"
      "  scalar or version) is refused, named; summaries (montecarlo --summary) merge into\n"
-     "  the campaign's summary report, -o the merged summary file\n"},
+     "  the campaign's summary report, -o the merged summary file\n"
+     "  --case CASE.json     the shards' case (its digest must match): --geojson and --kml\n"
+     "                       write the maps the unsharded campaign writes\n"},
     {"identify", "fit a case's parameters to a recorded drop",
      "chutedyn identify CASE.json DROP.csv --fit NAME[,NAME...] [--sigma COLUMN=V,...]\n"
      "                         [--bounds NAME=LO:HI,...] [--loss huber|cauchy|none[:K]]\n"
