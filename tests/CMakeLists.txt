@@ -37,6 +37,7 @@ add_executable(chutedyn_tests
   animate_test.cpp
   atmosphere_test.cpp
   c_api_controls_test.cpp
+  c_api_null_arguments_test.cpp
   c_api_storage_test.cpp
   case_file_test.cpp
   conservation_test.cpp

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "chutedyn/port/actuator_port.h"
 #include "chutedyn/port/flags.hpp"
@@ -199,6 +201,32 @@ TYPED_TEST(ActuatorPortTest, AdapterThroughCommandSourceFallsBackToNeutral) {
   EXPECT_EQ(adapter.track.health.fallback, 4u);
   EXPECT_EQ(simulation_time_us(S(0.01) * S(3)), 30000u);
   EXPECT_EQ(simulation_time_us(S(-1)), 0u);
+}
+
+// Every port bit has its own name, prefixed by its adapter; any other bit,
+// and a combination of bits, is "unknown".
+TEST(PortFlags, EveryBitHasItsOwnNameAndOthersAreUnknown) {
+  std::set<std::string> names;
+  for (int b = 0; b < 32; ++b) {
+    const std::uint32_t bit = 1u << b;
+    const std::string sensor = port::sensor_flag::name(bit);
+    const std::string actuator = port::actuator_flag::name(bit);
+    if ((bit & port::sensor_flag::mask) != 0u) {
+      EXPECT_EQ(sensor.rfind("sensor_", 0), 0u) << sensor;
+      EXPECT_TRUE(names.insert(sensor).second) << sensor;
+    } else {
+      EXPECT_EQ(sensor, "unknown") << b;
+    }
+    if ((bit & port::actuator_flag::mask) != 0u) {
+      EXPECT_EQ(actuator.rfind("actuator_", 0), 0u) << actuator;
+      EXPECT_TRUE(names.insert(actuator).second) << actuator;
+    } else {
+      EXPECT_EQ(actuator, "unknown") << b;
+    }
+  }
+  EXPECT_EQ(names.size(), 16u);  // nine sensor bits, seven actuator bits
+  EXPECT_STREQ(port::sensor_flag::name(port::sensor_flag::mask), "unknown");
+  EXPECT_STREQ(port::actuator_flag::name(port::actuator_flag::mask), "unknown");
 }
 
 }  // namespace

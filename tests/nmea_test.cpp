@@ -90,10 +90,12 @@ TEST(NmeaTest, BrokenChecksumsAreRejected) {
   flipped[8] = '6';  // one digit of the angle changed in transit
   std::string bad_digit = good;
   bad_digit[bad_digit.find('*') + 1] = 'G';
-  const Fed f = feed(p, flipped + bad_digit + "$WIMWV,045.0,R,10.5,N,A\r\n" +
+  std::string bad_low = good;  // the second digit not hex, in lower case
+  bad_low[bad_low.find('*') + 2] = 'g';
+  const Fed f = feed(p, flipped + bad_digit + bad_low + "$WIMWV,045.0,R,10.5,N,A\r\n" +
                             "$WIMWV,045.0,R,10.5,N,A*1\r\n" + "$WIMWV,045.0,R,10.5,N,A*166\r\n");
   EXPECT_TRUE(f.readings.empty());
-  EXPECT_EQ(p.counters.bad_checksum, 5u);
+  EXPECT_EQ(p.counters.bad_checksum, 6u);
   EXPECT_EQ(feed(p, good).readings.size(), 1u);  // and the parser recovers
 }
 
@@ -133,7 +135,11 @@ TEST(NmeaTest, MalformedFieldsAreNamed) {
         "WIMWV,045.0,R,10.5,Q,A", "WIMWV,045.0,R,10.5,N,Z", "WIMWV,045.0,R,10.5,N",
         "WIMWV,045.0,R,10.5,N,A,extra", "WIMWV,360.0,R,10.5,N,A", "WIMWV,-45.0,R,10.5,N,A",
         "WIMWV,045.0,R,1e3,N,A", "WIMWV,4.5.0,R,10.5,N,A", "WIMWV,045.0,R,1234567890,N,A",
-        "WIMWV,045.0,RR,10.5,N,A"}) {
+        "WIMWV,045.0,RR,10.5,N,A",
+        // 10 decimals (leading zeros do not count as digits, decimals do), a
+        // lone point, two fields too many, an empty unit and status.
+        "WIMWV,0.0000000001,R,10.5,N,A", "WIMWV,.,R,10.5,N,A", "WIMWV,045.0,R,10.5,N,A,x,y",
+        "WIMWV,045.0,R,10.5,,A", "WIMWV,045.0,R,10.5,N,"}) {
     const Fed f = feed(p, with_checksum(body));
     ASSERT_EQ(f.events.size(), 1u) << body;
     EXPECT_EQ(f.events[0], CHUTEDYN_NMEA_MALFORMED) << body;

@@ -168,10 +168,33 @@ static void test_config_is_checked(void) {
   CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c),
                CHUTEDYN_STATUS_ACTUATOR_RATE_INVALID);
   c = config2();
+  c.step_s = (float)INFINITY;
+  CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c),
+               CHUTEDYN_STATUS_ACTUATOR_TIMING_INVALID);
+  c = config2();
+  c.stale_timeout_s = 0.0f;
+  CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c),
+               CHUTEDYN_STATUS_ACTUATOR_TIMING_INVALID);
+  c = config2();
+  c.step_s = 1e-30f;         /* a limit that rounds to no motion in a step (normal */
+  c.max_rate_per_s = 1e-20f; /* numbers: the same with denormals flushed) */
+  CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c),
+               CHUTEDYN_STATUS_ACTUATOR_RATE_INVALID);
+  c = config2();
+  c.initial_command[0] = -1.5f;
+  CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c),
+               CHUTEDYN_STATUS_CONTROL_POSITION_INVALID);
+  c = config2();
   c.initial_command[1] = 1.5f;
   CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c),
                CHUTEDYN_STATUS_CONTROL_POSITION_INVALID);
   CHECK(adapter.initialised == 0u);
+  CHECK_STATUS(chutedyn_actuator_adapter_reset(NULL), CHUTEDYN_STATUS_NULL_ARGUMENT);
+  f.kind = CHUTEDYN_ACTUATOR_FAULT_NONE;
+  f.value = 0.0f;
+  CHECK_STATUS(chutedyn_actuator_adapter_set_fault(NULL, 0u, &f), CHUTEDYN_STATUS_NULL_ARGUMENT);
+  CHECK_STATUS(chutedyn_actuator_adapter_set_fault(&adapter, 0u, &f),
+               CHUTEDYN_STATUS_NOT_INITIALISED);
   /* An adapter not initialised gives nothing and changes nothing. */
   {
     float cmd[2] = {0.25f, 0.5f};
@@ -180,10 +203,22 @@ static void test_config_is_checked(void) {
     CHECK(cmd[0] == 0.25f && cmd[1] == 0.5f);
   }
   CHECK_STATUS(chutedyn_actuator_adapter_reset(&adapter), CHUTEDYN_STATUS_NOT_INITIALISED);
+  /* A timeout of more steps than a counter holds: never stale; a hook
+   * without reset resets the adapter alone. */
+  c = config2();
+  c.stale_timeout_s = 1e30f;
+  h.reset = NULL;
+  CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c), CHUTEDYN_STATUS_OK);
+  CHECK(adapter.stale_steps == UINT64_MAX);
+  CHECK_STATUS(chutedyn_actuator_adapter_reset(&adapter), CHUTEDYN_STATUS_OK);
+  h = hook_of(&fs);
   c = config2();
   CHECK_STATUS(chutedyn_actuator_adapter_init(&adapter, &h, &c), CHUTEDYN_STATUS_OK);
   f.kind = CHUTEDYN_ACTUATOR_FAULT_STUCK;
   f.value = 1.5f;
+  CHECK_STATUS(chutedyn_actuator_adapter_set_fault(&adapter, 0u, &f),
+               CHUTEDYN_STATUS_ACTUATOR_FAULT_INVALID);
+  f.value = -1.5f;
   CHECK_STATUS(chutedyn_actuator_adapter_set_fault(&adapter, 0u, &f),
                CHUTEDYN_STATUS_ACTUATOR_FAULT_INVALID);
   f.kind = CHUTEDYN_ACTUATOR_FAULT_OFFSET;

@@ -102,6 +102,10 @@ static void test_status_names(void) {
     if (name == NULL || strcmp(name, "unknown status") == 0) ++unknown;
   }
   CHECK(unknown == 0);
+  /* Outside the list (below it, in the gap before the C-only ones, above them). */
+  CHECK(strcmp(chutedyn_status_name((chutedyn_status)-1), "unknown status") == 0);
+  CHECK(strcmp(chutedyn_status_name((chutedyn_status)kSharedStatuses), "unknown status") == 0);
+  CHECK(strcmp(chutedyn_status_name((chutedyn_status)106), "unknown status") == 0);
   CHECK(strcmp(chutedyn_status_name(CHUTEDYN_STATUS_OK), "ok") == 0);
   CHECK(strcmp(chutedyn_status_name((chutedyn_status)kSharedStatuses), "unknown status") == 0);
   CHECK(strcmp(chutedyn_status_name((chutedyn_status)99), "unknown status") == 0);

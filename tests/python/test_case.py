@@ -67,3 +67,40 @@ def test_case_relative_table_paths_resolve_against_the_file(tmp_path, monkeypatc
     assert len(chutedyn.run(c)) == 401
     with pytest.raises(chutedyn.CaseError, match="canopy.aero_table"):
         c["canopy.aero_table"] = "no-such-table.csv"
+
+
+def test_case_keys_reach_into_arrays_and_odd_keys_are_refused(tmp_path):
+    c = chutedyn.Case(CASES / "aeroconical-shear.json")
+    # A list of objects: its entries by index, in keys() too.
+    assert c["wind.sources.0.type"] == "profile"
+    assert c["wind.sources.1.type"] == "one_minus_cosine_gust"
+    assert "wind.sources.1.type" in c.keys()
+    for key in ("canopy..mass", ".canopy", "wind.sources.2.type", "wind.sources.x.type",
+                "wind.sources.-1.type", "wind.sources.0000000001.type"):
+        with pytest.raises(KeyError):
+            c[key]
+    # A value changed inside the list flies; a bad one names its key.
+    c["wind.sources.1.type"] = "one_minus_cosine_gust"
+    with pytest.raises(chutedyn.CaseError, match="wind"):
+        c["wind.sources.1.type"] = "tornado"
+    with pytest.raises(KeyError):
+        c["wind.sources.5.type"] = "profile"
+    # Values a case file cannot hold, or that its reader refuses, by key.
+    with pytest.raises(chutedyn.CaseError, match="description"):
+        c["description"] = object()
+    with pytest.raises(chutedyn.CaseError, match="payload.mass"):
+        c["payload.mass"] = None
+    with pytest.raises(chutedyn.CaseError, match="payload.mass"):
+        c["payload.mass"] = True
+    with pytest.raises(chutedyn.CaseError, match="a key that is not a str"):
+        c["wind"] = {1: "steady"}
+    with pytest.raises(chutedyn.CaseError, match="wind"):
+        c["wind"] = {"type": "steady", "velocity": [[1.0], [0.0], [0.0]]}
+    assert c["wind.sources.1.type"] == "one_minus_cosine_gust"  # nothing changed
+    # Files and arguments that are not cases.
+    with pytest.raises(chutedyn.CaseError):
+        chutedyn.Case(tmp_path / "no-such-case.json")
+    with pytest.raises(TypeError):
+        chutedyn.run(42)
+    with pytest.raises(chutedyn.CaseError):
+        chutedyn.run(str(tmp_path / "no-such-case.json"))

@@ -89,3 +89,27 @@ def test_simulator_failed_step_changes_nothing():
     assert np.array_equal(s.state, state) and s.snapshot() == snap
     s.reset()
     assert s.steps == 0 and np.array_equal(s.state, before)
+
+
+def test_simulator_refuses_a_bad_scalar_or_step_and_flies_quaternions():
+    with pytest.raises(chutedyn.CaseError, match="scalar"):
+        chutedyn.Simulator(STILL_AIR, scalar="half")
+    for bad in (0.0, -0.01, float("inf"), float("nan")):
+        with pytest.raises(chutedyn.CaseError, match="step"):
+            chutedyn.Simulator(STILL_AIR, step=bad)
+    c = chutedyn.Case(STILL_AIR)
+    c["model"] = {"attitude": "quaternion"}
+    for scalar in ("float", "double"):
+        q = chutedyn.Simulator(c, scalar=scalar)
+        e = chutedyn.Simulator(STILL_AIR, scalar=scalar)
+        q.step(400)
+        e.step(400)
+        # The same drop in either attitude form, to the integrator's error.
+        assert q.row()["w"] == pytest.approx(e.row()["w"], rel=1e-4)
+        assert q.row()["theta"] == pytest.approx(e.row()["theta"], abs=1e-3)
+    steerable = chutedyn.Simulator(STEERABLE)
+    with pytest.raises(KeyError, match="no-such-channel"):
+        steerable.command("no-such-channel", 0.5)
+    for index in (-1, 3):
+        with pytest.raises(IndexError, match="3 control channels"):
+            steerable.command(index, 0.5)
