@@ -93,6 +93,25 @@ TYPED_TEST(AeroGridTest, InvalidGridsAreNamed) {
         Status::aero_grid_not_plane_symmetric, "side force in the plane of symmetry");
   check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.at(7, 12).cn_apex = S(0.01); },
         Status::aero_grid_not_plane_symmetric, "yawing moment at 180 deg");
+  // Each condition of the shape, the values and the angles on its own.
+  check([](OwnedGrid<S>&, AeroGrid<S>& v) { v.alpha_rad = nullptr; },
+        Status::aero_grid_shape_invalid, "no incidences");
+  check([](OwnedGrid<S>&, AeroGrid<S>& v) { v.azimuth_rad = nullptr; },
+        Status::aero_grid_shape_invalid, "no azimuths");
+  check([](OwnedGrid<S>&, AeroGrid<S>& v) { v.alpha_count = 1; }, Status::aero_grid_shape_invalid,
+        "one incidence");
+  check([](OwnedGrid<S>&, AeroGrid<S>& v) { v.azimuth_count = kAeroGridAxisLimit + 1; },
+        Status::aero_grid_shape_invalid, "too many azimuths");
+  check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.alpha[3] = std::numeric_limits<S>::quiet_NaN(); },
+        Status::aero_grid_value_not_finite, "NaN incidence");
+  check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.alpha.back() = deg_to_rad(S(181)); },
+        Status::aero_grid_alpha_invalid, "alpha ends beyond 180 deg");
+  check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.azimuth[0] = deg_to_rad(S(-1)); },
+        Status::aero_grid_azimuth_invalid, "azimuth starts at -1 deg");
+  check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.at(0, 2).cn_apex = S(0.01); },
+        Status::aero_grid_pole_not_unique, "yawing moment at alpha = 0 depends on the azimuth");
+  check([](OwnedGrid<S>& g, AeroGrid<S>&) { g.at(5, 0).cl_apex = S(0.01); },
+        Status::aero_grid_not_plane_symmetric, "rolling moment in the plane of symmetry");
   // A yawing moment off the plane of symmetry is what drive slots give.
   OwnedGrid<S> slots = good;
   slots.at(7, 3).cn_apex = S(0.01);

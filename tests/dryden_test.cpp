@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "test_support.hpp"
@@ -205,6 +206,18 @@ TYPED_TEST(DrydenTest, InvalidConfigurationIsNamed) {
   c.w20_m_s = S(1);
   c.airspeed_floor_m_s = 0;
   EXPECT_EQ(DrydenTurbulence<S>(c).validate(), Status::turbulence_parameter_invalid);
+  // Each field on its own: not finite.
+  const S infinite = std::numeric_limits<S>::infinity();
+  for (int field = 0; field < 4; ++field) {
+    DrydenConfig<S> d;
+    d.w20_m_s = S(1);
+    S* fields[] = {&d.w20_m_s, &d.origin_altitude_m, &d.mean_wind_heading_rad,
+                   &d.airspeed_floor_m_s};
+    EXPECT_EQ(DrydenTurbulence<S>(d).validate(), Status::ok);
+    *fields[field] = field % 2 == 0 ? infinite : std::numeric_limits<S>::quiet_NaN();
+    EXPECT_EQ(DrydenTurbulence<S>(d).validate(), Status::turbulence_parameter_invalid)
+        << "field " << field;
+  }
   const auto ref = load_reference<S>("flat-circular-still-air.json");
   Simulator<S, DrydenTurbulence<S>> sim;
   EXPECT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), DrydenTurbulence<S>(c)),

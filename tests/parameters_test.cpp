@@ -143,6 +143,18 @@ TYPED_TEST(ParametersTest, TableChecks) {
   auto t = table_from_degrees<S>({0, 45, 90});
   t.cd[1] = std::numeric_limits<S>::quiet_NaN();
   EXPECT_EQ(t.validate(), Status::table_value_not_finite);
+  // Each column on its own: a non-finite angle, lift and moment too.
+  for (int column = 0; column < 4; ++column) {
+    auto u = table_from_degrees<S>({0, 45, 90});
+    S* values[] = {u.alpha_rad, u.cl, u.cd, u.cm_apex};
+    values[column][2] = std::numeric_limits<S>::infinity();
+    EXPECT_EQ(u.validate(), Status::table_value_not_finite) << "column " << column;
+  }
+  // A count beyond the capacity (a caller's write) is refused before any
+  // array is read.
+  auto long_count = table_from_degrees<S>({0, 45, 90});
+  long_count.count = kTableCapacity + 1;
+  EXPECT_EQ(long_count.validate(), Status::table_too_long);
   // Finite points whose derived coefficients overflow the scalar: a drag
   // coefficient near its largest value (CN = CL cos + CD sin adds two such
   // terms), and a steep segment (the slope divides by the angle step).

@@ -283,12 +283,20 @@ TYPED_TEST(SensorWindTest, BadConfigurationIsRefusedAtInit) {
                      port::SensorWind<S>(none, port::SensorWindConfig<S>())),
             Status::sensor_missing_read);
   ScriptedSensor sensor = periodic(10000, [](std::uint64_t) { return 1.0f; });
-  for (int k = 0; k < 4; ++k) {
+  // Each field out of its range, and each not finite.
+  for (int k = 0; k < 10; ++k) {
     port::SensorWindConfig<S> c;
+    const S infinite = std::numeric_limits<S>::infinity();
     if (k == 0) c.max_speed_m_s = 0;
     if (k == 1) c.stale_timeout_s = std::numeric_limits<S>::quiet_NaN();
     if (k == 2) c.hold_time_s = S(-1);
     if (k == 3) c.max_rate_m_s2 = -S(1);
+    if (k == 4) c.restart_jump_m_s = S(-1);
+    if (k == 5) c.max_speed_m_s = infinite;
+    if (k == 6) c.max_rate_m_s2 = infinite;
+    if (k == 7) c.stale_timeout_s = 0;
+    if (k == 8) c.hold_time_s = infinite;
+    if (k == 9) c.restart_jump_m_s = infinite;
     EXPECT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01),
                        port::SensorWind<S>(sensor.hook(), c)),
               Status::sensor_config_invalid)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "test_support.hpp"
 
@@ -43,6 +44,24 @@ TYPED_TEST(WindModelsTest, OneMinusCosineGustHasTheMilSpecShape) {
             Status::wind_parameter_invalid);
   EXPECT_EQ(OneMinusCosineGust<S>::make(S(1), S(1), S(0), Vector3<S>::Zero()).validate(),
             Status::wind_parameter_invalid);
+  // Each input of either gust not finite, on its own.
+  const Vector3<S> x(1, 0, 0);
+  for (const S bad : {std::numeric_limits<S>::infinity(), std::numeric_limits<S>::quiet_NaN()}) {
+    EXPECT_EQ(OneMinusCosineGust<S>::make(bad, S(1), S(0), x).validate(),
+              Status::wind_parameter_invalid);
+    EXPECT_EQ(OneMinusCosineGust<S>::make(S(1), bad, S(0), x).validate(),
+              Status::wind_parameter_invalid);
+    EXPECT_EQ(OneMinusCosineGust<S>::make(S(1), S(1), bad, x).validate(),
+              Status::wind_parameter_invalid);
+    EXPECT_EQ(HalfSineGust<S>::make(bad, S(1), S(0), x).validate(), Status::wind_parameter_invalid);
+    EXPECT_EQ(HalfSineGust<S>::make(S(1), bad, S(0), x).validate(), Status::wind_parameter_invalid);
+    EXPECT_EQ(HalfSineGust<S>::make(S(1), S(1), bad, x).validate(), Status::wind_parameter_invalid);
+    EXPECT_EQ(HalfSineGust<S>::make(S(1), S(1), S(0), x, Vector3<S>(0, bad, 0)).validate(),
+              Status::wind_parameter_invalid);
+  }
+  EXPECT_EQ(HalfSineGust<S>::make(S(1), S(1), S(0), Vector3<S>::Zero()).validate(),
+            Status::wind_parameter_invalid);
+  EXPECT_EQ(HalfSineGust<S>::make(S(1), S(1), S(0), x, Vector3<S>(0, 2, 0)).validate(), Status::ok);
 }
 
 template <typename S>

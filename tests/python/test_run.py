@@ -62,6 +62,25 @@ def test_run_refuses_bad_options_by_name():
         chutedyn.run("no-such-case.json")
     with pytest.raises(TypeError):
         chutedyn.run(42)
+    for bad in (0.0, -1e-6, float("nan")):
+        with pytest.raises(chutedyn.CaseError, match="adaptive"):
+            chutedyn.run(STILL_AIR, adaptive=bad)
+
+
+def test_run_adaptive_reaches_the_fixed_steps_descent_rate():
+    # The variable-step mode (MODEL.md section 5) to 1e-8 a step: the same
+    # terminal descent rate, weight over drag.
+    r = chutedyn.run(STILL_AIR, adaptive=1e-8)
+    assert r["t"][-1] == pytest.approx(40.0)
+    assert r["w"][-1] == pytest.approx(terminal_descent_rate(108.0), abs=1e-3)
+
+
+def test_run_native_timing_reports_a_time_or_the_case_error():
+    import _chutedyn  # the extension's timing of the C++ runner (bench/python_overhead.py)
+    seconds = _chutedyn._native_run_seconds(str(STILL_AIR), "double", 2)
+    assert len(seconds) == 2 and min(seconds) > 0
+    with pytest.raises(chutedyn.CaseError, match="no-such-case.json"):
+        _chutedyn._native_run_seconds("no-such-case.json")
 
 
 def test_run_releases_the_gil_while_the_core_flies():
