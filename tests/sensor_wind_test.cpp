@@ -355,7 +355,25 @@ TEST(WindLogTest, TimesNumbersAndFilesAreCheckedToTheMicrosecond) {
   EXPECT_EQ(log.problems[1].line, 5u);  // 9.3e12 s: beyond the limit, no overflow
   EXPECT_NE(log.problems[1].message.find("<= 1e9 s"), std::string::npos);
   EXPECT_EQ(log.problems[2].message, "not a number");  // 0x5
+  // A trailing comma is an empty cell, a negative, infinite or NaN time
+  // refused; an empty log or one of comments only has no header; a file
+  // that is not a log names its path and line.
+  ASSERT_TRUE(port::host::parse_wind_log(
+      "t,vx,vy,vz\n0,1,0,0,\n-1,1,0,0\ninf,1,0,0\nnan,1,0,0\n,1,0,0\n1,1,0,0\n", log));
+  ASSERT_EQ(log.samples.size(), 1u);
+  ASSERT_EQ(log.problems.size(), 5u);
+  EXPECT_EQ(log.problems[0].message, "expected 4 comma-separated values");
+  for (std::size_t k = 1; k < 4; ++k)
+    EXPECT_NE(log.problems[k].message.find("time must be finite"), std::string::npos) << k;
+  EXPECT_EQ(log.problems[4].message, "not a number");
+  EXPECT_FALSE(port::host::parse_wind_log("", log));
+  EXPECT_NE(log.problems.back().message.find("empty log"), std::string::npos);
+  EXPECT_FALSE(port::host::parse_wind_log("# only a comment\n\n", log));
+  EXPECT_NE(log.problems.back().message.find("empty log"), std::string::npos);
   std::string error;
+  const std::string not_a_log = test::case_path("aeroconical.csv");
+  EXPECT_FALSE(port::host::load_wind_log(not_a_log, log, error));
+  EXPECT_EQ(error, not_a_log + ":1: expected the header t,vx,vy,vz[,valid]") << error;
   EXPECT_FALSE(port::host::load_wind_log("/dev/zero", log, error));
   EXPECT_NE(error.find("larger than 64 MiB"), std::string::npos) << error;
   EXPECT_FALSE(port::host::load_wind_log("/proc/self/mem", log, error));
