@@ -438,6 +438,54 @@ TEST(IntegratorTest, VariableStepHalvesAtTheBumpAndDoublesAfterIt) {
   EXPECT_EQ(integrator.advance_to(sys, 2.5), Status::time_not_on_grid);
   o.absolute_tolerance = 0;
   EXPECT_EQ(integrator.init(o, 0.0, Bump::Vector::Zero()), Status::tolerance_invalid);
+  // Each option on its own, from one that is accepted.
+  VariableStepOptions<double> good;
+  good.max_step_s = 1.0;
+  ASSERT_EQ(integrator.init(good, 0.0, Bump::Vector::Zero()), Status::ok);
+  const double not_a_number = std::numeric_limits<double>::quiet_NaN();
+  const double infinite = std::numeric_limits<double>::infinity();
+  const struct {
+    void (*change)(VariableStepOptions<double>&, double, double);
+    Status expected;
+    const char* what;
+  } cases[] = {
+      {[](auto& v, double n, double) { v.absolute_tolerance = n; }, Status::tolerance_invalid,
+       "absolute NaN"},
+      {[](auto& v, double n, double) { v.relative_tolerance = n; }, Status::tolerance_invalid,
+       "relative NaN"},
+      {[](auto& v, double, double) { v.absolute_tolerance = -1e-9; }, Status::tolerance_invalid,
+       "absolute negative"},
+      {[](auto& v, double, double) { v.relative_tolerance = -1e-9; }, Status::tolerance_invalid,
+       "relative negative"},
+      {[](auto& v, double, double) { v.absolute_tolerance = v.relative_tolerance = 0; },
+       Status::tolerance_invalid, "both zero"},
+      {[](auto& v, double n, double) { v.doubling_ratio = n; }, Status::tolerance_invalid,
+       "doubling ratio NaN"},
+      {[](auto& v, double, double) { v.doubling_ratio = 0; }, Status::tolerance_invalid,
+       "doubling ratio 0"},
+      {[](auto& v, double, double) { v.doubling_ratio = 1; }, Status::tolerance_invalid,
+       "doubling ratio 1"},
+      {[](auto& v, double, double i) { v.max_step_s = i; }, Status::step_size_invalid,
+       "largest step infinite"},
+      {[](auto& v, double, double) { v.max_step_s = 0; }, Status::step_size_invalid,
+       "largest step 0"},
+      {[](auto& v, double, double) { v.max_halvings = -1; }, Status::step_size_invalid,
+       "halvings -1"},
+      {[](auto& v, double, double) { v.max_halvings = 41; }, Status::step_size_invalid,
+       "halvings 41"},
+      {[](auto& v, double n, double) { v.initial_step_s = n; }, Status::step_size_invalid,
+       "first step NaN"},
+      {[](auto& v, double, double) { v.initial_step_s = -0.25; }, Status::step_size_invalid,
+       "first step negative"},
+  };
+  for (const auto& c : cases) {
+    VariableStepOptions<double> changed = good;
+    c.change(changed, not_a_number, infinite);
+    EXPECT_EQ(integrator.init(changed, 0.0, Bump::Vector::Zero()), c.expected) << c.what;
+  }
+  EXPECT_EQ(integrator.init(good, 0.0, Bump::Vector::Constant(not_a_number)),
+            Status::initial_state_not_finite);
+  EXPECT_EQ(integrator.advance_to(sys, 1.0), Status::not_initialised);  // the failed init
 }
 
 TEST(IntegratorTest, VariableStepReportsUnderflowAndKeepsTheState) {
