@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "chutedyn/analysis/stability.hpp"
@@ -261,6 +262,17 @@ TEST(StabilityAnalysis, FailuresAreNamed) {
   EXPECT_EQ(modes_of(jac, 7.0, 4.5, modes), Status::ok);
   EXPECT_EQ(modes.count, 0);
   EXPECT_EQ(modes.neutral, kDynamicStateCount);
+  EXPECT_EQ(modes_of(jac, 7.0, 0.0, modes), Status::eigenvalues_not_converged);
+  // The glide search: no model, and each guess not finite or at 90 deg.
+  EXPECT_EQ(find_glide(uninitialised, 0.1, 0.0, trim), Status::not_initialised);
+  const double not_a_number = std::nan(""), right = kPi<double> / 2;
+  for (const auto& [theta, phi] : {std::pair<double, double>{not_a_number, 0.0},
+                                   {0.0, not_a_number},
+                                   {right, 0.0},
+                                   {0.0, -right}})
+    EXPECT_EQ(find_glide(model, theta, phi, trim), Status::trim_not_converged)
+        << theta << " " << phi;
+  EXPECT_EQ(trim.iterations, 77);
 }
 
 // The tool's search finds both trims of the flat circular canopy (the
