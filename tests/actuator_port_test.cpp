@@ -135,6 +135,28 @@ TYPED_TEST(ActuatorPortTest, NonFiniteOrFailedStepChangesNothingAndUndoesTheSour
   EXPECT_EQ(fed.control_command(1), S(0.125));
 }
 
+// A simulator not initialised: a step with a source calls nothing of it
+// and says not_initialised; the actuators and snapshots refuse; an
+// initialised one refuses a snapshot into no buffer.
+TYPED_TEST(ActuatorPortTest, AnUninitialisedSimulatorCallsNoSource) {
+  using S = TypeParam;
+  Steered<S, 2> sim;
+  ScriptedSource<S> source;
+  const StepResult<S> r = sim.step(source);
+  EXPECT_EQ(r.status, Status::not_initialised);
+  EXPECT_EQ(source.begun + source.kept + source.undone, 0);
+  EXPECT_EQ(sim.set_actuator(0, S(0), S(0)), Status::not_initialised);
+  unsigned char buffer[16];
+  std::size_t written = 3;
+  EXPECT_EQ(sim.snapshot(buffer, sizeof buffer, &written), Status::not_initialised);
+  EXPECT_EQ(written, 0u);
+  const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
+  ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), two_channels<S>()), Status::ok);
+  EXPECT_EQ(sim.snapshot(nullptr, 1u << 20, &written), Status::snapshot_buffer_too_small);
+  EXPECT_EQ(sim.set_actuator(2, S(0), S(0)), Status::control_channel_invalid);
+  EXPECT_EQ(sim.set_actuator(-1, S(0), S(0)), Status::control_channel_invalid);
+}
+
 TYPED_TEST(ActuatorPortTest, SimulatorWithoutChannelsTakesASource) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
