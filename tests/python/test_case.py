@@ -97,6 +97,13 @@ def test_case_keys_reach_into_arrays_and_odd_keys_are_refused(tmp_path):
     with pytest.raises(chutedyn.CaseError, match="wind"):
         c["wind"] = {"type": "steady", "velocity": [[1.0], [0.0], [0.0]]}
     assert c["wind.sources.1.type"] == "one_minus_cosine_gust"  # nothing changed
+    # Membership never raises; a list grows by one at its end only.
+    assert "canopy..mass" not in c and "wind.sources.x" not in c and "wind.sources.1" in c
+    c["wind.sources.2"] = {"type": "steady", "velocity": [0.0, 2.0, 0.0]}
+    assert c["wind.sources.2.velocity"] == [0.0, 2.0, 0.0]
+    assert "wind.sources.2.velocity" in c.keys()
+    with pytest.raises(KeyError):
+        c["wind.sources.4"] = {"type": "steady", "velocity": [0.0, 2.0, 0.0]}
     # Files and arguments that are not cases.
     with pytest.raises(chutedyn.CaseError):
         chutedyn.Case(tmp_path / "no-such-case.json")
