@@ -208,12 +208,18 @@ void clear_header(chutedyn_sim* sim) {
 extern "C" {
 
 const char* chutedyn_status_name(chutedyn_status status) {
-  const int v = static_cast<int>(status);
-  if (v >= 0 && static_cast<unsigned>(v) < chutedyn::kStatusCount)
+  // A C caller may pass any value of C's enum type (an int): read its bytes
+  // rather than the enum, since in C++ a value outside the enumeration's
+  // range (here 0..127) is undefined behaviour to load (UBSan's "enum").
+  std::underlying_type_t<chutedyn_status> raw;
+  static_assert(sizeof raw == sizeof status, "the enum is its underlying type");
+  std::memcpy(&raw, &status, sizeof raw);
+  const long long v = static_cast<long long>(raw);
+  if (v >= 0 && static_cast<unsigned long long>(v) < chutedyn::kStatusCount)
     return chutedyn::status_name(static_cast<Status>(v));
-  switch (status) {
+  switch (v) {
 #define CHUTEDYN_DETAIL_C_ONLY_NAME(c_name, value, text) \
-  case CHUTEDYN_STATUS_##c_name:                         \
+  case (value):                                          \
     return text;
     CHUTEDYN_C_ONLY_STATUS_LIST(CHUTEDYN_DETAIL_C_ONLY_NAME)
 #undef CHUTEDYN_DETAIL_C_ONLY_NAME
