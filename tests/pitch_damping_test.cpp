@@ -1,13 +1,16 @@
 // The unsteady damping term (canopy.pitch_damping, C_mq; model/model.hpp,
-// lib/docs/identification.md): off by default (the paper's model bit for
-// bit); on, exactly the moment q_c S0 D0 C_mq (D0 / 2 V_c) (p, q, 0) about
-// C added to the canopy's, nothing else changed; a negative C_mq damps the
-// swing, a positive one feeds it; not finite: refused by name.
+// lib/docs/identification.md, model/pitch_damping.hpp): a model option; 0
+// (and any model without it) is the paper's model bit for bit; on, exactly
+// the moment q_c S0 D0 C_mq (D0 / 2 V_c) (p, q, 0) about C added to the
+// canopy's, nothing else changed; a negative C_mq damps the swing, a
+// positive one feeds it; not finite, or not 0 in a model without the term:
+// refused by name.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "chutedyn/chutedyn.hpp"
 #include "test_support.hpp"
@@ -16,6 +19,8 @@ namespace chutedyn {
 namespace {
 
 using test::load_reference;
+// The paper's model with the term always computed.
+using Damped = ModelOf<TableCanopy, PaperEquations, ConstantDensity, PitchDamping>;
 
 // A canopy swinging and sideslipping: rates about all three axes.
 StateVector<double> swinging_state() {
@@ -36,9 +41,12 @@ TEST(PitchDamping, IsExactlyTheDampingMomentAboutTheCentroid) {
   const auto ref = load_reference<double>("aeroconical-still-air.json");
   Parameters<double> damped = ref.params;
   damped.canopy.pitch_damping = -0.6;
-  Model<double> plain, with;
+  Model<double> plain;
+  Model<double, Damped> with;
+  Model<double, SelectableModel> selectable;
   ASSERT_EQ(plain.init(ref.params, ref.table), Status::ok);
   ASSERT_EQ(with.init(damped, ref.table), Status::ok);
+  ASSERT_EQ(selectable.init(damped, ref.table), Status::ok);
   const StateVector<double> y = swinging_state();
   StateVector<double> a, b;
   Diagnostics<double> da, db;
@@ -62,21 +70,33 @@ TEST(PitchDamping, IsExactlyTheDampingMomentAboutTheCentroid) {
     EXPECT_EQ(b(i), a(i)) << i;
   EXPECT_GT(std::fabs(b(state::p) - a(state::p)), 1e-3);
   EXPECT_GT(std::fabs(b(state::q) - a(state::q)), 1e-3);
+  // The selectable model's term, on at init, is the same bits.
+  StateVector<double> c;
+  Diagnostics<double> dc;
+  ASSERT_EQ(selectable.derivatives(0.0, y, StillAir<double>{}, c, dc) & step_flag::error_mask, 0u);
+  for (int i = 0; i < kStateSize; ++i)
+    EXPECT_EQ(c(i), b(i)) << i;
 }
 
 TEST(PitchDamping, ZeroIsThePapersModelBitForBit) {
   const auto ref = load_reference<double>("flat-circular-still-air.json");
   Parameters<double> zero = ref.params;
   zero.canopy.pitch_damping = 0.0;
-  Simulator<double> a, b;
+  Simulator<double> a;  // the paper's model: no term compiled in
+  Simulator<double, StillAir<double>, AttitudeForm::euler, Abm4, SelectableModel> b;
+  Simulator<double, StillAir<double>, AttitudeForm::euler, Abm4, Damped> c;
   ASSERT_EQ(a.init(ref.params, ref.table, ref.initial, 0.01), Status::ok);
   ASSERT_EQ(b.init(zero, ref.table, ref.initial, 0.01), Status::ok);
+  ASSERT_EQ(c.init(zero, ref.table, ref.initial, 0.01), Status::ok);
   for (int n = 0; n < 2000; ++n) {
     ASSERT_TRUE(a.step().ok());
     ASSERT_TRUE(b.step().ok());
+    ASSERT_TRUE(c.step().ok());
   }
-  for (int i = 0; i < kStateSize; ++i)
+  for (int i = 0; i < kStateSize; ++i) {
     EXPECT_EQ(a.state()(i), b.state()(i)) << i;
+    EXPECT_EQ(a.state()(i), c.state()(i)) << i;
+  }
 }
 
 // The paper's unstable flat canopy (it swings without end, MODEL.md's
@@ -87,7 +107,7 @@ double swing_deg(double pitch_damping) {
   ref.params.canopy.pitch_damping = pitch_damping;
   InitialState<double> x = ref.initial;
   x.theta_rad = deg_to_rad(15.0);
-  Simulator<double> sim;
+  Simulator<double, StillAir<double>, AttitudeForm::euler, Abm4, SelectableModel> sim;
   EXPECT_EQ(sim.init(ref.params, ref.table, x, 0.01), Status::ok);
   double largest = 0;
   for (int n = 1; n <= 1500; ++n) {
@@ -114,10 +134,31 @@ TEST(PitchDamping, ANonFiniteValueIsRefusedByName) {
   const auto ref = load_reference<double>("aeroconical-still-air.json");
   Parameters<double> bad = ref.params;
   bad.canopy.pitch_damping = std::nan("");
-  Model<double> m;
+  Model<double, SelectableModel> m;
   EXPECT_EQ(m.init(bad, ref.table), Status::canopy_pitch_damping_invalid);
   bad.canopy.pitch_damping = std::numeric_limits<double>::infinity();
   EXPECT_EQ(m.init(bad, ref.table), Status::canopy_pitch_damping_invalid);
+  Model<double> paper;  // the check of the value comes first
+  EXPECT_EQ(paper.init(bad, ref.table), Status::canopy_pitch_damping_invalid);
+}
+
+// A model without the term refuses a C_mq it would ignore, through the
+// simulator too, and nothing of it is initialised.
+TEST(PitchDamping, AModelWithoutTheTermRefusesIt) {
+  const auto ref = load_reference<double>("aeroconical-still-air.json");
+  Parameters<double> damped = ref.params;
+  damped.canopy.pitch_damping = -1e-9;
+  Model<double> paper;
+  EXPECT_EQ(paper.init(damped, ref.table), Status::pitch_damping_not_in_model);
+  EXPECT_FALSE(paper.initialised());
+  Simulator<double> sim;
+  EXPECT_EQ(sim.init(damped, ref.table, ref.initial, 0.01), Status::pitch_damping_not_in_model);
+  EXPECT_FALSE(sim.step().ok());
+  Model<double, Damped> with;
+  EXPECT_EQ(with.init(damped, ref.table), Status::ok);
+  EXPECT_NE(
+      std::string(status_name(Status::pitch_damping_not_in_model)).find("canopy.pitch_damping"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -271,5 +271,106 @@ TYPED_TEST(WindModelsTest, SumsAddTheirPartsAndPassTheHooks) {
   EXPECT_EQ(bad.add_half_sine_gust(gust), Status::wind_sum_full);
 }
 
+// The model asks for the wind at the canopy and the payload at once
+// (wind_at_two): each point's value is the one a call for that point gives,
+// bit for bit, and a source uniform in space is evaluated once for both,
+// in a sum, a mix and alone.
+template <typename S>
+struct CountedUniform {
+  using wind_uniform_in_space = CountedUniform;
+  int* calls = nullptr;
+  Vector3<S> operator()(S t, const Vector3<S>& /*x*/) const {
+    ++*calls;
+    return Vector3<S>(std::cos(t), S(2) * t, S(0.5));
+  }
+};
+template <typename S>
+struct CountedPositional {
+  int* calls = nullptr;
+  Vector3<S> operator()(S t, const Vector3<S>& x) const {
+    ++*calls;
+    return Vector3<S>(t * x.y(), x.x() / S(3), -x.z());
+  }
+};
+
+TYPED_TEST(WindModelsTest, TwoPointsAtOnceGiveEachPointsWindAndUniformPartsOnce) {
+  using S = TypeParam;
+  int uniform_calls = 0, positional_calls = 0;
+  const Vector3<S> a(S(1.5), S(-2), S(-300)), b(S(2.5), S(-1), S(-295.5));
+  const S t = S(1.7);
+  std::uint32_t flags = 0;
+  Vector3<S> wa, wb;
+  // Alone: one call of a uniform source, two of one that is not.
+  wind_at_two(CountedUniform<S>{&uniform_calls}, t, a, b, wa, wb, flags);
+  EXPECT_EQ(uniform_calls, 1);
+  EXPECT_TRUE(wa == wb);
+  wind_at_two(CountedPositional<S>{&positional_calls}, t, a, b, wa, wb, flags);
+  EXPECT_EQ(positional_calls, 2);
+  EXPECT_TRUE(wa == CountedPositional<S>{&positional_calls}(t, a));
+  EXPECT_TRUE(wb == CountedPositional<S>{&positional_calls}(t, b));
+  // A type derived from a uniform source that defines its own call (here
+  // one that depends on the position) is not taken for uniform: it is
+  // called per point, and its own call is what each point gets.
+  struct Displaced : CountedUniform<S> {
+    Vector3<S> operator()(S tt, const Vector3<S>& x) const {
+      return CountedUniform<S>::operator()(tt, x) + x;
+    }
+  };
+  static_assert(detail::is_uniform_in_space<CountedUniform<S>>::value, "");
+  static_assert(!detail::is_uniform_in_space<Displaced>::value, "");
+  uniform_calls = 0;
+  Displaced displaced;
+  displaced.calls = &uniform_calls;
+  wind_at_two(displaced, t, a, b, wa, wb, flags);
+  EXPECT_EQ(uniform_calls, 2);
+  EXPECT_TRUE(wa == displaced(t, a));
+  EXPECT_TRUE(wb == displaced(t, b));
+  EXPECT_FALSE(wa == wb);
+  // In a sum: the uniform part once, the other per point, each point's sum
+  // the bits of the sum's own call for it.
+  uniform_calls = positional_calls = 0;
+  const WindSum<S, CountedUniform<S>, CountedPositional<S>, SteadyWind<S>> sum(
+      CountedUniform<S>{&uniform_calls}, CountedPositional<S>{&positional_calls},
+      SteadyWind<S>{Vector3<S>(S(0.1), S(0.2), S(0.3))});
+  wind_at_two(sum, t, a, b, wa, wb, flags);
+  EXPECT_EQ(uniform_calls, 1);
+  EXPECT_EQ(positional_calls, 2);
+  EXPECT_TRUE(wa == sum(t, a, flags));
+  EXPECT_TRUE(wb == sum(t, b, flags));
+  // The library's mix: every kind of source, at times before, inside and
+  // after the gusts, and points inside and outside the profile.
+  DrydenConfig<S> dc;
+  dc.w20_m_s = S(8);
+  dc.origin_altitude_m = S(200);
+  WindMix<S> mix;
+  mix.add_steady(Vector3<S>(1, 2, 3));
+  ASSERT_EQ(mix.add_half_sine_gust(HalfSineGust<S>::make(S(12), S(4), S(1), Vector3<S>(0, 1, 0))),
+            Status::ok);
+  ASSERT_EQ(mix.add_one_minus_cosine_gust(
+                OneMinusCosineGust<S>::make(S(5), S(1), S(0.5), Vector3<S>(1, 0, 1))),
+            Status::ok);
+  ASSERT_EQ(mix.set_profile(sounding<S>()), Status::ok);
+  ASSERT_EQ(mix.set_dryden(DrydenTurbulence<S>(dc)), Status::ok);
+  mix.reset();
+  StateVector<S> y = StateVector<S>::Zero();
+  y(state::z1) = S(-100);
+  const WindStepContext<S> ctx{&y, S(10)};
+  for (int k = 0; k < 700; ++k) {
+    const S tk = static_cast<S>(k) * S(0.01);
+    (void)mix.begin_step(tk, S(0.01), ctx);
+    mix.end_step(true);
+    for (const S z : {S(-100), S(50), S(-5000)}) {
+      const Vector3<S> pa(S(3), S(1), z), pb(S(3.2), S(0.8), z + S(4.5));
+      std::uint32_t f_two = 0, f_one = 0;
+      wind_at_two(mix, tk + S(0.005), pa, pb, wa, wb, f_two);
+      const Vector3<S> one_a = mix(tk + S(0.005), pa, f_one);
+      const Vector3<S> one_b = mix(tk + S(0.005), pb, f_one);
+      ASSERT_TRUE(wa == one_a) << "k " << k << " z " << d(z);
+      ASSERT_TRUE(wb == one_b) << "k " << k << " z " << d(z);
+      ASSERT_EQ(f_two, f_one);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace chutedyn::test

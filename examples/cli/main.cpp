@@ -126,7 +126,24 @@ struct MapFiles {
   std::string geojson, kml;                // targets (empty: not asked for)
   std::string staged_geojson, staged_kml;  // where they are written
   bool any() const { return !geojson.empty() || !kml.empty(); }
+  // Takes `--geojson FILE` or `--kml FILE`; false for any other option
+  // (or no FILE), which is then not consumed.
+  bool take(const std::string& option, const char* file) {
+    std::string* target = option == "--geojson" ? &geojson : option == "--kml" ? &kml : nullptr;
+    if (target == nullptr || file == nullptr) return false;
+    *target = file;
+    return true;
+  }
 };
+
+// The maps place the drop on the Earth: the case must give its release
+// point. Exit 2 with the command's name when it does not.
+bool maps_placed(const MapFiles& m, const chutedyn::host::Case& c, const char* command) {
+  if (!m.any() || c.release.given) return true;
+  (void)usage_error(std::string(command) +
+                    "--geojson and --kml need the case's release point (release.*)");
+  return false;
+}
 
 bool stage_maps(chutedyn::host::OutputSet& outputs, MapFiles& m) {
   return (m.geojson.empty() || stage(outputs, m.geojson, m.staged_geojson)) &&
@@ -523,10 +540,7 @@ int montecarlo(int argc, char** argv) {
       out = argv[i + 1];
     } else if (arg == "--plot") {
       prefix = argv[i + 1];
-    } else if (arg == "--geojson") {
-      maps.geojson = argv[i + 1];
-    } else if (arg == "--kml") {
-      maps.kml = argv[i + 1];
+    } else if (maps.take(arg, argv[i + 1])) {  // --geojson, --kml
     } else if (arg == "--summary") {
       summary = argv[i + 1];
     } else if (arg == "--cell-m" && number) {
@@ -573,8 +587,7 @@ int montecarlo(int argc, char** argv) {
   add_case_inputs(outputs, c);
   CampaignOutputs staged;
   if (!stage_campaign(outputs, out, prefix, staged)) return kExitOutput;
-  if (maps.any() && !c.release.given)
-    return usage_error("montecarlo: --geojson and --kml need the case's release point (release.*)");
+  if (!maps_placed(maps, c, "montecarlo: ")) return kExitUsage;
   if (!stage_maps(outputs, maps)) return kExitOutput;
   const auto started = std::chrono::steady_clock::now();
   Progress progress = Progress::on_stderr("montecarlo", "runs");
@@ -658,10 +671,8 @@ int merge(int argc, char** argv) {
       (arg == "-o" ? out : prefix) = argv[++i];
     } else if (arg == "--case" && has_value) {
       case_file = argv[++i];
-    } else if (arg == "--geojson" && has_value) {
-      maps.geojson = argv[++i];
-    } else if (arg == "--kml" && has_value) {
-      maps.kml = argv[++i];
+    } else if (has_value && maps.take(arg, argv[i + 1])) {
+      ++i;
     } else if (!arg.empty() && arg[0] == '-') {
       return usage_error("merge: unknown or incomplete option '" + arg + "'");
     } else {
@@ -681,8 +692,7 @@ int merge(int argc, char** argv) {
   // its digest, which it must match).
   Case map_case;
   if (!case_file.empty() && !read_case(case_file, map_case)) return kExitUsage;
-  if (maps.any() && !map_case.release.given)
-    return usage_error("merge: --geojson and --kml need the case's release point (release.*)");
+  if (!maps_placed(maps, map_case, "merge: ")) return kExitUsage;
   OutputSet outputs;
   for (const std::string& p : paths)
     outputs.add_input(p);
@@ -884,10 +894,8 @@ int dispatch(int argc, char** argv) {
         return usage_error("--table: expected an interval > 0 in s");
     } else if (arg == "--plot" && has_value) {
       plot_prefix = argv[++i];
-    } else if (arg == "--geojson" && has_value) {
-      maps.geojson = argv[++i];
-    } else if (arg == "--kml" && has_value) {
-      maps.kml = argv[++i];
+    } else if (has_value && maps.take(arg, argv[i + 1])) {
+      ++i;
     } else {
       return usage_error("unknown or incomplete option '" + arg + "'");
     }
@@ -904,8 +912,7 @@ int dispatch(int argc, char** argv) {
   PlotFiles staged_plots;
   if (!output_path.empty() && !stage(outputs, output_path, staged_csv)) return kExitOutput;
   if (!plot_prefix.empty() && !stage_plots(outputs, plot_prefix, staged_plots)) return kExitOutput;
-  if (maps.any() && !c.release.given)
-    return usage_error("--geojson and --kml need the case's release point (release.*)");
+  if (!maps_placed(maps, c, "")) return kExitUsage;
   if (!stage_maps(outputs, maps)) return kExitOutput;
   RunOutput run;
   const RunStatus rs = run_case(c, options, run, error);

@@ -58,8 +58,8 @@ class AirDataStage {
     if constexpr (!std::is_same_v<Wind, StillAir<Scalar>>) {
       const Vector3<Scalar>& pos_c = f.position_m;
       const Vector3<Scalar> pos_p = pos_c + l_ * f.axis_earth();
-      Vector3<Scalar> wind_c = wind_at(wind, t_s, pos_c, flags);
-      Vector3<Scalar> wind_p = wind_at(wind, t_s, pos_p, flags);
+      Vector3<Scalar> wind_c, wind_p;
+      wind_at_two(wind, t_s, pos_c, pos_p, wind_c, wind_p, flags);
       if (!std::isfinite(wind_c.sum() + wind_p.sum())) {
         flags |= step_flag::wind_not_finite;
         wind_c.setZero();

@@ -5,8 +5,9 @@
 //   air data            the wind at the canopy and the payload, the
 //                       air-relative velocities (AIR)
 //   density             rho at each (constant or the standard atmosphere)
-//   canopy loads        table or grid (FORCES), and the control channels'
-//                       increments (MODEL.md section 8)
+//   canopy loads        table or grid (FORCES), the control channels'
+//                       increments (MODEL.md section 8) and the unsteady
+//                       pitch damping (model/pitch_damping.hpp)
 //   payload loads, weight
 //   equations of motion the paper's or Kirchhoff's, solved for the accelerations
 // The choices are the Options' (model/options.hpp), made at compile time.
@@ -44,6 +45,7 @@ class Model {
   using Canopy = typename Options::template Canopy<Scalar>;
   using Equations = typename Options::template Equations<Scalar>;
   using Density = typename Options::template Density<Scalar>;
+  using Damping = typename damping_of<Options, Scalar>::type;
 
   // Validates the parameters and the aerodynamic data (AeroTableData or
   // AeroGrid, as the canopy policy takes), computes the mass properties and
@@ -74,8 +76,8 @@ class Model {
     if (s != Status::ok) return s;
     s = weight_.init(params, mass);
     if (s != Status::ok) return s;
-    const Scalar d0 = params.canopy.nominal_diameter_m;
-    damping_ = params.canopy.pitch_damping * d0 * d0 / Scalar(2);
+    s = damping_.init(params);
+    if (s != Status::ok) return s;
     initialised_ = true;
     return Status::ok;
   }
@@ -128,16 +130,7 @@ class Model {
       canopy.force_n += control.force_n;
       canopy.moment_n_m += control.moment_n_m;
     }
-    // The unsteady term (off unless a case sets canopy.pitch_damping): the
-    // moment q_c S0 D0 C_mq (D0 / 2 V_c) (p, q, 0) = (rho S0 / 2) V_c
-    // (C_mq D0^2 / 2) (p, q, 0) about C.
-    if (damping_ != Scalar(0)) {
-      const Vector3<Scalar>& v = air.rel_c;
-      const Scalar speed = std::sqrt(mul_add(v.z(), v.z(), mul_add(v.x(), v.x(), v.y() * v.y())));
-      const Scalar k = rho.half_rho_s0 * speed * damping_;
-      canopy.moment_n_m.x() = mul_add(k, y(state::p), canopy.moment_n_m.x());
-      canopy.moment_n_m.y() = mul_add(k, y(state::q), canopy.moment_n_m.y());
-    }
+    damping_.add_to(air.rel_c, rho.half_rho_s0, y(state::p), y(state::q), canopy.moment_n_m);
     const Loads<Scalar> payload = payload_.loads(air.rel_p, rho.half_rho_cdp_sp);
     const WeightLoad<Scalar> weight = weight_.load(f);
     // (X, Y, Z) = F_g + F_c + F_p; (L, M, N) the three moments.
@@ -175,7 +168,7 @@ class Model {
   AirDataStage<Scalar> air_{};
   Equations equations_{};
   Density density_{};
-  Scalar damping_ = 0;  // C_mq D0^2 / 2 (0: the paper's model)
+  Damping damping_{};
   bool initialised_ = false;
   Canopy canopy_{};
 };

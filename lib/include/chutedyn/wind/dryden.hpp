@@ -87,6 +87,7 @@ struct DrydenScales {
 template <typename Scalar>
 class DrydenTurbulence {
  public:
+  using wind_uniform_in_space = DrydenTurbulence;  // a function of time alone
   static constexpr Scalar kMinAltitude_m = Scalar(10 * 0.3048);
   static constexpr Scalar kMaxAltitude_m = Scalar(1000 * 0.3048);
 

@@ -29,6 +29,7 @@ Vector3<Scalar> unit_or_zero(const Vector3<Scalar>& v) {
 template <typename Scalar>
 class HalfSineGust {
  public:
+  using wind_uniform_in_space = HalfSineGust;  // a function of time alone
   static HalfSineGust make(Scalar amplitude_m_s, Scalar duration_s, Scalar start_s,
                            const Vector3<Scalar>& direction,
                            const Vector3<Scalar>& steady_m_s = Vector3<Scalar>::Zero()) {
@@ -87,6 +88,7 @@ enum class GustShape : unsigned char { ramp, pulse };
 template <typename Scalar>
 class OneMinusCosineGust {
  public:
+  using wind_uniform_in_space = OneMinusCosineGust;  // a function of time alone
   static OneMinusCosineGust make(Scalar amplitude_m_s, Scalar rise_time_s, Scalar start_s,
                                  const Vector3<Scalar>& direction,
                                  GustShape shape = GustShape::ramp) {

@@ -36,6 +36,7 @@ enum class WindInputMode : std::uint8_t { hold = 0, ramp = 1 };
 template <typename Scalar>
 class InputWind {
  public:
+  using wind_uniform_in_space = InputWind;  // a function of time alone
   explicit InputWind(WindInputMode mode = WindInputMode::ramp) : mode_(mode) {}
 
   WindInputMode mode() const { return mode_; }

@@ -50,6 +50,12 @@ class WindSlots {
     for (std::size_t i = 0; i < count_; ++i)
       sum += wind_at(sources_[i], t_s, position, flags);
   }
+  template <typename Scalar>
+  void add_to_two(Vector3<Scalar>& sum_a, Vector3<Scalar>& sum_b, Scalar t_s,
+                  const Vector3<Scalar>& a, const Vector3<Scalar>& b, std::uint32_t& flags) const {
+    for (std::size_t i = 0; i < count_; ++i)
+      detail::add_at_two(sources_[i], t_s, a, b, sum_a, sum_b, flags);
+  }
   [[nodiscard]] Status validate() const {
     for (std::size_t i = 0; i < count_; ++i) {
       const Status s = wind_validate(sources_[i]);
@@ -99,6 +105,15 @@ class WindMixOf {
     Vector3<Scalar> sum = Vector3<Scalar>::Zero();
     std::apply([&](const auto&... s) { (s.add_to(sum, t_s, position, flags), ...); }, slots_);
     return sum;
+  }
+  // Each point's sum in the same order as operator()'s; a source uniform
+  // in space evaluated once for both.
+  void at_two(Scalar t_s, const Vector3<Scalar>& a, const Vector3<Scalar>& b,
+              Vector3<Scalar>& wind_a, Vector3<Scalar>& wind_b, std::uint32_t& flags) const {
+    wind_a.setZero();
+    wind_b.setZero();
+    std::apply([&](const auto&... s) { (s.add_to_two(wind_a, wind_b, t_s, a, b, flags), ...); },
+               slots_);
   }
   [[nodiscard]] Status validate() const {
     Status result = Status::ok;

@@ -21,6 +21,22 @@
 //   template <class A> void configuration(A& a) const;
 //                                      what configures it, for the snapshot
 //                                      fingerprint (sim/fingerprint.hpp)
+//   using wind_uniform_in_space = W;   (W names itself) the same air
+//                                      velocity at every position at a given
+//                                      time: the model evaluates it once for
+//                                      the canopy and the payload
+//                                      (wind_at_two)
+//   void at_two(S t_s, const Vector3<S>& a, const Vector3<S>& b,
+//               Vector3<S>& wind_a, Vector3<S>& wind_b,
+//               std::uint32_t& flags) const;
+//                                      both points at once, as two calls of
+//                                      operator() would give them, bit for
+//                                      bit (a sum evaluates its uniform
+//                                      parts once)
+// These two count only for the class that defines the source's one
+// operator(): a type derived from a source that defines its own operator()
+// (a wrapper that spoils or records the wind) is called once per point
+// unless it declares them itself.
 // begin_step lets a source advance a random process or sample a sensor once
 // per step and hold (or interpolate) the value through the step's
 // evaluations; the step_flag bits it returns are reported in the step's
@@ -93,6 +109,46 @@ struct has_flagged_call<
                                                   std::declval<std::uint32_t&>()))>>
     : std::true_type {};
 
+// The class that declares a member function (from a pointer to it).
+template <class M>
+struct member_owner {
+  using type = void;
+};
+template <class R, class C, class... A>
+struct member_owner<R (C::*)(A...) const> {
+  using type = C;
+};
+template <class R, class C, class... A>
+struct member_owner<R (C::*)(A...)> {
+  using type = C;
+};
+// The class that declares W's one operator() (void: none, or overloads).
+template <class W, class = void>
+struct call_owner {
+  using type = void;
+};
+template <class W>
+struct call_owner<W, std::void_t<decltype(&W::operator())>> {
+  using type = typename member_owner<decltype(&W::operator())>::type;
+};
+
+template <class W, class Scalar, class = void>
+struct has_at_two : std::false_type {};
+template <class W, class Scalar>
+struct has_at_two<W, Scalar,
+                  std::void_t<decltype(std::declval<const W&>().at_two(
+                      Scalar(), std::declval<const Vector3<Scalar>&>(),
+                      std::declval<const Vector3<Scalar>&>(), std::declval<Vector3<Scalar>&>(),
+                      std::declval<Vector3<Scalar>&>(), std::declval<std::uint32_t&>()))>>
+    : std::is_same<typename member_owner<decltype(&W::at_two)>::type,
+                   typename call_owner<W>::type> {};
+
+template <class W, class = void>
+struct is_uniform_in_space : std::false_type {};
+template <class W>
+struct is_uniform_in_space<W, std::void_t<typename W::wind_uniform_in_space>>
+    : std::is_same<typename W::wind_uniform_in_space, typename call_owner<W>::type> {};
+
 template <class W, class Archive, class = void>
 struct has_serialize_state : std::false_type {};
 template <class W, class Archive>
@@ -120,6 +176,36 @@ Vector3<Scalar> wind_at(const Wind& wind, Scalar t_s, const Vector3<Scalar>& pos
     return wind(t_s, position);
   }
 }
+
+// The air velocity at two points at one time (the canopy's and the
+// payload's), each as wind_at gives it: by the source's at_two, once for a
+// source uniform in space, else one call per point.
+template <class Wind, typename Scalar>
+void wind_at_two(const Wind& wind, Scalar t_s, const Vector3<Scalar>& a, const Vector3<Scalar>& b,
+                 Vector3<Scalar>& wind_a, Vector3<Scalar>& wind_b, std::uint32_t& flags) {
+  if constexpr (detail::has_at_two<Wind, Scalar>::value) {
+    wind.at_two(t_s, a, b, wind_a, wind_b, flags);
+  } else if constexpr (detail::is_uniform_in_space<Wind>::value) {
+    (void)b;
+    wind_a = wind_at(wind, t_s, a, flags);
+    wind_b = wind_a;
+  } else {
+    wind_a = wind_at(wind, t_s, a, flags);
+    wind_b = wind_at(wind, t_s, b, flags);
+  }
+}
+
+namespace detail {
+// Adds one source's wind at two points to two sums (of a sum of sources).
+template <class Wind, typename Scalar>
+void add_at_two(const Wind& wind, Scalar t_s, const Vector3<Scalar>& a, const Vector3<Scalar>& b,
+                Vector3<Scalar>& sum_a, Vector3<Scalar>& sum_b, std::uint32_t& flags) {
+  Vector3<Scalar> wind_a, wind_b;
+  wind_at_two(wind, t_s, a, b, wind_a, wind_b, flags);
+  sum_a += wind_a;
+  sum_b += wind_b;
+}
+}  // namespace detail
 
 // Calls the optional hooks when the source has them.
 template <class Wind, typename Scalar>

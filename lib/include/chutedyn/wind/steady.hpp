@@ -21,6 +21,7 @@ struct StillAir {
 // The same air velocity everywhere and always (Earth axes, m/s).
 template <typename Scalar>
 struct SteadyWind {
+  using wind_uniform_in_space = SteadyWind;  // a function of time alone
   Vector3<Scalar> velocity_earth_m_s = Vector3<Scalar>::Zero();
 
   Vector3<Scalar> operator()(Scalar /*t_s*/, const Vector3<Scalar>& /*position*/) const {

@@ -36,6 +36,16 @@ class WindSum {
     std::apply([&](const auto&... p) { ((sum += wind_at(p, t_s, position, flags)), ...); }, parts_);
     return sum;
   }
+  // Each point's sum in the same order as operator()'s; a part uniform in
+  // space evaluated once for both.
+  void at_two(Scalar t_s, const Vector3<Scalar>& a, const Vector3<Scalar>& b,
+              Vector3<Scalar>& wind_a, Vector3<Scalar>& wind_b, std::uint32_t& flags) const {
+    wind_a.setZero();
+    wind_b.setZero();
+    std::apply(
+        [&](const auto&... p) { ((detail::add_at_two(p, t_s, a, b, wind_a, wind_b, flags)), ...); },
+        parts_);
+  }
   [[nodiscard]] Status validate() const {
     return std::apply([](const auto&... p) { return detail::validate_parts(p...); }, parts_);
   }
