@@ -87,7 +87,8 @@ add_executable(chutedyn_tests
   trig_test.cpp
   version_test.cpp
   wind_cases_test.cpp
-  wind_models_test.cpp)
+  wind_models_test.cpp
+  run_specialised_test.cpp)
 target_link_libraries(chutedyn_tests PRIVATE
   chutedyn_case chutedyn_port_host chutedyn_realtime chutedyn::c nlohmann_json::nlohmann_json
   GTest::gtest_main chutedyn_warnings chutedyn_test_program)

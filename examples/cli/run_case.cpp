@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <type_traits>
 
 #include "chutedyn/analysis.hpp"
 #include "guided_loop.hpp"
@@ -46,7 +47,10 @@ guidance::GuidedLoopConfig<Scalar> guided_config(const Case& c) {
   return k;
 }
 
-template <typename Scalar, AttitudeForm Form>
+// Any case: every model option, and room for the case's controls.
+using AnyCaseModel = Steerable<SelectableModel, kMaxCaseControlChannels>;
+
+template <typename Scalar, AttitudeForm Form, class Options = AnyCaseModel>
 RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::string& error) {
   const double h = o.step_s > 0 ? o.step_s : c.step;
   std::int64_t csv_every = 0, table_every = 0, total = 0;
@@ -78,15 +82,17 @@ RunStatus run_fixed(const Case& c, const RunOptions& o, RunOutput& out, std::str
   Status s = aero.make(c);
   WindMix<Scalar> wind;
   if (s == Status::ok) s = make_wind<Scalar>(c, wind);
-  // Any case: every model option, and room for the case's controls.
-  Simulator<Scalar, WindMix<Scalar>, Form, Abm4,
-            Steerable<SelectableModel, kMaxCaseControlChannels>>
-      sim;
-  if (s == Status::ok)
-    s = aero.with([&](const auto& data) {
-      return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c),
-                      narrow<Scalar>(h), make_controls<Scalar>(c), wind);
-    });
+  Simulator<Scalar, WindMix<Scalar>, Form, Abm4, Options> sim;
+  if constexpr (std::is_same_v<Options, AnyCaseModel>) {
+    if (s == Status::ok)
+      s = aero.with([&](const auto& data) {
+        return sim.init(make_parameters<Scalar>(c), data, make_initial_state<Scalar>(c),
+                        narrow<Scalar>(h), make_controls<Scalar>(c), wind);
+      });
+  } else if (s == Status::ok) {  // flies_the_paper_model: the table, no controls
+    s = sim.init(make_parameters<Scalar>(c), aero.table, make_initial_state<Scalar>(c),
+                 narrow<Scalar>(h), wind);
+  }
   if (s != Status::ok) {
     // Every check of init() is a check of the case's inputs: a named input
     // error (exit 2), like the reader's own.
@@ -267,6 +273,19 @@ RunStatus run_variable(const Case& c, const RunOptions& o, RunOutput& out, std::
 
 }  // namespace
 
+// Whether a case flies the paper's model alone: the table, the paper's
+// equations, the constant density, no pitch damping, no control channels
+// and no guidance. Such a case is flown by a simulator with nothing else
+// compiled in (PaperModel): the same operations as the selectable, steerable
+// simulator's (the same bits, tested), fewer instructions a step
+// (bench/RESULTS.md).
+bool flies_the_paper_model(const Case& c) {
+  const Parameters<double>& p = c.params;
+  return c.grid.empty() && p.equations_of_motion == EquationsOfMotion::paper &&
+         p.environment.atmosphere == AtmosphereModel::constant_density &&
+         p.canopy.pitch_damping == 0 && c.controls.channels.empty() && !c.guidance.enabled;
+}
+
 RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std::string& error) {
   if (c.guidance.enabled && options.adaptive_tolerance > 0) {
     error =
@@ -294,8 +313,14 @@ RunStatus run_case(const Case& c, const RunOptions& options, RunOutput& out, std
     return options.use_float ? run_fixed<float, AttitudeForm::quaternion>(c, options, out, error)
                              : run_fixed<double, AttitudeForm::quaternion>(c, options, out, error);
   }
-  return options.use_float ? run_fixed<float, AttitudeForm::euler>(c, options, out, error)
-                           : run_fixed<double, AttitudeForm::euler>(c, options, out, error);
+  if (options.use_float) return run_fixed<float, AttitudeForm::euler>(c, options, out, error);
+  // Double with Euler angles, as campaigns fly every drop (dispersion.cpp):
+  // the paper's model alone where the case allows it. Not for float or the
+  // quaternion form, whose runs are fewer: each simulator type is one more
+  // instantiation of the run loop to compile.
+  if (!options.force_any_case_model && flies_the_paper_model(c))
+    return run_fixed<double, AttitudeForm::euler, PaperModel>(c, options, out, error);
+  return run_fixed<double, AttitudeForm::euler>(c, options, out, error);
 }
 
 std::string format_csv(const RunOutput& out, bool use_float) {

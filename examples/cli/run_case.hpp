@@ -15,10 +15,11 @@
 namespace chutedyn::host {
 
 struct RunOptions {
-  bool use_float = false;         // scalar of the run
-  double step_s = 0;              // 0: the case's integration.step
-  double adaptive_tolerance = 0;  // > 0: variable-step (ADSBH) mode with this tolerance
-  double table_interval_s = 0;    // > 0: also collect the OUT table at this interval
+  bool use_float = false;             // scalar of the run
+  bool force_any_case_model = false;  // tests: the selectable, steerable simulator always
+  double step_s = 0;                  // 0: the case's integration.step
+  double adaptive_tolerance = 0;      // > 0: variable-step (ADSBH) mode with this tolerance
+  double table_interval_s = 0;        // > 0: also collect the OUT table at this interval
   // The variable-step mode's steps (accepted and rejected) at most; its
   // count is not known before the run, so it is checked after each output
   // interval (README, "Input limits").
@@ -59,6 +60,11 @@ inline constexpr const char* kCsvHeader =
     "t,x1,y1,z1,u,v,w,p,q,r,theta,phi,psi,attitude,alpha_c,airspeed_c";
 
 enum class RunStatus { ok, bad_input, failed };
+
+// Whether a case flies the paper's model alone (the table, the paper's
+// equations, the constant density, no pitch damping, no controls, no
+// guidance): run_case then flies a double, Euler-angle run with PaperModel.
+bool flies_the_paper_model(const Case& c);
 
 // Runs the case. On failure error names the option or the input the
 // simulator's init() refused (bad_input), or the time and status of the
