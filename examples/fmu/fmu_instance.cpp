@@ -203,25 +203,17 @@ fmi2Status Instance::build(const char* f) {
       return refuse(fmi2Error, f, "command_%zu is %g, but the case %s has %zu control channels", i,
                     command_[i], path.c_str(), c.controls.channels.size());
 
-  // Replace the simulator only once the new one is made (a refusal keeps
-  // the last build).
-  chutedyn_sim next{};
-  const chutedyn_status s =
-      chutedyn_init_controlled(&next, &params, table_arg, grid_arg, initial, &config, &controls);
+  // The new simulator is made in the storage not in use (a live simulator
+  // checks its own address, so it is made where it will stay), and
+  // replaces the last build only once it is made: a refusal keeps that.
+  const int spare = live_ == 0 ? 1 : 0;
+  const chutedyn_status s = chutedyn_init_controlled(&sims_[spare], &params, table_arg, grid_arg,
+                                                     initial, &config, &controls);
   if (s != CHUTEDYN_STATUS_OK)
     return refuse(fmi2Error, f, "%s: the simulator refused the case: %s", path.c_str(),
                   c_status(s));
-  if (sim_live_) end(sim_);
-  // A live simulator checks its own address: it is made again in place
-  // (the same inputs, so the same simulator).
-  const chutedyn_status again =
-      chutedyn_init_controlled(&sim_, &params, table_arg, grid_arg, initial, &config, &controls);
-  end(next);
-  sim_live_ = again == CHUTEDYN_STATUS_OK;
-  if (!sim_live_) {
-    built_ = false;
-    return refuse(fmi2Error, f, "the simulator refused the case: %s", c_status(again));
-  }
+  if (live_ >= 0) end(sims_[live_]);
+  live_ = spare;
   grid_ = std::move(host_grid);
   case_ = std::move(c);
   case_wind_ = wind;
@@ -275,8 +267,8 @@ fmi2Status Instance::terminate() {
 
 fmi2Status Instance::reset() {
   // Back to just after fmi2Instantiate: every variable at its start value.
-  if (sim_live_) end(sim_);
-  sim_live_ = false;
+  if (live_ >= 0) end(sims_[live_]);
+  live_ = -1;
   built_ = false;
   dirty_ = true;
   mode_ = Mode::instantiated;
@@ -292,7 +284,7 @@ fmi2Status Instance::reset() {
 
 void Instance::update_outputs() {
   chutedyn_telemetry t;
-  if (chutedyn_get_telemetry(&sim_, &t) != CHUTEDYN_STATUS_OK) return;
+  if (chutedyn_get_telemetry(&sim(), &t) != CHUTEDYN_STATUS_OK) return;
   const auto d = [](chutedyn_real x) { return static_cast<double>(x); };
   const int order[12] = {CHUTEDYN_X1, CHUTEDYN_Y1,    CHUTEDYN_Z1,  CHUTEDYN_U,
                          CHUTEDYN_V,  CHUTEDYN_W,     CHUTEDYN_P,   CHUTEDYN_Q,
@@ -309,7 +301,7 @@ void Instance::update_outputs() {
   // command (a new one given at this time included), as the CLI's rows.
   // (The simulator's own position is the one of the step that ended now.)
   chutedyn_real positions[CHUTEDYN_MAX_CONTROL_CHANNELS];
-  if (chutedyn_get_controls(&sim_, positions, nullptr, nullptr) == CHUTEDYN_STATUS_OK)
+  if (chutedyn_get_controls(&sim(), positions, nullptr, nullptr) == CHUTEDYN_STATUS_OK)
     for (int i = 0; i < kChannels; ++i) {
       const bool no_lag =
           i < channels_ && case_.controls.channels[static_cast<std::size_t>(i)].time_constant == 0;
@@ -409,7 +401,7 @@ fmi2Status Instance::set_real(const fmi2ValueReference vr[], std::size_t n,
       case Role::command:
         command_[v.index] = value[i];
         if (in(Mode::step_complete) && v.index < channels_) {
-          const chutedyn_status cs = chutedyn_command(&sim_, static_cast<std::uint32_t>(v.index),
+          const chutedyn_status cs = chutedyn_command(&sim(), static_cast<std::uint32_t>(v.index),
                                                       static_cast<chutedyn_real>(value[i]));
           if (cs != CHUTEDYN_STATUS_OK)  // finite and a channel: checked above
             return refuse(fmi2Error, f, "%s: %s", v.name.c_str(), c_status(cs));
@@ -491,7 +483,7 @@ fmi2Status Instance::do_step(double current_s, double step_s) {
                   host::kMaxStepsPerRun);
   chutedyn_real state[CHUTEDYN_STATE_SIZE];
   for (std::int64_t j = 0; j < k; ++j) {
-    if (const chutedyn_status gs = chutedyn_get_state(&sim_, state); gs != CHUTEDYN_STATUS_OK)
+    if (const chutedyn_status gs = chutedyn_get_state(&sim(), state); gs != CHUTEDYN_STATUS_OK)
       return refuse(fmi2Error, f, "the simulator: %s", c_status(gs));
     const double t_end = now + static_cast<double>(j + 1) * h_;  // the step's end
     std::uint32_t flags = 0;
@@ -502,7 +494,7 @@ fmi2Status Instance::do_step(double current_s, double step_s) {
     const chutedyn_real sample[3] = {host::narrow<chutedyn_real>(w(0) + wind_[0]),
                                      host::narrow<chutedyn_real>(w(1) + wind_[1]),
                                      host::narrow<chutedyn_real>(w(2) + wind_[2])};
-    const chutedyn_status s = chutedyn_step(&sim_, sample, nullptr);
+    const chutedyn_status s = chutedyn_step(&sim(), sample, nullptr);
     if (s != CHUTEDYN_STATUS_OK) {
       update_outputs();
       last_successful_time_ = outputs_[0];
@@ -545,7 +537,7 @@ fmi2Status Instance::get_state(fmi2FMUstate* state) {
     s = new (memory) SavedState;
   }
   std::size_t written = 0;
-  const chutedyn_status st = chutedyn_snapshot(&sim_, s->snapshot, sizeof s->snapshot, &written);
+  const chutedyn_status st = chutedyn_snapshot(&sim(), s->snapshot, sizeof s->snapshot, &written);
   if (st != CHUTEDYN_STATUS_OK) {
     if (*state == nullptr) functions_.freeMemory(s);
     return refuse(fmi2Error, f, "the snapshot failed: %s", c_status(st));
@@ -565,7 +557,7 @@ fmi2Status Instance::set_state(fmi2FMUstate state) {
     return refuse(fmi2Error, f, "only after fmi2ExitInitializationMode and before fmi2Terminate");
   const SavedState* s = checked_state(state, f);
   if (s == nullptr) return fmi2Error;
-  const chutedyn_status st = chutedyn_restore(&sim_, s->snapshot, s->bytes);
+  const chutedyn_status st = chutedyn_restore(&sim(), s->snapshot, s->bytes);
   if (st != CHUTEDYN_STATUS_OK)
     return refuse(fmi2Error, f,
                   "the state was refused (%s): it is not of this case and these parameters",

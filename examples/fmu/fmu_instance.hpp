@@ -115,8 +115,11 @@ class Instance {
   double h_ = 0;
   int channels_ = 0;
   double last_successful_time_ = 0;
-  chutedyn_sim sim_{};
-  bool sim_live_ = false;
+  // Two simulators' storage: the live one (live_, -1 before the first
+  // build) and the one the next build is made in.
+  chutedyn_sim sims_[2] = {};
+  int live_ = -1;
+  chutedyn_sim& sim() { return sims_[live_ < 0 ? 0 : live_]; }
   double outputs_[kOutputs] = {};
   double positions_[kChannels] = {};
 };

@@ -463,6 +463,29 @@ int main(int argc, char** argv) {
       CHECK(p_fmi2Terminate(b) == fmi2OK, "terminate b");
       EXPECT_REFUSED(p_fmi2DoStep(b, dt, dt, fmi2True), fmi2Error, "fmi2Terminate");
       p_fmi2FreeInstance(b);
+      /* A rebuild in initialization mode that the simulator refuses keeps
+       * the last build (the outputs as they were); the next good one
+       * replaces it, and the instance flies on. */
+      fmi2Component r = instantiate(resources);
+      const fmi2ValueReference r_case_vr = vr_of("case_file");
+      CHECK(r != NULL && p_fmi2SetString(r, &r_case_vr, 1, &case_path) == fmi2OK &&
+                p_fmi2SetupExperiment(r, fmi2False, 0, 0.0, fmi2False, 0) == fmi2OK &&
+                p_fmi2EnterInitializationMode(r) == fmi2OK,
+            "instance r: %s", g_last_message);
+      double first[32], again[32];
+      outputs(r, first);
+      const double negative = -5, lighter = 90;
+      CHECK(p_fmi2SetReal(r, &mass_vr, 1, &negative) == fmi2OK, "a negative payload mass is set");
+      EXPECT_REFUSED(p_fmi2GetReal(r, g_output_vr, (size_t)g_output_count, again), fmi2Error,
+                     "refused the case");
+      CHECK(p_fmi2SetReal(r, &mass_vr, 1, &lighter) == fmi2OK, "payload mass 90");
+      outputs(r, again);
+      CHECK(memcmp(first, again, sizeof(double) * (size_t)g_output_count) == 0,
+            "the rebuilt instance's outputs at t = 0");
+      CHECK(p_fmi2GetReal(r, &mass_vr, 1, &mass) == fmi2OK && mass == 90, "r's payload mass");
+      CHECK(p_fmi2ExitInitializationMode(r) == fmi2OK && p_fmi2DoStep(r, 0, dt, fmi2True) == fmi2OK,
+            "r steps after the refused rebuild: %s", g_last_message);
+      p_fmi2FreeInstance(r);
       free(bytes);
       CHECK(p_fmi2SetFMUstate(a, copy) == fmi2OK, "set the deserialized state");
       CHECK(p_fmi2FreeFMUstate(a, &copy) == fmi2OK, "free the copy");
