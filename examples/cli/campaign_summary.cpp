@@ -354,13 +354,15 @@ bool read_summary(const std::string& path, CampaignSummary& s, std::string& erro
 
 }  // namespace
 
-Comoments::Comoments(std::size_t d) : mean(d, 0.0), min(d, 0.0), max(d, 0.0), c(d * d, 0.0) {}
+Comoments::Comoments(std::size_t d)
+    : mean(d, 0.0), min(d, 0.0), max(d, 0.0), c(d * d, 0.0), deviation_(d, 0.0) {}
 
 void Comoments::add(const std::vector<double>& x) {
   const std::size_t d = dimension();
   ++n;
   const auto count = static_cast<double>(n);
-  std::vector<double> before(d);
+  std::vector<double>& before = deviation_;  // x - the mean before this sample
+  before.resize(d);
   for (std::size_t i = 0; i < d; ++i) {
     before[i] = x[i] - mean[i];
     mean[i] += before[i] / count;

@@ -58,6 +58,9 @@ struct Comoments {
   void merge(const Comoments& b);          // Chan, Golub and LeVeque
   // The sample (n - 1) covariance; 0 with fewer than two.
   double covariance(std::size_t i, std::size_t j) const;
+
+ private:
+  std::vector<double> deviation_;  // add()'s scratch, reused from one sample to the next
 };
 
 // Landing points counted in square cells of a fixed grid.
