@@ -32,35 +32,9 @@ std::vector<unsigned char> snapshot_of(const chutedyn_sim* sim) {
   return bytes;
 }
 
-std::uint32_t no_flags(void*, std::uint64_t, std::uint32_t, float*) {
-  return 0u;
-}
-void ignore_end(void*, int) {}
-
 TEST(CApiNullArguments, EveryCallRefusesANullSimulator) {
-  const chutedyn_status null = CHUTEDYN_STATUS_NULL_ARGUMENT;
-  const chutedyn_real calm[3] = {0, 0, 0};
-  chutedyn_real state[CHUTEDYN_STATE_SIZE]{};
-  chutedyn_real largest = 0;
-  chutedyn_telemetry frame{};
-  chutedyn_step_result result{};
-  std::size_t size = 7;
-  std::vector<unsigned char> buffer(CHUTEDYN_SNAPSHOT_MAX_BYTES, 0);
-  const chutedyn_command_source source{nullptr, no_flags, ignore_end};
-  EXPECT_EQ(chutedyn_step(nullptr, calm, &result), null);
-  EXPECT_EQ(chutedyn_step_commanded(nullptr, calm, &source, &result), null);
-  EXPECT_EQ(chutedyn_reset(nullptr), null);
-  EXPECT_EQ(chutedyn_get_state(nullptr, state), null);
-  EXPECT_EQ(chutedyn_set_state(nullptr, reference_inputs().y), null);
-  EXPECT_EQ(chutedyn_get_telemetry(nullptr, &frame), null);
-  EXPECT_EQ(chutedyn_get_error_estimate(nullptr, state, &largest), null);
-  EXPECT_EQ(chutedyn_snapshot_size(nullptr, &size), null);
-  EXPECT_EQ(chutedyn_snapshot(nullptr, buffer.data(), buffer.size(), &size), null);
-  EXPECT_EQ(size, 0u);  // written is cleared first
-  EXPECT_EQ(chutedyn_restore(nullptr, buffer.data(), buffer.size()), null);
-  EXPECT_EQ(chutedyn_command(nullptr, 0, chutedyn_real(0.5)), null);
-  EXPECT_EQ(chutedyn_get_controls(nullptr, state, state, nullptr), null);
-  EXPECT_EQ(chutedyn_fini(nullptr), null);
+  expect_every_call_returns(nullptr, CHUTEDYN_STATUS_NULL_ARGUMENT);
+  EXPECT_EQ(chutedyn_fini(nullptr), CHUTEDYN_STATUS_NULL_ARGUMENT);
 }
 
 TEST(CApiNullArguments, ALiveSimulatorRefusesEachNullAndStaysAsItWas) {
@@ -74,9 +48,9 @@ TEST(CApiNullArguments, ALiveSimulatorRefusesEachNullAndStaysAsItWas) {
   const chutedyn_status null = CHUTEDYN_STATUS_NULL_ARGUMENT;
   chutedyn_step_result result{};
   EXPECT_EQ(chutedyn_step(&sim, nullptr, &result), null);
-  const chutedyn_command_source source{nullptr, no_flags, ignore_end};
+  const chutedyn_command_source source{nullptr, no_commands, ignore_step_end};
   EXPECT_EQ(chutedyn_step_commanded(&sim, nullptr, &source, &result), null);
-  const chutedyn_command_source no_begin{nullptr, nullptr, ignore_end};
+  const chutedyn_command_source no_begin{nullptr, nullptr, ignore_step_end};
   EXPECT_EQ(chutedyn_step_commanded(&sim, calm, &no_begin, &result), null);
   EXPECT_EQ(chutedyn_get_state(&sim, nullptr), null);
   EXPECT_EQ(chutedyn_set_state(&sim, nullptr), null);

@@ -31,26 +31,7 @@ void expect_not_live(chutedyn_sim* sim, const std::string& what) {
   SCOPED_TRACE(what);
   std::vector<unsigned char> before(sim->storage.bytes,
                                     sim->storage.bytes + sizeof(sim->storage.bytes));
-  const chutedyn_real calm[3] = {0, 0, 0};
-  chutedyn_real state[CHUTEDYN_STATE_SIZE]{};
-  chutedyn_real largest = 0;
-  chutedyn_telemetry frame{};
-  chutedyn_step_result result{};
-  std::size_t size = 0;
-  std::vector<unsigned char> buffer(CHUTEDYN_SNAPSHOT_MAX_BYTES, 0);
-  const chutedyn_status nope = CHUTEDYN_STATUS_NOT_INITIALISED;
-  EXPECT_EQ(chutedyn_step(sim, calm, &result), nope);
-  EXPECT_EQ(chutedyn_reset(sim), nope);
-  EXPECT_EQ(chutedyn_get_state(sim, state), nope);
-  EXPECT_EQ(chutedyn_set_state(sim, reference_inputs().y), nope);
-  EXPECT_EQ(chutedyn_get_telemetry(sim, &frame), nope);
-  EXPECT_EQ(chutedyn_get_error_estimate(sim, state, &largest), nope);
-  EXPECT_EQ(chutedyn_snapshot_size(sim, &size), nope);
-  EXPECT_EQ(chutedyn_snapshot(sim, buffer.data(), buffer.size(), &size), nope);
-  EXPECT_EQ(chutedyn_restore(sim, buffer.data(), buffer.size()), nope);
-  EXPECT_EQ(chutedyn_command(sim, 0, chutedyn_real(0.5)), nope);
-  chutedyn_real positions[CHUTEDYN_MAX_CONTROL_CHANNELS]{};
-  EXPECT_EQ(chutedyn_get_controls(sim, positions, nullptr, nullptr), nope);
+  expect_every_call_returns(sim, CHUTEDYN_STATUS_NOT_INITIALISED);
   EXPECT_EQ(std::memcmp(before.data(), sim->storage.bytes, before.size()), 0)
       << "a refused call wrote into the storage";
 }
