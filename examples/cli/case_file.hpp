@@ -185,11 +185,20 @@ Parameters<Scalar> make_parameters(const Case& c) {
   return p;
 }
 
+// An angle of a table's or a grid's row (degrees, as the file holds it) in
+// radians, converted in Scalar: every user of the rows (the simulator's
+// data, the C API's arrays of the FMU) converts them alike, so that they
+// fly the same bits.
+template <typename Scalar>
+Scalar row_angle_rad(double degrees) {
+  return deg_to_rad(narrow<Scalar>(degrees));
+}
+
 template <typename Scalar>
 Status make_table(const Case& c, AeroTableData<Scalar>& table) {
   table = AeroTableData<Scalar>{};
   for (const TableRow& r : c.table) {
-    const Status s = table.add_point(deg_to_rad(narrow<Scalar>(r.alpha_deg)), narrow<Scalar>(r.cl),
+    const Status s = table.add_point(row_angle_rad<Scalar>(r.alpha_deg), narrow<Scalar>(r.cl),
                                      narrow<Scalar>(r.cd), narrow<Scalar>(r.cm_apex));
     if (s != Status::ok) return s;
   }
@@ -212,8 +221,8 @@ Status make_grid_from_rows(const std::vector<GridRow>& rows, HostGrid<Scalar>& g
   g = HostGrid<Scalar>{};
   const auto s = [](double x) { return narrow<Scalar>(x); };
   for (const GridRow& r : rows) {
-    // Degrees converted in Scalar, as make_table does.
-    const Scalar alpha = deg_to_rad(s(r.alpha_deg)), azimuth = deg_to_rad(s(r.azimuth_deg));
+    const Scalar alpha = row_angle_rad<Scalar>(r.alpha_deg);
+    const Scalar azimuth = row_angle_rad<Scalar>(r.azimuth_deg);
     if (g.alpha.empty() || alpha != g.alpha.back()) g.alpha.push_back(alpha);
     if (g.alpha.size() == 1) g.azimuth.push_back(azimuth);
     g.points.push_back({s(r.cx), s(r.cy), s(r.cz), s(r.cl_apex), s(r.cm_apex), s(r.cn_apex)});

@@ -162,7 +162,7 @@ fmi2Status Instance::build(const char* f) {
       return refuse(fmi2Error, f, "%s: canopy.aero_table has %zu points, the FMU takes %u",
                     path.c_str(), c.table.size(), CHUTEDYN_TABLE_MAX_POINTS);
     for (std::size_t i = 0; i < c.table.size(); ++i) {
-      table_[0][i] = deg_to_rad(host::narrow<chutedyn_real>(c.table[i].alpha_deg));
+      table_[0][i] = host::row_angle_rad<chutedyn_real>(c.table[i].alpha_deg);
       table_[1][i] = host::narrow<chutedyn_real>(c.table[i].cl);
       table_[2][i] = host::narrow<chutedyn_real>(c.table[i].cd);
       table_[3][i] = host::narrow<chutedyn_real>(c.table[i].cm_apex);
