@@ -47,6 +47,18 @@ set(CHUTEDYN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address
 
 option(CHUTEDYN_TEST_DEBUG_INFO
        "Debug information in the tests and benchmarks of a RelWithDebInfo build" OFF)
+option(CHUTEDYN_FULL_DEBUG_INFO
+       "Full debug information (-g) in the host programs of a RelWithDebInfo build" OFF)
+
+# The host programs of a RelWithDebInfo build (the CLI, the examples, the
+# Python module, the FMU) carry line tables and function names (-g1:
+# backtraces, profilers and addr2line work; the code is the same bytes)
+# but no description of local variables, which doubles their compile time;
+# -DCHUTEDYN_FULL_DEBUG_INFO=ON or a Debug build gives full -g. Cross
+# builds keep the toolchain's own flags.
+if(NOT CHUTEDYN_FULL_DEBUG_INFO AND NOT CMAKE_CROSSCOMPILING)
+  add_compile_options($<$<AND:$<CONFIG:RelWithDebInfo>,$<COMPILE_LANGUAGE:C,CXX>>:-g1>)
+endif()
 
 # What the test and benchmark programs add to their compile options: no
 # debug information in the default (RelWithDebInfo) build unless asked for,

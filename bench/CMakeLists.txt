@@ -50,9 +50,11 @@ target_compile_definitions(chutedyn_step_count_steered PRIVATE
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHUTEDYN_STEP_COUNT_STEERED=1)
 
 if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
-  # Only proves the benchmarks run; timings are never asserted in a test.
+  # Only proves the benchmarks run (two samples, no warm-up, no bootstrap,
+  # which is most of their time); timings are never asserted in a test.
   add_test(NAME Bench.BenchmarksRun
-           COMMAND chutedyn_bench "[benchmark]" --benchmark-samples 2 --benchmark-resamples 10)
+           COMMAND chutedyn_bench "[benchmark]" --benchmark-samples 2 --benchmark-resamples 10
+                   --benchmark-warmup-time 0 --benchmark-no-analysis)
   add_test(NAME Bench.RatioTableRuns COMMAND chutedyn_bench "[ratios]")
   set_tests_properties(Bench.RatioTableRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "double, median of 41 interleaved rounds")

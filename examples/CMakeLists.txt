@@ -14,6 +14,13 @@ find_package(Threads REQUIRED)  # the Monte Carlo mode's workers
 target_link_libraries(chutedyn_case
   PUBLIC chutedyn::chutedyn chutedyn_port_host Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json chutedyn_warnings)
+# Compiled as two translation units that a 2-core build runs side by side:
+# the runner (most of the simulators' instantiations) alone, the rest in one
+# unity batch (they share the parsing of Eigen and nlohmann-json).
+set_target_properties(chutedyn_case PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+get_target_property(_case_sources chutedyn_case SOURCES)
+set_source_files_properties(${_case_sources} PROPERTIES UNITY_GROUP tools)
+set_source_files_properties(cli/run_case.cpp PROPERTIES UNITY_GROUP runner)
 
 add_executable(chutedyn_cli cli/main.cpp)
 target_link_libraries(chutedyn_cli PRIVATE chutedyn_case chutedyn_warnings)

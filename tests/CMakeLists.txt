@@ -14,11 +14,10 @@ set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${scratch})
 
 # How the GoogleTest programs are compiled in the default (RelWithDebInfo)
-# build: -O1, which compiles them in 30 % less time than -O2 and runs the
-# suite in the same time (34 s against 37 s, ctest -j2), and in unity
-# batches of six files, so the simulators that several files fly are
-# instantiated and optimised once per batch instead of once per file (the
-# suite's compile time 575 s -> 234 s of CPU with -O1; bench/RESULTS.md).
+# build: -O1, which compiles them in far less time than -O2 and runs the
+# suite in about the same time, and in unity batches of twelve files, so
+# the simulators that several files fly are instantiated and optimised once
+# per batch instead of once per file (bench/RESULTS.md has the figures).
 # Results do not depend on it: x86-64 without contraction
 # (-ffp-contract=off) rounds the same at every -O, and the golden and
 # host-versus-CLI comparisons are bit for bit at both levels. Each test
@@ -92,7 +91,7 @@ add_executable(chutedyn_tests
 target_link_libraries(chutedyn_tests PRIVATE
   chutedyn_case chutedyn_port_host chutedyn_realtime chutedyn::c nlohmann_json::nlohmann_json
   GTest::gtest_main chutedyn_warnings chutedyn_test_program)
-set_target_properties(chutedyn_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+set_target_properties(chutedyn_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
 # The headers every test file reads, parsed once per target.
 set(test_pch <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <chutedyn/chutedyn.hpp>
     <cmath> <string> <vector>)
@@ -355,7 +354,11 @@ add_test(NAME Realtime.ControlTrainerTurnsTheCanopyThroughTheDatagrams
 set_tests_properties(Realtime.FixedRateLoopAt100HzAnd1kHz Realtime.StopsCleanlyOnSigint
                      Realtime.TrainerDatagramsOverLoopback
                      Realtime.ControlTrainerTurnsTheCanopyThroughTheDatagrams PROPERTIES
-  PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "\nPASS" FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 60)
+# The ones that keep a real-time rate or count datagrams run alone; a clean
+# stop on SIGINT asserts no timing.
+set_tests_properties(Realtime.FixedRateLoopAt100HzAnd1kHz Realtime.TrainerDatagramsOverLoopback
+                     Realtime.ControlTrainerTurnsTheCanopyThroughTheDatagrams PROPERTIES
   RUN_SERIAL TRUE)
 
 # The drop on a DIS network, decoded by a DIS implementation that is not
@@ -405,7 +408,11 @@ if(CHUTEDYN_NPM AND CHUTEDYN_NODE AND CHUTEDYN_CHROMIUM AND TARGET web_trainer)
                    ${browser_npm} ${CHUTEDYN_CHROMIUM})
   set_tests_properties(Browser.TrainerFliesInRealTimeAndTurns Browser.AnimateSvgRendersAndPlays
     PROPERTIES FIXTURES_REQUIRED puppeteer PASS_REGULAR_EXPRESSION "\nPASS"
-    FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 180 RUN_SERIAL TRUE)
+    FAIL_REGULAR_EXPRESSION "FAIL:" TIMEOUT 180)
+  # The trainer keeps real time and runs alone; the SVG's test asserts no
+  # rate and only keeps clear of the other browser.
+  set_tests_properties(Browser.TrainerFliesInRealTimeAndTurns PROPERTIES RUN_SERIAL TRUE)
+  set_tests_properties(Browser.AnimateSvgRendersAndPlays PROPERTIES RESOURCE_LOCK browser)
 else()
   message(STATUS "chutedyn: no browser tests (they need npm, node, chromium and em++: "
                  "apt-get install npm chromium emscripten)")
@@ -449,7 +456,7 @@ add_executable(chutedyn_fused_tests
   trig_test.cpp)
 target_link_libraries(chutedyn_fused_tests PRIVATE chutedyn_case GTest::gtest_main
                       chutedyn_warnings chutedyn_test_program)
-set_target_properties(chutedyn_fused_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+set_target_properties(chutedyn_fused_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
 target_precompile_headers(chutedyn_fused_tests PRIVATE ${test_pch})
 target_compile_definitions(chutedyn_fused_tests PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=1
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -477,3 +484,12 @@ add_test(NAME SingleHeader.IsCurrent
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/single_header
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_single_header.cmake)
+
+# Build order, for a parallel build's wall time: nearly every program waits
+# for the tools' library (chutedyn_case), so the programs nothing depends on
+# that take long to compile (the header check, the restricted core, the
+# host copies of the target suite) wait for it instead of delaying it.
+add_dependencies(chutedyn_header_check chutedyn_case)
+add_dependencies(chutedyn_restricted_core chutedyn_case)
+add_dependencies(chutedyn_target_tests_host chutedyn_case)
+add_dependencies(chutedyn_target_tests_host_fused chutedyn_case)

@@ -12,17 +12,17 @@
 namespace chutedyn::test {
 namespace {
 
-using S = chutedyn_real;
+using CReal = chutedyn_real;
 
 chutedyn_controls two_slips() {
   chutedyn_controls c{};
   c.count = 2;
-  c.channel[0].time_constant_s = S(0.5);
-  c.channel[0].cx = S(0.12);
-  c.channel[1].time_constant_s = S(0);
-  c.channel[1].cy = S(0.12);
-  c.channel[1].cm_apex = S(0.01);
-  c.channel[1].initial_command = S(0.25);
+  c.channel[0].time_constant_s = CReal(0.5);
+  c.channel[0].cx = CReal(0.12);
+  c.channel[1].time_constant_s = CReal(0);
+  c.channel[1].cy = CReal(0.12);
+  c.channel[1].cm_apex = CReal(0.01);
+  c.channel[1].initial_command = CReal(0.25);
   return c;
 }
 
@@ -34,38 +34,38 @@ TEST(CApiControlTest, CommandsInPositionsOutAsTheCppSimulatorFlies) {
       chutedyn_init_controlled(&sim, &in.params, &in.table, nullptr, in.y, &in.config, &controls),
       CHUTEDYN_STATUS_OK);
   // The same drop in C++: the C API's simulator is this one.
-  const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
-  Simulator<S, InputWind<S>, AttitudeForm::euler, Abm4, Steerable<SelectableModel, 4>> cpp;
+  const auto& ref = lasting_reference<CReal>("flat-circular-still-air.json");
+  Simulator<CReal, InputWind<CReal>, AttitudeForm::euler, Abm4, Steerable<SelectableModel, 4>> cpp;
   typename decltype(cpp)::ControlSetupType setup;
   setup.count = 2;
   for (int i = 0; i < 2; ++i) {
     const chutedyn_control_channel& c = controls.channel[i];
-    setup.channel[i] = ControlChannel<S>{c.time_constant_s, c.cx,      c.cy,      c.cz,
-                                         c.cl_apex,         c.cm_apex, c.cn_apex, c.initial_command,
-                                         c.initial_position};
+    setup.channel[i] = ControlChannel<CReal>{
+        c.time_constant_s, c.cx, c.cy, c.cz, c.cl_apex, c.cm_apex, c.cn_apex, c.initial_command,
+        c.initial_position};
   }
-  ASSERT_EQ(cpp.init(ref.params, ref.table, ref.initial, S(0.01), setup,
-                     InputWind<S>(WindInputMode::ramp)),
+  ASSERT_EQ(cpp.init(ref.params, ref.table, ref.initial, CReal(0.01), setup,
+                     InputWind<CReal>(WindInputMode::ramp)),
             Status::ok);
   chutedyn_real positions[CHUTEDYN_MAX_CONTROL_CHANNELS], commands[CHUTEDYN_MAX_CONTROL_CHANNELS];
   uint32_t count = 0;
   ASSERT_EQ(chutedyn_get_controls(&sim, positions, commands, &count), CHUTEDYN_STATUS_OK);
   EXPECT_EQ(count, 2u);
-  EXPECT_EQ(positions[1], S(0.25));  // no lag: at its initial command
-  EXPECT_EQ(positions[2], S(0));     // past the count
+  EXPECT_EQ(positions[1], CReal(0.25));  // no lag: at its initial command
+  EXPECT_EQ(positions[2], CReal(0));     // past the count
   const chutedyn_real calm[3] = {0, 0, 0};
   for (int n = 0; n < 400; ++n) {
     if (n == 100) {
-      ASSERT_EQ(chutedyn_command(&sim, 0, S(1)), CHUTEDYN_STATUS_OK);
-      ASSERT_EQ(cpp.command(0, S(1)), Status::ok);
+      ASSERT_EQ(chutedyn_command(&sim, 0, CReal(1)), CHUTEDYN_STATUS_OK);
+      ASSERT_EQ(cpp.command(0, CReal(1)), Status::ok);
     }
     if (n == 200) {
-      ASSERT_EQ(chutedyn_command(&sim, 1, S(-1)), CHUTEDYN_STATUS_OK);
-      ASSERT_EQ(cpp.command(1, S(-1)), Status::ok);
+      ASSERT_EQ(chutedyn_command(&sim, 1, CReal(-1)), CHUTEDYN_STATUS_OK);
+      ASSERT_EQ(cpp.command(1, CReal(-1)), Status::ok);
     }
     chutedyn_step_result r{};
     ASSERT_EQ(chutedyn_step(&sim, calm, &r), CHUTEDYN_STATUS_OK);
-    const StepResult<S> rc = cpp.step();
+    const StepResult<CReal> rc = cpp.step();
     ASSERT_EQ(r.flags, rc.flags) << n;
   }
   chutedyn_real y[CHUTEDYN_STATE_SIZE];
@@ -75,8 +75,8 @@ TEST(CApiControlTest, CommandsInPositionsOutAsTheCppSimulatorFlies) {
   ASSERT_EQ(chutedyn_get_controls(&sim, positions, commands, nullptr), CHUTEDYN_STATUS_OK);
   EXPECT_EQ(positions[0], cpp.control_position(0));
   EXPECT_NEAR(static_cast<double>(positions[0]), 1 - std::exp(-3.0 / 0.5), 1e-6);
-  EXPECT_EQ(positions[1], S(-1));
-  EXPECT_EQ(commands[1], S(-1));
+  EXPECT_EQ(positions[1], CReal(-1));
+  EXPECT_EQ(commands[1], CReal(-1));
   // A snapshot carries the actuators.
   std::size_t size = 0;
   ASSERT_EQ(chutedyn_snapshot_size(&sim, &size), CHUTEDYN_STATUS_OK);
@@ -96,7 +96,7 @@ TEST(CApiControlTest, CommandsInPositionsOutAsTheCppSimulatorFlies) {
   ASSERT_EQ(chutedyn_init(&plain, &in.params, &in.table, in.y, &in.config), CHUTEDYN_STATUS_OK);
   EXPECT_EQ(chutedyn_restore(&plain, bytes.data(), bytes.size()),
             CHUTEDYN_STATUS_SNAPSHOT_CONFIG_MISMATCH);
-  EXPECT_EQ(chutedyn_command(&plain, 0, S(0.5)), CHUTEDYN_STATUS_CONTROL_CHANNEL_INVALID);
+  EXPECT_EQ(chutedyn_command(&plain, 0, CReal(0.5)), CHUTEDYN_STATUS_CONTROL_CHANNEL_INVALID);
   EXPECT_EQ(chutedyn_fini(&sim), CHUTEDYN_STATUS_OK);
   EXPECT_EQ(chutedyn_fini(&other), CHUTEDYN_STATUS_OK);
   EXPECT_EQ(chutedyn_fini(&plain), CHUTEDYN_STATUS_OK);
@@ -111,17 +111,17 @@ TEST(CApiControlTest, BadControlArgumentsAreNamed) {
       chutedyn_init_controlled(&sim, &in.params, &in.table, nullptr, in.y, &in.config, &controls),
       CHUTEDYN_STATUS_CONTROL_CHANNEL_COUNT_INVALID);
   controls = two_slips();
-  controls.channel[0].time_constant_s = S(-1);
+  controls.channel[0].time_constant_s = CReal(-1);
   EXPECT_EQ(
       chutedyn_init_controlled(&sim, &in.params, &in.table, nullptr, in.y, &in.config, &controls),
       CHUTEDYN_STATUS_CONTROL_TIME_CONSTANT_INVALID);
   controls = two_slips();
-  controls.channel[1].cn_apex = std::numeric_limits<S>::quiet_NaN();
+  controls.channel[1].cn_apex = std::numeric_limits<CReal>::quiet_NaN();
   EXPECT_EQ(
       chutedyn_init_controlled(&sim, &in.params, &in.table, nullptr, in.y, &in.config, &controls),
       CHUTEDYN_STATUS_CONTROL_COEFFICIENT_NOT_FINITE);
   controls = two_slips();
-  controls.channel[1].initial_command = S(2);
+  controls.channel[1].initial_command = CReal(2);
   EXPECT_EQ(
       chutedyn_init_controlled(&sim, &in.params, &in.table, nullptr, in.y, &in.config, &controls),
       CHUTEDYN_STATUS_CONTROL_POSITION_INVALID);
@@ -144,21 +144,21 @@ TEST(CApiControlTest, BadControlArgumentsAreNamed) {
   ASSERT_EQ(
       chutedyn_init_controlled(&sim, &in.params, &in.table, nullptr, in.y, &in.config, &controls),
       CHUTEDYN_STATUS_OK);
-  EXPECT_EQ(chutedyn_command(nullptr, 0, S(0)), CHUTEDYN_STATUS_NULL_ARGUMENT);
+  EXPECT_EQ(chutedyn_command(nullptr, 0, CReal(0)), CHUTEDYN_STATUS_NULL_ARGUMENT);
   EXPECT_EQ(chutedyn_get_controls(nullptr, nullptr, nullptr, nullptr),
             CHUTEDYN_STATUS_NULL_ARGUMENT);
-  EXPECT_EQ(chutedyn_command(&sim, 2, S(0)), CHUTEDYN_STATUS_CONTROL_CHANNEL_INVALID);
-  EXPECT_EQ(chutedyn_command(&sim, 4000000000u, S(0)), CHUTEDYN_STATUS_CONTROL_CHANNEL_INVALID);
-  EXPECT_EQ(chutedyn_command(&sim, 0, std::numeric_limits<S>::infinity()),
+  EXPECT_EQ(chutedyn_command(&sim, 2, CReal(0)), CHUTEDYN_STATUS_CONTROL_CHANNEL_INVALID);
+  EXPECT_EQ(chutedyn_command(&sim, 4000000000u, CReal(0)), CHUTEDYN_STATUS_CONTROL_CHANNEL_INVALID);
+  EXPECT_EQ(chutedyn_command(&sim, 0, std::numeric_limits<CReal>::infinity()),
             CHUTEDYN_STATUS_CONTROL_COMMAND_NOT_FINITE);
-  ASSERT_EQ(chutedyn_command(&sim, 0, S(7)), CHUTEDYN_STATUS_OK);  // clamped, flagged
+  ASSERT_EQ(chutedyn_command(&sim, 0, CReal(7)), CHUTEDYN_STATUS_OK);  // clamped, flagged
   const chutedyn_real calm[3] = {0, 0, 0};
   chutedyn_step_result r{};
   ASSERT_EQ(chutedyn_step(&sim, calm, &r), CHUTEDYN_STATUS_OK);
   EXPECT_NE(r.flags & (1u << 15), 0u);
   chutedyn_real commands[CHUTEDYN_MAX_CONTROL_CHANNELS];
   ASSERT_EQ(chutedyn_get_controls(&sim, nullptr, commands, nullptr), CHUTEDYN_STATUS_OK);
-  EXPECT_EQ(commands[0], S(1));
+  EXPECT_EQ(commands[0], CReal(1));
   EXPECT_EQ(chutedyn_fini(&sim), CHUTEDYN_STATUS_OK);
 }
 

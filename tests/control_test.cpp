@@ -19,7 +19,7 @@ TYPED_TEST_SUITE(ControlTest, Scalars, );
 
 constexpr int kChannels = 4;
 template <typename S, class Wind = StillAir<S>>
-using Steered = Simulator<S, Wind, AttitudeForm::euler, Abm4, Steerable<PaperModel, kChannels>>;
+using ChannelSim = Simulator<S, Wind, AttitudeForm::euler, Abm4, Steerable<PaperModel, kChannels>>;
 
 template <typename S>
 ControlChannel<S> channel(S tau, S cx, S cy, S cz, S cl, S cm, S cn) {
@@ -144,7 +144,7 @@ TYPED_TEST(ControlTest, ZeroPositionsLeaveThePaperModelBitForBit) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
   Simulator<S> paper;
-  Steered<S> steered;
+  ChannelSim<S> steered;
   ASSERT_EQ(paper.init(ref.params, ref.table, ref.initial, S(0.01)), Status::ok);
   ASSERT_EQ(steered.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.3))),
             Status::ok);
@@ -165,7 +165,7 @@ TYPED_TEST(ControlTest, AxialDragIncrementGivesTheClosedFormTerminalVelocity) {
   ControlSetup<S, kChannels> setup;
   setup.count = 1;
   setup.channel[0] = channel<S>(S(0.4), S(0), S(0), S(-0.25), S(0), S(0), S(0));
-  Steered<S> sim;
+  ChannelSim<S> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), setup), Status::ok);
   ASSERT_EQ(sim.command(0, S(1)), Status::ok);
   for (int n = 0; n < 6000; ++n)
@@ -194,7 +194,7 @@ TYPED_TEST(ControlTest, ASlipChannelMovesTheCanopyAlongItsForce) {
   using S = TypeParam;
   auto ref = load_reference<S>("aeroconical-still-air.json");
   ref.initial.theta_rad = 0;
-  Steered<S> sim, neutral;
+  ChannelSim<S> sim, neutral;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.5))),
             Status::ok);
   ASSERT_EQ(neutral.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.5))),
@@ -213,7 +213,7 @@ TYPED_TEST(ControlTest, ACommandHoldsFromTheNextStepsStart) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
   for (const S tau : {S(0), S(0.2)}) {
-    Steered<S> sim, twin;
+    ChannelSim<S> sim, twin;
     ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(tau)),
               Status::ok);
     ASSERT_EQ(twin.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(tau)),
@@ -247,7 +247,7 @@ TYPED_TEST(ControlTest, ACommandHoldsFromTheNextStepsStart) {
 TYPED_TEST(ControlTest, BadCommandsAreRefusedOrClampedAndFlagged) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
-  Steered<S> sim;
+  ChannelSim<S> sim;
   EXPECT_EQ(sim.command(0, S(0.5)), Status::not_initialised);
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0))),
             Status::ok);
@@ -283,7 +283,7 @@ TYPED_TEST(ControlTest, EverySetupCheckNamesItsField) {
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const auto refused = [&](ControlSetup<S, kChannels> setup) {
-    Steered<S> sim;
+    ChannelSim<S> sim;
     return sim.init(ref.params, ref.table, ref.initial, S(0.01), setup);
   };
   auto setup = slip_and_turn<S>(S(0.1));
@@ -326,7 +326,7 @@ TYPED_TEST(ControlTest, SetActuatorReplacesTheActuatorAsSetStateReplacesTheState
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
   ControlSetup<S, kChannels> setup = slip_and_turn<S>(S(0.5));
   setup.channel[2].time_constant_s = S(0);
-  Steered<S> sim;
+  ChannelSim<S> sim;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), setup), Status::ok);
   for (int n = 0; n < 100; ++n)
     ASSERT_TRUE(sim.step().ok());
@@ -362,14 +362,14 @@ TYPED_TEST(ControlTest, AFailedStepKeepsTheActuatorsAndThePendingCommand) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
   bool glitch = false;
-  Steered<S, GlitchWind<S>> sim, twin;
+  ChannelSim<S, GlitchWind<S>> sim, twin;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.3)),
                      GlitchWind<S>{&glitch}),
             Status::ok);
   ASSERT_EQ(twin.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.3)),
                       GlitchWind<S>{&glitch}),
             Status::ok);
-  for (Steered<S, GlitchWind<S>>* s : {&sim, &twin}) {
+  for (ChannelSim<S, GlitchWind<S>>* s : {&sim, &twin}) {
     ASSERT_EQ(s->command(0, S(0.6)), Status::ok);
     for (int n = 0; n < 50; ++n)
       ASSERT_TRUE(s->step().ok());
@@ -404,7 +404,7 @@ TYPED_TEST(ControlTest, AFailedStepKeepsTheActuatorsAndThePendingCommand) {
 TYPED_TEST(ControlTest, SnapshotsCarryTheActuatorsAndTheirConfiguration) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
-  Steered<S> sim, copy;
+  ChannelSim<S> sim, copy;
   ASSERT_EQ(sim.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.4))),
             Status::ok);
   ASSERT_EQ(copy.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.4))),
@@ -432,13 +432,13 @@ TYPED_TEST(ControlTest, SnapshotsCarryTheActuatorsAndTheirConfiguration) {
                     &c.cl_apex,         &c.cm_apex, &c.cn_apex, &c.initial_command,
                     &c.initial_position};
     *fields[k] += S(0.125);
-    Steered<S> different;
+    ChannelSim<S> different;
     ASSERT_EQ(different.init(ref.params, ref.table, ref.initial, S(0.01), other), Status::ok);
     EXPECT_EQ(different.restore(bytes.data(), bytes.size()), Status::snapshot_config_mismatch) << k;
   }
   ControlSetup<S, kChannels> fewer = slip_and_turn<S>(S(0.4));
   fewer.count = 2;
-  Steered<S> different;
+  ChannelSim<S> different;
   ASSERT_EQ(different.init(ref.params, ref.table, ref.initial, S(0.01), fewer), Status::ok);
   EXPECT_EQ(different.restore(bytes.data(), bytes.size()), Status::snapshot_config_mismatch);
 }
@@ -448,7 +448,7 @@ TYPED_TEST(ControlTest, SnapshotsCarryTheActuatorsAndTheirConfiguration) {
 TYPED_TEST(ControlTest, TheQuaternionFormFliesTheSameControlledDrop) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("flat-circular-still-air.json");
-  Steered<S> euler;
+  ChannelSim<S> euler;
   Simulator<S, StillAir<S>, AttitudeForm::quaternion, Abm4, Steerable<PaperModel, kChannels>> quat;
   ASSERT_EQ(euler.init(ref.params, ref.table, ref.initial, S(0.01), slip_and_turn<S>(S(0.5))),
             Status::ok);

@@ -17,15 +17,16 @@ class PredictorTest : public ::testing::Test {};
 TYPED_TEST_SUITE(PredictorTest, Scalars, );
 
 template <typename S>
-using Flight = Simulator<S, SteadyWind<S>, AttitudeForm::euler, Abm4, Steerable<PaperModel, 4>>;
+using PredictedFlight =
+    Simulator<S, SteadyWind<S>, AttitudeForm::euler, Abm4, Steerable<PaperModel, 4>>;
 
 template <typename S>
-typename Flight<S>::ControlSetupType steerable_setup() {
+typename PredictedFlight<S>::ControlSetupType steerable_setup() {
   host::Case c;
   std::string error;
   EXPECT_TRUE(host::load_case(case_path("aeroconical-steerable.json"), c, error)) << error;
   const auto all = host::make_controls<S>(c);
-  typename Flight<S>::ControlSetupType setup;
+  typename PredictedFlight<S>::ControlSetupType setup;
   setup.count = all.count;
   for (int i = 0; i < all.count; ++i)
     setup.channel[i] = all.channel[i];
@@ -60,7 +61,7 @@ template <typename S>
 void expect_prediction_near_the_flight(double scratch_step, double tolerance_m) {
   const auto& ref = lasting_reference<S>("aeroconical-steerable.json");
   const SteadyWind<S> wind{Vector3<S>(S(-2), S(3), S(0))};
-  Flight<S> flight, scratch;
+  PredictedFlight<S> flight, scratch;
   ASSERT_EQ(flight.init(ref.params, ref.table, ref.initial, S(0.01), steerable_setup<S>(), wind),
             Status::ok);
   ASSERT_EQ(scratch.init(ref.params, ref.table, ref.initial, static_cast<S>(scratch_step),
@@ -110,7 +111,7 @@ TYPED_TEST(PredictorTest, ThePredictedPointIsWhereTheFlightLands) {
 TYPED_TEST(PredictorTest, EveryRefusalIsNamed) {
   using S = TypeParam;
   const auto& ref = lasting_reference<S>("aeroconical-steerable.json");
-  Flight<S> scratch;
+  PredictedFlight<S> scratch;
   LandingPrediction<S> p;
   p.x1_m = S(123);
   EXPECT_EQ(predict_landing(scratch, ref.initial.to_vector(), S(400), 100u, p),

@@ -326,6 +326,23 @@ TYPED_TEST(WindModelsTest, TwoPointsAtOnceGiveEachPointsWindAndUniformPartsOnce)
   EXPECT_TRUE(wa == displaced(t, a));
   EXPECT_TRUE(wb == displaced(t, b));
   EXPECT_FALSE(wa == wb);
+  // A source whose at_two is overloaded (or a template) is not taken for
+  // one with an at_two: it compiles and is called per point.
+  struct OverloadedAtTwo : CountedPositional<S> {
+    void at_two(S, const Vector3<S>&, const Vector3<S>&, Vector3<S>& p, Vector3<S>& q,
+                std::uint32_t&) const {
+      p = q = Vector3<S>::Constant(S(99));
+    }
+    void at_two(int) const {}
+  };
+  static_assert(!detail::has_at_two<OverloadedAtTwo, S>::value, "");
+  positional_calls = 0;
+  OverloadedAtTwo overloaded;
+  overloaded.calls = &positional_calls;
+  wind_at_two(overloaded, t, a, b, wa, wb, flags);
+  EXPECT_EQ(positional_calls, 2);
+  EXPECT_TRUE(wa == overloaded(t, a));
+  EXPECT_TRUE(wb == overloaded(t, b));
   // In a sum: the uniform part once, the other per point, each point's sum
   // the bits of the sum's own call for it.
   uniform_calls = positional_calls = 0;

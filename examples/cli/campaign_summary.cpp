@@ -11,7 +11,7 @@
 namespace chutedyn::host {
 namespace {
 
-constexpr const char* kMagic = "chutedyn-montecarlo-summary 1";
+constexpr const char* kSummaryMagic = "chutedyn-montecarlo-summary 1";
 const char* const kResults[] = {"descent_rate_m_s", "amplitude_deg", "period_s",
                                 "drift_m",          "landing_x_m",   "landing_y_m"};
 constexpr std::size_t kResultCount = 6;
@@ -134,8 +134,8 @@ struct SummaryReader {
     if (next == Next::done) return bad("text after the end line");
     if (line_no <= kCampaignHeaderLines) {
       std::string why;
-      if (!read_campaign_header_line(line_no, line, kMagic, "summary", kMaxSummaryRuns, s.header,
-                                     why))
+      if (!read_campaign_header_line(line_no, line, kSummaryMagic, "summary", kMaxSummaryRuns,
+                                     s.header, why))
         return bad(why);
       return true;
     }
@@ -464,7 +464,7 @@ bool monte_carlo_summary(const Case& c, const MonteCarloOptions& o, double cell_
 }
 
 std::string format_summary_file(const CampaignSummary& s) {
-  std::string f = format_campaign_header(kMagic, s.header);
+  std::string f = format_campaign_header(kSummaryMagic, s.header);
   f += "cell_m " + campaign_number(s.cell_m) + "\n";
   f += "counts " + std::to_string(s.flown) + " " + std::to_string(s.ok) + " " +
        std::to_string(s.landed) + " " + std::to_string(s.unguided_landed) + "\n";
@@ -504,7 +504,7 @@ bool is_summary_file(const std::string& path) {
   const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
   std::fclose(f);
   const std::string head(buf, n);
-  return head.rfind(std::string(kMagic) + "\n", 0) == 0;
+  return head.rfind(std::string(kSummaryMagic) + "\n", 0) == 0;
 }
 
 bool merge_summaries(const std::vector<std::string>& paths, CampaignSummary& out,

@@ -238,5 +238,6 @@ std::string format_authority(const std::vector<Authority>& table) {
   }
   return r;
 }
+#undef line
 
 }  // namespace chutedyn::host

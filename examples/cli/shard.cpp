@@ -3,7 +3,7 @@
 namespace chutedyn::host {
 namespace {
 
-constexpr const char* kMagic = "chutedyn-montecarlo-shard 1";
+constexpr const char* kShardMagic = "chutedyn-montecarlo-shard 1";
 // A shard holds every run of its part, so a campaign of shards is bounded
 // by the per-run CSV's 10^6 runs (monte_carlo).
 constexpr double kMaxShardRuns = 1e6;
@@ -30,7 +30,7 @@ bool read_shard(const std::string& path, Shard& s, std::string& error) {
     if (ended) return bad("text after the end line");
     if (line_no <= kCampaignHeaderLines) {
       std::string why;
-      if (!read_campaign_header_line(line_no, line, kMagic, "shard", kMaxShardRuns, h, why))
+      if (!read_campaign_header_line(line_no, line, kShardMagic, "shard", kMaxShardRuns, h, why))
         return bad(why);
       next_run = h.index;
       return true;
@@ -105,7 +105,7 @@ std::string format_shard(const CampaignIdentity& id, const MonteCarloOptions& o,
   h.release_x_m = r.release_x_m;
   h.release_y_m = r.release_y_m;
   h.input_names = r.input_names;
-  std::string s = format_campaign_header(kMagic, h);
+  std::string s = format_campaign_header(kShardMagic, h);
   const auto number = campaign_number;
   std::size_t lines = 0;
   for (std::size_t i = 0; i < r.runs.size(); ++i) {

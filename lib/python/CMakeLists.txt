@@ -38,7 +38,9 @@ pybind11_add_module(_chutedyn MODULE
 target_link_libraries(_chutedyn PRIVATE chutedyn_case nlohmann_json::nlohmann_json chutedyn_warnings)
 set_target_properties(_chutedyn PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
-  UNITY_BUILD OFF)
+  # One translation unit: the sources share pybind11's parsing and the
+  # simulators' instantiations, which dominate their compile time.
+  UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # A build with gcov's counters (CI's coverage build sets them in the flags
 # of every compile and of executables only): the module links libgcov too,
 # or the interpreter could not load it.

@@ -91,19 +91,14 @@ async function trainer(page, origin) {
   await page.goto(`${origin}/index.html`);
   await page.waitForFunction(() => window.trainer && window.trainer.ready, { timeout: 30000 });
   await sleep(1000);
-  // The model's time against the page's clock over 20 s.
+  // The model's time against the page's clock over the whole test below
+  // (about 11 s: 2 s flying straight, then the keys).
   const clock = () => page.evaluate(() => ({
     sim: window.trainer.simTime(), wall: performance.now() / 1000, lags: window.trainer.lags,
     failed: window.trainer.failed,
   }));
   const a = await clock();
-  await sleep(20000);
-  const b = await clock();
-  const ratio = (b.sim - a.sim) / (b.wall - a.wall);
-  console.log(`simulated ${(b.sim - a.sim).toFixed(3)} s in ${(b.wall - a.wall).toFixed(3)} s of wall time: ratio ${ratio.toFixed(4)}, lags ${b.lags}`);
-  if (!(Math.abs(ratio - 1) <= 0.02)) fail(`simulated time / wall time ${ratio}, not within 2 %`);
-  if (b.lags !== 0) fail(`${b.lags} frames fell more than 1 s behind`);
-  if (b.failed !== 0) fail(`a step failed: status ${b.failed}`);
+  await sleep(2000);
 
   // View indices (web_trainer.cpp): 9 psi, 16/17 Earth velocity north/east, 25 landing east.
   const state = () => page.evaluate(() => window.trainer.state());
@@ -130,6 +125,13 @@ async function trainer(page, origin) {
   if (!(Math.abs(dpsi) >= 20)) fail(`the turn key changed the heading by ${dpsi} deg, not 20 or more`);
   const height = turned[19];
   if (!(height > 0 && height < 600)) fail(`height ${height} m`);
+  const b = await clock();
+  const ratio = (b.sim - a.sim) / (b.wall - a.wall);
+  console.log(`simulated ${(b.sim - a.sim).toFixed(3)} s in ${(b.wall - a.wall).toFixed(3)} s of wall time: ratio ${ratio.toFixed(4)}, lags ${b.lags}`);
+  if (!(b.wall - a.wall >= 10)) fail(`the real-time window was ${b.wall - a.wall} s, not 10 or more`);
+  if (!(Math.abs(ratio - 1) <= 0.02)) fail(`simulated time / wall time ${ratio}, not within 2 %`);
+  if (b.lags !== 0) fail(`${b.lags} frames fell more than 1 s behind`);
+  if (b.failed !== 0) fail(`a step failed: status ${b.failed}`);
   await page.screenshot({ path: path.join(outDir, 'trainer.png') });
 }
 

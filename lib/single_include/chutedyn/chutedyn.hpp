@@ -2694,6 +2694,20 @@ struct call_owner<W, std::void_t<decltype(&W::operator())>> {
   using type = typename member_owner<decltype(&W::operator())>::type;
 };
 
+// The class that declares W's one at_two (void: none, or overloads, or a
+// template, which then count as absent: one call per point).
+template <class W, class = void>
+struct at_two_owner {
+  using type = void;
+};
+template <class W>
+struct at_two_owner<W, std::void_t<decltype(&W::at_two)>> {
+  using type = typename member_owner<decltype(&W::at_two)>::type;
+};
+
+// W's at_two counts only if the class that declares it also declares W's
+// one operator(): a wrapper derived from a sum that defines its own call
+// is called per point, not through the sum's inherited at_two.
 template <class W, class Scalar, class = void>
 struct has_at_two : std::false_type {};
 template <class W, class Scalar>
@@ -2702,8 +2716,9 @@ struct has_at_two<W, Scalar,
                       Scalar(), std::declval<const Vector3<Scalar>&>(),
                       std::declval<const Vector3<Scalar>&>(), std::declval<Vector3<Scalar>&>(),
                       std::declval<Vector3<Scalar>&>(), std::declval<std::uint32_t&>()))>>
-    : std::is_same<typename member_owner<decltype(&W::at_two)>::type,
-                   typename call_owner<W>::type> {};
+    : std::bool_constant<
+          !std::is_void_v<typename at_two_owner<W>::type> &&
+          std::is_same_v<typename at_two_owner<W>::type, typename call_owner<W>::type>> {};
 
 template <class W, class = void>
 struct is_uniform_in_space : std::false_type {};
