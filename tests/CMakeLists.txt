@@ -157,13 +157,62 @@ file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib/include
      ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.hpp ${PROJECT_SOURCE_DIR}/lib/include/chutedyn/*.h)
 file(GLOB_RECURSE port_headers RELATIVE ${PROJECT_SOURCE_DIR}/port/include
      ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.h ${PROJECT_SOURCE_DIR}/port/include/chutedyn/*.hpp)
+
+# Whether a header includes <Eigen/Core>, itself or through the project's
+# headers it includes (a scan of their #include lines; each header once,
+# remembered in a global property, so include cycles end).
+function(chutedyn_reaches_eigen header out)
+  get_property(known GLOBAL PROPERTY chutedyn_reaches_eigen_${header} SET)
+  if(known)
+    get_property(reaches GLOBAL PROPERTY chutedyn_reaches_eigen_${header})
+    set(${out} ${reaches} PARENT_SCOPE)
+    return()
+  endif()
+  set_property(GLOBAL PROPERTY chutedyn_reaches_eigen_${header} OFF)
+  set(path "")
+  foreach(root ${PROJECT_SOURCE_DIR}/lib/include ${PROJECT_SOURCE_DIR}/port/include)
+    if(EXISTS ${root}/${header})
+      set(path ${root}/${header})
+    endif()
+  endforeach()
+  set(reaches OFF)
+  if(path)
+    file(STRINGS ${path} includes REGEX "^#include [<\"](Eigen/|chutedyn/)")
+    foreach(line IN LISTS includes)
+      if(line MATCHES "^#include <Eigen/")
+        set(reaches ON)
+      elseif(line MATCHES "^#include [<\"](chutedyn/[^>\"]+)[>\"]")
+        chutedyn_reaches_eigen(${CMAKE_MATCH_1} inner)
+        if(inner)
+          set(reaches ON)
+        endif()
+      endif()
+    endforeach()
+  endif()
+  set_property(GLOBAL PROPERTY chutedyn_reaches_eigen_${header} ${reaches})
+  set(${out} ${reaches} PARENT_SCOPE)
+endfunction()
+
+# Two groups. A C++ header that includes <Eigen/Core> (directly or through
+# the project's headers) sees, alone, what <Eigen/Core> brings with it
+# whatever comes first: its translation units start from a precompiled
+# <Eigen/Core>, which is most of their compile time, and they prove the
+# same (the project's headers include before they declare). Every other
+# header, and every C translation unit, is compiled without it, so no
+# missing standard include is hidden by Eigen's.
 set(header_sources "")
+set(header_sources_eigen "")
 foreach(header IN LISTS public_headers port_headers)
   string(MAKE_C_IDENTIFIER ${header} id)
   set(src ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}.cpp)
   file(CONFIGURE OUTPUT ${src} CONTENT
        "#include \"${header}\"\n#include \"${header}\"\nint ${id}_compiles = 0;\n")
-  list(APPEND header_sources ${src})
+  chutedyn_reaches_eigen(${header} reaches)
+  if(reaches)
+    list(APPEND header_sources_eigen ${src})
+  else()
+    list(APPEND header_sources ${src})
+  endif()
   # The C headers must also compile as C.
   if(header MATCHES "\\.h$")
     set(csrc ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}_c.c)
@@ -173,9 +222,13 @@ foreach(header IN LISTS public_headers port_headers)
   endif()
 endforeach()
 add_library(chutedyn_header_check OBJECT ${header_sources})
-target_link_libraries(chutedyn_header_check PRIVATE chutedyn::chutedyn chutedyn_warnings
-                      chutedyn_test_build)
-target_include_directories(chutedyn_header_check PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
+add_library(chutedyn_header_check_eigen OBJECT ${header_sources_eigen})
+foreach(check chutedyn_header_check chutedyn_header_check_eigen)
+  target_link_libraries(${check} PRIVATE chutedyn::chutedyn chutedyn_warnings chutedyn_test_build)
+  target_include_directories(${check} PRIVATE ${PROJECT_SOURCE_DIR}/port/include)
+endforeach()
+target_precompile_headers(chutedyn_header_check_eigen PRIVATE <Eigen/Core>)
+add_dependencies(chutedyn_header_check chutedyn_header_check_eigen)
 # Built by the test below, so a header that does not stand alone fails a test.
 add_test(NAME Headers.EachPublicHeaderCompilesAlone
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target chutedyn_header_check)
@@ -489,7 +542,7 @@ add_test(NAME SingleHeader.IsCurrent
 # for the tools' library (chutedyn_case), so the programs nothing depends on
 # that take long to compile (the header check, the restricted core, the
 # host copies of the target suite) wait for it instead of delaying it.
-add_dependencies(chutedyn_header_check chutedyn_case)
+add_dependencies(chutedyn_header_check_eigen chutedyn_case)
 add_dependencies(chutedyn_restricted_core chutedyn_case)
 add_dependencies(chutedyn_target_tests_host chutedyn_case)
 add_dependencies(chutedyn_target_tests_host_fused chutedyn_case)
