@@ -17,6 +17,8 @@ target_link_libraries(chutedyn_case
 # Compiled as two translation units that a 2-core build runs side by side:
 # the runner (most of the simulators' instantiations) alone, the rest in one
 # unity batch (they share the parsing of Eigen and nlohmann-json).
+# cli/usage.cpp stays a unit of its own: CMake leaves a source with its own
+# COMPILE_DEFINITIONS (the scalar's name, above) out of unity batches.
 set_target_properties(chutedyn_case PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 get_target_property(_case_sources chutedyn_case SOURCES)
 set_source_files_properties(${_case_sources} PROPERTIES UNITY_GROUP tools)

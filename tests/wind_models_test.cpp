@@ -293,6 +293,32 @@ struct CountedPositional {
   }
 };
 
+// Sources whose at_two is overloaded or a template: such an at_two counts
+// as absent. Each has its own call (the base's, displaced), so that what
+// each point gets is shown to come from that call.
+template <typename S>
+struct OverloadedAtTwo : CountedPositional<S> {
+  Vector3<S> operator()(S t, const Vector3<S>& x) const {
+    return CountedPositional<S>::operator()(t, x) + Vector3<S>::Constant(S(0.25));
+  }
+  void at_two(S, const Vector3<S>&, const Vector3<S>&, Vector3<S>& p, Vector3<S>& q,
+              std::uint32_t&) const {
+    p = q = Vector3<S>::Constant(S(99));
+  }
+  void at_two(int) const {}
+};
+template <typename S>
+struct TemplateAtTwo : CountedPositional<S> {
+  Vector3<S> operator()(S t, const Vector3<S>& x) const {
+    return CountedPositional<S>::operator()(t, x) - Vector3<S>::Constant(S(0.5));
+  }
+  template <class T>
+  void at_two(T, const Vector3<S>&, const Vector3<S>&, Vector3<S>& p, Vector3<S>& q,
+              std::uint32_t&) const {
+    p = q = Vector3<S>::Constant(S(-99));
+  }
+};
+
 TYPED_TEST(WindModelsTest, TwoPointsAtOnceGiveEachPointsWindAndUniformPartsOnce) {
   using S = TypeParam;
   int uniform_calls = 0, positional_calls = 0;
@@ -328,21 +354,22 @@ TYPED_TEST(WindModelsTest, TwoPointsAtOnceGiveEachPointsWindAndUniformPartsOnce)
   EXPECT_FALSE(wa == wb);
   // A source whose at_two is overloaded (or a template) is not taken for
   // one with an at_two: it compiles and is called per point.
-  struct OverloadedAtTwo : CountedPositional<S> {
-    void at_two(S, const Vector3<S>&, const Vector3<S>&, Vector3<S>& p, Vector3<S>& q,
-                std::uint32_t&) const {
-      p = q = Vector3<S>::Constant(S(99));
-    }
-    void at_two(int) const {}
+  static_assert(!detail::has_at_two<OverloadedAtTwo<S>, S>::value, "");
+  static_assert(!detail::has_at_two<TemplateAtTwo<S>, S>::value, "");
+  const auto expect_called_per_point = [&](const auto& source) {
+    positional_calls = 0;
+    wind_at_two(source, t, a, b, wa, wb, flags);
+    EXPECT_EQ(positional_calls, 2);
+    EXPECT_TRUE(wa == source(t, a));
+    EXPECT_TRUE(wb == source(t, b));
+    EXPECT_FALSE(wa == wb);
   };
-  static_assert(!detail::has_at_two<OverloadedAtTwo, S>::value, "");
-  positional_calls = 0;
-  OverloadedAtTwo overloaded;
+  OverloadedAtTwo<S> overloaded;
   overloaded.calls = &positional_calls;
-  wind_at_two(overloaded, t, a, b, wa, wb, flags);
-  EXPECT_EQ(positional_calls, 2);
-  EXPECT_TRUE(wa == overloaded(t, a));
-  EXPECT_TRUE(wb == overloaded(t, b));
+  expect_called_per_point(overloaded);
+  TemplateAtTwo<S> templated;
+  templated.calls = &positional_calls;
+  expect_called_per_point(templated);
   // In a sum: the uniform part once, the other per point, each point's sum
   // the bits of the sum's own call for it.
   uniform_calls = positional_calls = 0;
