@@ -294,8 +294,9 @@ struct CountedPositional {
 };
 
 // Sources whose at_two is overloaded or a template: such an at_two counts
-// as absent. Each has its own call (the base's, displaced), so that what
-// each point gets is shown to come from that call.
+// as absent. Each declares its own call (the base's, displaced), so that
+// the overload or the template is the only reason its at_two is not
+// taken, and what each point gets is shown to come from that call.
 template <typename S>
 struct OverloadedAtTwo : CountedPositional<S> {
   Vector3<S> operator()(S t, const Vector3<S>& x) const {
@@ -306,6 +307,17 @@ struct OverloadedAtTwo : CountedPositional<S> {
     p = q = Vector3<S>::Constant(S(99));
   }
   void at_two(int) const {}
+};
+// The control: the same with a single at_two, which is taken.
+template <typename S>
+struct SingleAtTwo : CountedPositional<S> {
+  Vector3<S> operator()(S t, const Vector3<S>& x) const {
+    return CountedPositional<S>::operator()(t, x) + Vector3<S>::Constant(S(0.25));
+  }
+  void at_two(S, const Vector3<S>&, const Vector3<S>&, Vector3<S>& p, Vector3<S>& q,
+              std::uint32_t&) const {
+    p = q = Vector3<S>::Constant(S(99));
+  }
 };
 template <typename S>
 struct TemplateAtTwo : CountedPositional<S> {
@@ -354,6 +366,7 @@ TYPED_TEST(WindModelsTest, TwoPointsAtOnceGiveEachPointsWindAndUniformPartsOnce)
   EXPECT_FALSE(wa == wb);
   // A source whose at_two is overloaded (or a template) is not taken for
   // one with an at_two: it compiles and is called per point.
+  static_assert(detail::has_at_two<SingleAtTwo<S>, S>::value, "");
   static_assert(!detail::has_at_two<OverloadedAtTwo<S>, S>::value, "");
   static_assert(!detail::has_at_two<TemplateAtTwo<S>, S>::value, "");
   const auto expect_called_per_point = [&](const auto& source) {
@@ -370,6 +383,13 @@ TYPED_TEST(WindModelsTest, TwoPointsAtOnceGiveEachPointsWindAndUniformPartsOnce)
   TemplateAtTwo<S> templated;
   templated.calls = &positional_calls;
   expect_called_per_point(templated);
+  SingleAtTwo<S> single;
+  single.calls = &positional_calls;
+  positional_calls = 0;
+  wind_at_two(single, t, a, b, wa, wb, flags);
+  EXPECT_EQ(positional_calls, 0);
+  EXPECT_TRUE(wa == Vector3<S>::Constant(S(99)));
+  EXPECT_TRUE(wb == Vector3<S>::Constant(S(99)));
   // In a sum: the uniform part once, the other per point, each point's sum
   // the bits of the sum's own call for it.
   uniform_calls = positional_calls = 0;
