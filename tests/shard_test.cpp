@@ -169,6 +169,19 @@ TEST(ShardMerge, RefusesMissingRepeatedAndForeignShardsByName) {
   v.replace(v.find("scalar double"), 13, "scalar float");
   write_text(dir + "/scalar", v);
   expect_refused(merge_cli(dir, {s0, s1, dir + "/scalar"}), "scalar float, not double", dir);
+  // A digest that is not the 16 lowercase hex digits campaigns write (an
+  // escaped one too: read as 16 characters, it held 14 and was written back
+  // so, which the reader then refused).
+  {
+    const std::size_t at = text.find("case_digest ") + std::string("case_digest ").size();
+    for (const char* digest :
+         {"4455b52c2%43979e", "4455B52C2C979E00", "4455b52c2c979e0", "4455b52c2c979e0g"}) {
+      v = text;
+      v.replace(at, 16, digest);
+      write_text(dir + "/digest", v);
+      expect_refused(merge_cli(dir, {s0, s1, dir + "/digest"}), "digest:4: bad case_digest", dir);
+    }
+  }
   // Cut short, altered, not a shard at all, not there.
   write_text(dir + "/cut", text.substr(0, text.size() / 2));
   expect_refused(merge_cli(dir, {s0, s1, dir + "/cut"}), "cut short", dir);

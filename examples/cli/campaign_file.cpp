@@ -225,9 +225,13 @@ bool read_campaign_header_line(int line_no, const std::string& line, const char*
     case 1:
       return one(1) && campaign_unescape(t[1], s.id.case_name) ? true : bad("bad case name");
     case 2:
-      return one(1) && t[1].size() == 16 && campaign_unescape(t[1], s.id.case_digest)
-                 ? true
-                 : bad("bad case_digest");
+      // Written as it is made (campaign_identity): 16 lowercase hex digits,
+      // never escaped, so read only so.
+      if (!one(1) || t[1].size() != 16 ||
+          t[1].find_first_not_of("0123456789abcdef") != std::string::npos)
+        return bad("bad case_digest");
+      s.id.case_digest = t[1];
+      return true;
     case 3:
       return one(1) && campaign_unescape(t[1], s.id.scalar) ? true : bad("bad scalar");
     case 4:
