@@ -16,13 +16,13 @@ if(NOT Boost_FOUND)
 endif()
 
 add_executable(chutedyn_bench step_benchmark.cpp wind_benchmark.cpp integrator_comparison.cpp
-               jitter.cpp two_cores.cpp)
+               jitter.cpp two_cores.cpp lanes_benchmark.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2::Catch2
                       Boost::headers Threads::Threads chutedyn_warnings chutedyn_test_build)
 target_compile_definitions(chutedyn_bench PRIVATE CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # One translation unit: Catch2's and odeint's headers and the simulators the
-# five files share are compiled once (113 s -> 83 s of CPU; bench/RESULTS.md).
+# files share are compiled once (113 s -> 83 s of CPU; bench/RESULTS.md).
 # The deterministic counts come from chutedyn_step_count, built on its own.
 set_target_properties(chutedyn_bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # odeint copies steppers whose scratch std::arrays are not initialised until
@@ -66,6 +66,9 @@ if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
   set_tests_properties(Bench.TwoCoresRuns PROPERTIES
     ENVIRONMENT CHUTEDYN_BENCH_QUICK=1 RUN_SERIAL TRUE TIMEOUT 300
     PASS_REGULAR_EXPRESSION "double, .*results identical: yes")
+  add_test(NAME Bench.LanesRuns COMMAND chutedyn_bench "[lanes]")
+  set_tests_properties(Bench.LanesRuns PROPERTIES
+    PASS_REGULAR_EXPRESSION "one by one .* ns, in 8 lanes .* ns")
   add_test(NAME Bench.JitterRuns COMMAND chutedyn_bench "[jitter]")
   set_tests_properties(Bench.JitterRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "worst: symmetric, decaying, gusts.*\n.*\ndouble" TIMEOUT 300)

@@ -57,6 +57,7 @@ add_executable(chutedyn_tests
   integrator_test.cpp
   kirchhoff_test.cpp
   lamb_test.cpp
+  lanes_test.cpp
   mass_matrix_test.cpp
   nmea_test.cpp
   numerics_test.cpp
@@ -506,6 +507,7 @@ add_executable(chutedyn_fused_tests
   free_fall_test.cpp
   fused_test.cpp
   integrator_test.cpp
+  lanes_test.cpp
   trig_test.cpp)
 target_link_libraries(chutedyn_fused_tests PRIVATE chutedyn_case GTest::gtest_main
                       chutedyn_warnings chutedyn_test_program)

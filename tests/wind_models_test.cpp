@@ -293,22 +293,11 @@ struct CountedPositional {
   }
 };
 
-// Sources whose at_two is overloaded or a template: such an at_two counts
+// A source with a single at_two, which is taken (the control), and
+// sources whose at_two is overloaded or a template: such an at_two counts
 // as absent. Each declares its own call (the base's, displaced), so that
 // the overload or the template is the only reason its at_two is not
 // taken, and what each point gets is shown to come from that call.
-template <typename S>
-struct OverloadedAtTwo : CountedPositional<S> {
-  Vector3<S> operator()(S t, const Vector3<S>& x) const {
-    return CountedPositional<S>::operator()(t, x) + Vector3<S>::Constant(S(0.25));
-  }
-  void at_two(S, const Vector3<S>&, const Vector3<S>&, Vector3<S>& p, Vector3<S>& q,
-              std::uint32_t&) const {
-    p = q = Vector3<S>::Constant(S(99));
-  }
-  void at_two(int) const {}
-};
-// The control: the same with a single at_two, which is taken.
 template <typename S>
 struct SingleAtTwo : CountedPositional<S> {
   Vector3<S> operator()(S t, const Vector3<S>& x) const {
@@ -318,6 +307,12 @@ struct SingleAtTwo : CountedPositional<S> {
               std::uint32_t&) const {
     p = q = Vector3<S>::Constant(S(99));
   }
+};
+// The control with a second at_two beside its first.
+template <typename S>
+struct OverloadedAtTwo : SingleAtTwo<S> {
+  using SingleAtTwo<S>::at_two;
+  void at_two(int) const {}
 };
 template <typename S>
 struct TemplateAtTwo : CountedPositional<S> {

@@ -1,6 +1,7 @@
 // chutedyn's offline analysis, beside the flight umbrella (chutedyn.hpp,
-// which it includes): the linear stability of steady descents and the
-// paper's variable-step mode. Still no heap and no exceptions, but more
+// which it includes): the linear stability of steady descents, the
+// paper's variable-step mode and several drops flown in the lanes of one
+// value (analysis/lanes.hpp). Still no heap and no exceptions, but more
 // stack and time than a flight loop gives (lib/docs/stability.md).
 #ifndef CHUTEDYN_ANALYSIS_HPP
 #define CHUTEDYN_ANALYSIS_HPP
@@ -8,6 +9,7 @@
 #include "chutedyn/chutedyn.hpp"
 
 #include "chutedyn/analysis/eigen_small.hpp"
+#include "chutedyn/analysis/lanes.hpp"
 #include "chutedyn/analysis/stability.hpp"
 #include "chutedyn/analysis/variable_step.hpp"
 

@@ -34,6 +34,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "chutedyn/detail/lane_traits.hpp"
+
 #ifndef CHUTEDYN_FUSED_MULTIPLY_ADD
 #define CHUTEDYN_FUSED_MULTIPLY_ADD (-1)
 #endif
@@ -84,12 +86,12 @@ inline Scalar mul_add(Scalar a, Scalar b, Scalar c) {
 }
 
 namespace detail {
-// mul_add for a scalar b, and for an Eigen vector b (scalar a): a * b + c
+// mul_add for a scalar b (float, double or lanes), and for an Eigen vector b (scalar a): a * b + c
 // as an expression, which only an unfused build may use (a fused one must
 // go component by component to fuse like the targets).
 template <typename Scalar, class T, class U>
 inline auto mul_add_any(Scalar a, const T& b, const U& c) {
-  if constexpr (std::is_arithmetic_v<T>) {
+  if constexpr (std::is_arithmetic_v<T> || LaneTraits<T>::kLanes) {
     return mul_add(a, b, c);
   } else {
     static_assert(!kFusedMultiplyAdd<Scalar>, "whole-vector sums are unfused only");

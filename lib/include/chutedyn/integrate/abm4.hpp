@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/detail/compensated_sum.hpp"
 #include "chutedyn/detail/fused.hpp"
 #include "chutedyn/detail/numerics.hpp"
@@ -144,7 +145,7 @@ class Abm4Stepper {
     }
     // The derivatives were finite, but a state can still overflow (or hold
     // a non-finite component the derivatives do not depend on).
-    if (!std::isfinite(state_sum)) return fail(flags | step_flag::state_not_finite);
+    if (!detail::all_finite(state_sum)) return fail(flags | step_flag::state_not_finite);
     // The newest derivative, at the new state, kept for the steps to come
     // and so tested for non-finite values (the step's other derivatives need
     // no test: one that is not finite makes the state not finite). It goes

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/detail/compensated_sum.hpp"
 #include "chutedyn/integrate/history.hpp"
 #include "chutedyn/integrate/stepper.hpp"
@@ -116,7 +117,7 @@ class Rk4Stepper {
     if ((flags & step_flag::error_mask) != 0u) return fail(flags);
     detail::compensated_add_components(from.y, from.compensation, to.compensation, to.y,
                                        to.compensation);
-    if (!std::isfinite(to.y.sum())) return fail(flags | step_flag::state_not_finite);
+    if (!detail::all_finite(to.y.sum())) return fail(flags | step_flag::state_not_finite);
     const bool restarted = (flags & step_flag::history_restarted) != 0u;
     Vector& f_next = restarted ? k3 : newest_.spare();
     flags |= detail::evaluate_checked(sys, t + h, to.y, f_next);

@@ -44,6 +44,7 @@
 #include <Eigen/Core>
 
 #include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 
 namespace chutedyn {
 
@@ -82,7 +83,7 @@ std::uint32_t evaluate_checked(System& sys, Scalar t, const Vector& y, Vector& f
     return sys(t, y, f, true);
   } else {
     const std::uint32_t flags = sys(t, y, f);
-    return flags | (std::isfinite(f.sum()) ? 0u : step_flag::state_not_finite);
+    return flags | (detail::all_finite(f.sum()) ? 0u : step_flag::state_not_finite);
   }
 }
 }  // namespace detail
