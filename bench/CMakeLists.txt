@@ -30,6 +30,20 @@ set_target_properties(chutedyn_bench PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH
 target_compile_options(chutedyn_bench PRIVATE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized -Wno-maybe-uninitialized>)
 
+# The lanes benchmark again, built for AVX-512 (8 doubles a register) where
+# the compiler targets x86-64: unfused (CHUTEDYN_FUSED_MULTIPLY_ADD=0) and
+# Eigen aligned as in the baseline build, so its drops, one by one and in
+# lanes, are the bits of the baseline build's.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(chutedyn_lanes_avx512 lanes_benchmark_avx512.cpp)
+  target_link_libraries(chutedyn_lanes_avx512 PRIVATE chutedyn_case chutedyn_port Catch2::Catch2
+                        chutedyn_warnings chutedyn_test_build)
+  target_compile_definitions(chutedyn_lanes_avx512 PRIVATE
+    CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHUTEDYN_FUSED_MULTIPLY_ADD=0
+    EIGEN_MAX_ALIGN_BYTES=16)
+  target_compile_options(chutedyn_lanes_avx512 PRIVATE -O3 -mavx512f -mfma)
+endif()
+
 # The soak: 10^8 steps of the reference drops and the energy drift of the
 # conservation case over 10^7 (bench/soak.cpp; CI runs it, RESULTS.md has
 # its figures).
@@ -69,6 +83,13 @@ if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
   add_test(NAME Bench.LanesRuns COMMAND chutedyn_bench "[lanes]")
   set_tests_properties(Bench.LanesRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "one by one .* ns, in 8 lanes .* ns")
+  if(TARGET chutedyn_lanes_avx512)
+    add_test(NAME Bench.LanesAvx512Runs COMMAND sh -c
+             "grep -qw avx512f /proc/cpuinfo || { echo 'skipped: no avx512f'; exit 77; }; exec \"$0\" '[lanes]'"
+             $<TARGET_FILE:chutedyn_lanes_avx512>)
+    set_tests_properties(Bench.LanesAvx512Runs PROPERTIES SKIP_RETURN_CODE 77
+      PASS_REGULAR_EXPRESSION "one by one .* ns, in 8 lanes .* ns")
+  endif()
   add_test(NAME Bench.JitterRuns COMMAND chutedyn_bench "[jitter]")
   set_tests_properties(Bench.JitterRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "worst: symmetric, decaying, gusts.*\n.*\ndouble" TIMEOUT 300)

@@ -9,9 +9,12 @@
 #include <cstring>
 #include <limits>
 
+#include "chutedyn/analysis/lane_drops.hpp"
 #include "chutedyn/analysis/lanes.hpp"
 #include "chutedyn/integrate/abm4.hpp"
 #include "chutedyn/integrate/rk4.hpp"
+#include "chutedyn/model/model.hpp"
+#include "test_support.hpp"
 
 namespace {
 using namespace chutedyn;
@@ -73,9 +76,9 @@ TYPED_TEST(LanesTest, EveryOperationIsTheElementsOperationLaneByLane) {
     EXPECT_TRUE(lane_same_bits(angle[i], T(std::atan2(x, y)))) << i;
     EXPECT_TRUE(lane_same_bits(signed_magnitude[i], T(std::copysign(x, y)))) << i;
     EXPECT_TRUE(lane_same_bits(accumulated[i], T((((x + y) * z) - x) / y))) << i;
-    EXPECT_EQ(less.m[i], x < y) << i;
-    EXPECT_EQ(greater_equal.m[i], x >= y) << i;
-    EXPECT_EQ(equal.m[i], x == y) << i;
+    EXPECT_EQ(less[i], x < y) << i;
+    EXPECT_EQ(greater_equal[i], x >= y) << i;
+    EXPECT_EQ(equal[i], x == y) << i;
     EXPECT_TRUE(lane_same_bits(chosen[i], x < y ? x : y)) << i;
   }
   // Constants are every lane's.
@@ -101,7 +104,7 @@ TYPED_TEST(LanesTest, MasksSayAnyAndAllAndFinitenessIsEveryLanes) {
   x.set(bad, std::numeric_limits<T>::quiet_NaN());
   const auto finite = isfinite(x);
   for (int i = 0; i < L::kWidth; ++i)
-    EXPECT_EQ(finite.m[i], i != bad) << i;
+    EXPECT_EQ(finite[i], i != bad) << i;
   EXPECT_FALSE(detail::all_finite(x));
   EXPECT_FALSE(detail::all_finite(x[bad]));
   EXPECT_TRUE(any_lane(!finite));
@@ -233,6 +236,256 @@ TYPED_TEST(LanesTest, ALaneStepFailsWhereItsFirstDivergingDropFails) {
   const int steps = lane_fly_and_compare<Abm4, L>(k, c, 2000);
   EXPECT_GT(steps, 4);  // past the start-up
   EXPECT_LT(steps, 2000);
+}
+
+// --- The paper's model in lanes -------------------------------------------
+
+// A drop's model bound to its wind, as a stepper's system.
+template <class S, class Wind>
+struct LaneModelSystem {
+  const Model<S, PaperModel>* model;
+  Wind wind;
+  std::uint32_t operator()(S t, const StateVector<S>& y, StateVector<S>& dydt) const {
+    Diagnostics<S> diag;
+    return model->derivatives(t, y, wind, dydt, diag);
+  }
+};
+
+// W dispersed drops of a reference case: lane l's masses, lengths, payload
+// drag and table columns scaled by a few per cent per lane.
+template <class L>
+struct LaneDrops {
+  using T = typename L::Element;
+  static constexpr int W = L::kWidth;
+  Parameters<T> params[W];
+  AeroTableData<T> tables[W];
+  Model<T, PaperModel> models[W];
+  Parameters<L> lane_params;
+  AeroTableData<L> lane_table;
+  Model<L, PaperModel> lane_model;
+
+  // uneven: odd lanes' tables have one angle moved by half a degree (not
+  // uniform: searched, not indexed), even lanes' stay uniform.
+  explicit LaneDrops(const char* file, bool uneven = false) {
+    const auto& ref = test::lasting_reference<T>(file);
+    const AeroTableData<T>* table_views[W];
+    for (int l = 0; l < W; ++l) {
+      const T f = T(1) + T(0.02) * T(l);
+      Parameters<T>& p = params[l];
+      p = ref.params;
+      p.payload.mass_kg *= f;
+      p.canopy.mass_kg *= T(2) - f;
+      p.payload.distance_m *= f;
+      p.payload.drag_coefficient *= T(2) - f;
+      p.canopy.inertia_equatorial_kg_m2 *= f;
+      AeroTableData<T>& t = tables[l];
+      for (std::size_t i = 0; i < ref.table.count; ++i)
+        EXPECT_EQ(t.add_point(ref.table.alpha_rad[i] +
+                                  (uneven && l % 2 == 1 && i == 3 ? deg_to_rad(T(0.5)) : T(0)),
+                              ref.table.cl[i] * f, ref.table.cd[i] * (T(2) - f),
+                              ref.table.cm_apex[i] * f),
+                  Status::ok);
+      EXPECT_EQ(models[l].init(p, t), Status::ok);
+      table_views[l] = &tables[l];
+    }
+    EXPECT_EQ(pack_lanes(params, lane_params), Status::ok);
+    EXPECT_EQ(pack_lanes(table_views, lane_table), Status::ok);
+    EXPECT_EQ(lane_model.init(lane_params, lane_table), Status::ok);
+    for (int l = 0; l < W; ++l)
+      EXPECT_EQ(lane_model.canopy().table().uniform()[l], models[l].canopy().table().uniform());
+  }
+};
+
+// A state per lane from a small deterministic generator: ordinary flight,
+// and (every few) a lane near theta = 90 deg, one rising through the air
+// (alpha past the table) and one in purely axial flow (s_c = 0).
+template <class T>
+StateVector<T> lane_state(std::uint32_t& seed, int kind) {
+  const auto next = [&seed](double lo, double hi) {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<T>(lo + (hi - lo) * double(seed >> 8) / double(1u << 24));
+  };
+  StateVector<T> y;
+  y << next(-3, 3), next(-3, 3), next(5, 30), next(-1, 1), next(-1, 1), next(-0.5, 0.5),
+      next(-0.8, 0.8), next(-0.8, 0.8), next(-3, 3), next(-50, 50), next(-50, 50), next(-2000, 0);
+  if (kind == 1) y(state::theta) = kPi<T> / T(2) - T(1e-7);  // singular in float and double
+  if (kind == 2) y(state::w) = -next(5, 30);                 // alpha past the last angle
+  if (kind == 3) y(state::u) = y(state::v) = T(0);           // axial flow
+  return y;
+}
+
+template <class L, class Wind, class LaneWind>
+void lane_expect_derivatives_match(const LaneDrops<L>& d, const Wind (&winds)[L::kWidth],
+                                   const LaneWind& lane_wind) {
+  using T = typename L::Element;
+  std::uint32_t seed = 12345u;
+  std::uint32_t seen = 0;
+  for (int n = 0; n < 200; ++n) {
+    StateVector<L> y;
+    StateVector<T> ys[L::kWidth];
+    for (int l = 0; l < L::kWidth; ++l) {
+      ys[l] = lane_state<T>(seed, (n + l) % 7 < 4 ? (n + l) % 7 : 0);
+      set_lane(y, l, ys[l]);
+    }
+    const T t = T(0.01) * T(n);
+    StateVector<L> dydt;
+    Diagnostics<L> diag;
+    const std::uint32_t flags = d.lane_model.derivatives(L(t), y, lane_wind, dydt, diag);
+    std::uint32_t any_flags = 0;
+    for (int l = 0; l < L::kWidth; ++l) {
+      StateVector<T> expected;
+      Diagnostics<T> expected_diag;
+      any_flags |= d.models[l].derivatives(t, ys[l], winds[l], expected, expected_diag);
+      const StateVector<T> got = lane_of(dydt, l);
+      for (int i = 0; i < kStateSize; ++i)
+        EXPECT_TRUE(lane_same_bits(got(i), expected(i))) << n << " lane " << l << " i " << i;
+      EXPECT_TRUE(lane_same_bits(diag.alpha_c_rad[l], expected_diag.alpha_c_rad)) << n;
+      EXPECT_TRUE(lane_same_bits(diag.force_body_n(2)[l], expected_diag.force_body_n(2))) << n;
+    }
+    EXPECT_EQ(flags, any_flags) << n;
+    seen |= flags;
+  }
+  // The states reached the singularity and the mirrored table.
+  EXPECT_NE(seen & step_flag::euler_singularity, 0u);
+  EXPECT_NE(seen & step_flag::table_range_left, 0u);
+}
+
+TYPED_TEST(LanesTest, PaperModelDerivativesAreEachDropsOwn) {
+  using L = TypeParam;
+  using T = typename L::Element;
+  for (const char* file : {"aeroconical-still-air.json", "flat-circular-still-air.json"}) {
+    for (const bool uneven : {false, true}) {
+      const LaneDrops<L> d(file, uneven);
+      EXPECT_EQ(d.lane_model.canopy().table().uniform()[0], true);
+      if (uneven && L::kWidth > 1) {
+        EXPECT_EQ(d.lane_model.canopy().table().uniform()[1], false);
+      }
+      StillAir<T> still[L::kWidth];
+      lane_expect_derivatives_match(d, still, StillAir<L>());
+      SteadyWind<T> steady[L::kWidth];
+      SteadyWind<L> lane_steady;
+      for (int l = 0; l < L::kWidth; ++l) {
+        steady[l].velocity_earth_m_s = Vector3<T>(T(3) + T(l), T(-2) * T(l), T(0.5));
+        for (int i = 0; i < 3; ++i)
+          lane_steady.velocity_earth_m_s(i).set(l, steady[l].velocity_earth_m_s(i));
+      }
+      lane_expect_derivatives_match(d, steady, lane_steady);
+    }
+  }
+}
+
+TYPED_TEST(LanesTest, SinesAndCosinesInLanesAreTheScalarOnesAlsoBeyondTheDirectRange) {
+  using L = TypeParam;
+  using T = typename L::Element;
+  // Every lane in the direct range, then the last lane beyond it (the C
+  // library's there, and every other lane still its own direct value).
+  for (const T far : {T(0.3), T(2) * trig::sincos_direct_limit<T>}) {
+    L x0 = lane_values<L>(2), x1 = lane_values<L>(5), x2 = lane_values<L>(8);
+    x2.set(L::kWidth - 1, far);
+    L s0, c0, s1, c1, s2, c2;
+    trig::sincos3(x0, x1, x2, s0, c0, s1, c1, s2, c2);
+    L s, c;
+    trig::sincos(x2, s, c);
+    for (int l = 0; l < L::kWidth; ++l) {
+      T es[3], ec[3];
+      trig::sincos3(x0[l], x1[l], x2[l], es[0], ec[0], es[1], ec[1], es[2], ec[2]);
+      EXPECT_TRUE(lane_same_bits(s0[l], es[0]) && lane_same_bits(c0[l], ec[0])) << l;
+      EXPECT_TRUE(lane_same_bits(s1[l], es[1]) && lane_same_bits(c1[l], ec[1])) << l;
+      EXPECT_TRUE(lane_same_bits(s2[l], es[2]) && lane_same_bits(c2[l], ec[2])) << l;
+      T one_s, one_c;
+      trig::sincos(x2[l], one_s, one_c);
+      EXPECT_TRUE(lane_same_bits(s[l], one_s) && lane_same_bits(c[l], one_c)) << l;
+    }
+  }
+  // The incidence, across its octants.
+  const L y = abs(lane_values<L>(1)), x = lane_values<L>(4);
+  const L a = trig::incidence(y, x);
+  for (int l = 0; l < L::kWidth; ++l)
+    EXPECT_TRUE(lane_same_bits(a[l], trig::incidence(y[l], x[l]))) << l;
+}
+
+TYPED_TEST(LanesTest, PaperModelDropsFlownInLanesAreEachDropFlownAlone) {
+  using L = TypeParam;
+  using T = typename L::Element;
+  constexpr int W = L::kWidth;
+  const LaneDrops<L> d("aeroconical-still-air.json");
+  const auto& ref = test::lasting_reference<T>("aeroconical-still-air.json");
+  LaneModelSystem<L, StillAir<L>> lane_sys{&d.lane_model, {}};
+  Abm4Stepper<L, kStateSize> lane_stepper;
+  StepPoint<L, kStateSize> lane_point, lane_next;
+  LaneModelSystem<T, StillAir<T>> sys[W] = {};
+  Abm4Stepper<T, kStateSize> stepper[W];
+  StepPoint<T, kStateSize> point[W], next[W];
+  for (int l = 0; l < W; ++l) {
+    sys[l] = {&d.models[l], {}};
+    point[l].y = ref.initial.to_vector();
+    point[l].y(state::theta) += T(0.01) * T(l);  // each drop released a little differently
+    set_lane(lane_point.y, l, point[l].y);
+    EXPECT_EQ(stepper[l].start(sys[l], T(0), point[l].y), 0u);
+  }
+  EXPECT_EQ(lane_stepper.start(lane_sys, L(T(0)), lane_point.y), 0u);
+  const T h = T(0.01);
+  for (int n = 0; n < 2000; ++n) {  // 20 s of descent
+    const T t = T(n) * h;
+    std::uint32_t any_flags = 0;
+    for (int l = 0; l < W; ++l) {
+      any_flags |= stepper[l].step(sys[l], t, h, point[l], next[l]);
+      point[l] = next[l];
+    }
+    const std::uint32_t flags = lane_stepper.step(lane_sys, L(t), L(h), lane_point, lane_next);
+    ASSERT_EQ(flags, any_flags) << n;
+    ASSERT_EQ(flags & step_flag::error_mask, 0u) << n;
+    lane_point = lane_next;
+    for (int l = 0; l < W; ++l) {
+      const StateVector<T> y = lane_of(lane_point.y, l);
+      for (int i = 0; i < kStateSize; ++i)
+        ASSERT_TRUE(lane_same_bits(y(i), point[l].y(i))) << "step " << n << " lane " << l;
+    }
+  }
+  // They fell, and (released differently) apart.
+  EXPECT_GT(point[0].y(state::z1) - ref.initial.to_vector()(state::z1), T(50));
+  if (W > 1) {
+    EXPECT_NE(point[0].y(state::theta), point[W - 1].y(state::theta));
+  }
+}
+
+TYPED_TEST(LanesTest, DropsThatDifferInWhatLanesShareAreRefusedByName) {
+  using L = TypeParam;
+  using T = typename L::Element;
+  constexpr int W = L::kWidth;
+  const auto& ref = test::lasting_reference<T>("aeroconical-still-air.json");
+  Parameters<T> params[W];
+  for (auto& p : params)
+    p = ref.params;
+  Parameters<L> packed;
+  ASSERT_EQ(pack_lanes(params, packed), Status::ok);
+  // A drop in the lanes that is not valid on its own: the packed model
+  // refuses it with the field's own status, as that drop's model does.
+  params[W - 1].payload.mass_kg = T(-1);
+  Model<T, PaperModel> alone;
+  const Status own = alone.init(params[W - 1], ref.table);
+  EXPECT_NE(own, Status::ok);
+  ASSERT_EQ(pack_lanes(params, packed), Status::ok);
+  const AeroTableData<T>* views[W];
+  for (auto& v : views)
+    v = &ref.table;
+  AeroTableData<L> table;
+  ASSERT_EQ(pack_lanes(views, table), Status::ok);
+  Model<L, PaperModel> model;
+  EXPECT_EQ(model.init(packed, table), own);
+  params[W - 1] = ref.params;
+  if (W > 1) {
+    // An enumeration that differs between lanes, and tables of two lengths.
+    params[W - 1].environment.atmosphere = AtmosphereModel::us1976;
+    const Parameters<L> before = packed;
+    EXPECT_EQ(pack_lanes(params, packed), Status::lanes_configuration_differs);
+    EXPECT_TRUE(lane_same_bits(before.payload.mass_kg[0], packed.payload.mass_kg[0]));
+    AeroTableData<T> shorter;
+    ASSERT_EQ(shorter.add_point(T(0), T(0), T(0.8), T(0)), Status::ok);
+    ASSERT_EQ(shorter.add_point(kPi<T> / T(2), T(0), T(0.3), T(0)), Status::ok);
+    views[W - 1] = &shorter;
+    EXPECT_EQ(pack_lanes(views, table), Status::lanes_configuration_differs);
+  }
 }
 
 }  // namespace

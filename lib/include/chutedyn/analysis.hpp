@@ -9,6 +9,7 @@
 #include "chutedyn/chutedyn.hpp"
 
 #include "chutedyn/analysis/eigen_small.hpp"
+#include "chutedyn/analysis/lane_drops.hpp"
 #include "chutedyn/analysis/lanes.hpp"
 #include "chutedyn/analysis/stability.hpp"
 #include "chutedyn/analysis/variable_step.hpp"

@@ -276,7 +276,9 @@ inline constexpr int z1 = 12;
   X(GEODETIC_INVALID, geodetic_invalid, 85, "geodetic position: latitude in [-90, 90] deg, longitude in [-180, 180] deg, height in [-10, 1000] km, finite; an ECEF point more than 100 km from the centre") \
   /* The unsteady damping term (model/parameters.hpp) */ \
   X(CANOPY_PITCH_DAMPING_INVALID, canopy_pitch_damping_invalid, 86, "canopy pitch_damping (C_mq) must be finite") \
-  X(PITCH_DAMPING_NOT_IN_MODEL, pitch_damping_not_in_model, 87, "canopy.pitch_damping (C_mq) is not 0 but the simulator's model has no damping term (model/options.hpp)")
+  X(PITCH_DAMPING_NOT_IN_MODEL, pitch_damping_not_in_model, 87, "canopy.pitch_damping (C_mq) is not 0 but the simulator's model has no damping term (model/options.hpp)") \
+  /* Drops flown in lanes (analysis/lane_drops.hpp) */ \
+  X(LANES_CONFIGURATION_DIFFERS, lanes_configuration_differs, 88, "lanes: the drops packed into one value differ in what every lane shares (an enumeration, a switch or the table's length)")
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */
 
@@ -645,22 +647,37 @@ void sincos_turn(Scalar u, Scalar& sin_out, Scalar& cos_out) {
 #endif  // CHUTEDYN_DETERMINISTIC_MATH_HPP
 
 // ---- chutedyn/detail/lane_traits.hpp ----
-// What the integrator needs to know of its scalar to step several drops at
-// once in the lanes of one value (analysis/lanes.hpp): for float and double,
-// one lane. A lane type specialises LaneTraits.
+// What the core asks of its scalar so that the same code flies one drop in
+// float or double and several at once in the lanes of one value
+// (analysis/lanes.hpp, which specialises LaneTraits). For float and double
+// everything here is the plain operation: one lane.
+//
+// A comparison of lanes is a mask. The core says what a mask means where
+// it branches: choose (lane by lane), every (a check that must hold in
+// every lane), flag_if (a step flag raised if any lane raises it), and
+// map (a function that is scalar inside: called per lane).
 #ifndef CHUTEDYN_DETAIL_LANE_TRAITS_HPP
 #define CHUTEDYN_DETAIL_LANE_TRAITS_HPP
 
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
-namespace chutedyn::detail {
+namespace chutedyn {
+
+namespace detail {
 
 template <class S>
 struct LaneTraits {
   static constexpr bool kLanes = false;
   static constexpr int kWidth = 1;
   using Element = S;
+  using Mask = bool;
   static bool all_finite(S x) { return std::isfinite(x); }
+  static S choose(bool m, S a, S b) { return m ? a : b; }
+  static bool all_true() { return true; }
+  static Element get(S x, int /*lane*/) { return x; }
+  static void set(S& x, int /*lane*/, Element v) { x = v; }
 };
 
 // True if every lane of x is finite (x itself, for float and double).
@@ -669,7 +686,87 @@ inline bool all_finite(const S& x) {
   return LaneTraits<S>::all_finite(x);
 }
 
-}  // namespace chutedyn::detail
+}  // namespace detail
+
+// The scalar's mask: bool for float and double.
+template <class S>
+using MaskOf = typename detail::LaneTraits<S>::Mask;
+
+// m ? a : b, lane by lane; both a and b are evaluated.
+template <class S>
+inline S choose(const MaskOf<S>& m, const S& a, const S& b) {
+  return detail::LaneTraits<S>::choose(m, a, b);
+}
+
+// m ? a() : b(): for float and double only the chosen one is evaluated (a
+// division on the path not taken is then not done: the compiler may not
+// speculate it, -ftrapping-math), for lanes both, chosen lane by lane.
+template <class M, class A, class B>
+inline auto choose_lazy(const M& m, A a, B b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return m ? a() : b();
+  } else {
+    return choose(m, a(), b());
+  }
+}
+
+// A scalar function called on each lane's values: f(x...) for float and
+// double, lane l of the result f(x_l...) for lanes.
+template <class S, class F, class... A>
+inline S map_lanes(F f, const S& x, const A&... rest) {
+  if constexpr (detail::LaneTraits<S>::kLanes) {
+    using T = typename detail::LaneTraits<S>::Element;
+    S r = x;
+    for (int l = 0; l < detail::LaneTraits<S>::kWidth; ++l)
+      detail::LaneTraits<S>::set(r, l,
+                                 static_cast<T>(f(detail::LaneTraits<S>::get(x, l),
+                                                  detail::LaneTraits<S>::get(rest, l)...)));
+    return r;
+  } else {
+    return f(x, rest...);
+  }
+}
+
+namespace detail {
+// True if m holds in every lane (m itself for float and double): a check.
+template <class M>
+inline bool every(const M& m) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return m;
+  } else {
+    return all_lanes(m);
+  }
+}
+// True if m holds in any lane.
+template <class M>
+inline bool any(const M& m) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return m;
+  } else {
+    return any_lane(m);
+  }
+}
+// a and b, lane by lane.
+template <class M>
+inline M both(const M& a, const M& b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return a && b;
+  } else {
+    return a & b;
+  }
+}
+// bit if m holds in any lane.
+template <class M>
+inline std::uint32_t flag_if(const M& m, std::uint32_t bit) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return m ? bit : 0u;
+  } else {
+    return any_lane(m) ? bit : 0u;
+  }
+}
+}  // namespace detail
+
+}  // namespace chutedyn
 
 #endif  // CHUTEDYN_DETAIL_LANE_TRAITS_HPP
 
@@ -969,36 +1066,39 @@ struct SincosTable<double> {
 
 namespace chutedyn::trig {
 
-// atan2(y, x) for y >= 0 (not NaN), in [0, pi]; 0 when both are zero.
+// atan2(y, x) for y >= 0 (not NaN), in [0, pi]; 0 when both are zero. In
+// lanes (analysis/lanes.hpp), lane by lane the same operations.
 template <typename Scalar>
 inline Scalar incidence(Scalar y, Scalar x) {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
-  constexpr Scalar pi = static_cast<Scalar>(3.14159265358979323846264338327950288);
-  constexpr Scalar quarter_pi = static_cast<Scalar>(0.785398163397448309615660845819875721);
-  constexpr Scalar half_pi = static_cast<Scalar>(1.57079632679489661923132169163975144);
-  constexpr Scalar tan_eighth_pi = static_cast<Scalar>(0.414213562373095048801688724209698079);
+  using E = typename chutedyn::detail::LaneTraits<Scalar>::Element;
+  static_assert(std::is_same_v<E, float> || std::is_same_v<E, double>, "float or double");
+  const Scalar pi(static_cast<E>(3.14159265358979323846264338327950288));
+  const Scalar quarter_pi(static_cast<E>(0.785398163397448309615660845819875721));
+  const Scalar half_pi(static_cast<E>(1.57079632679489661923132169163975144));
+  const Scalar tan_eighth_pi(static_cast<E>(0.414213562373095048801688724209698079));
   // Hart et al. 5077: atan t = t P(t^2) / Q(t^2) on |t| <= tan(pi/8).
-  constexpr Scalar p4 = Scalar(16.1536412982230228262), p3 = Scalar(268.42548195503973794141),
-                   p2 = Scalar(1153.0293515404850115428136),
-                   p1 = Scalar(1780.40631643319697105464587),
-                   p0 = Scalar(896.78597403663861959987488);
-  constexpr Scalar q4 = Scalar(58.95697050844462222791), q3 = Scalar(536.265374031215315104235),
-                   q2 = Scalar(1666.7838148816337184521798),
-                   q1 = Scalar(2079.33497444540981287275926),
-                   q0 = Scalar(896.78597403663861962481162);
-  const Scalar ax = std::abs(x);
-  const bool steep = y > ax;  // beyond pi/4 from the axis: atan = pi/2 - atan(1/a)
-  const Scalar num = steep ? ax : y;
-  const Scalar den = steep ? y : ax;
-  const Scalar a = den > Scalar(0) ? num / den : Scalar(0);  // [0, 1]
-  const bool upper = a > tan_eighth_pi;
-  const Scalar t = upper ? (a - Scalar(1)) / (a + Scalar(1)) : a;
+  const Scalar p4(E(16.1536412982230228262)), p3(E(268.42548195503973794141)),
+      p2(E(1153.0293515404850115428136)), p1(E(1780.40631643319697105464587)),
+      p0(E(896.78597403663861959987488));
+  const Scalar q4(E(58.95697050844462222791)), q3(E(536.265374031215315104235)),
+      q2(E(1666.7838148816337184521798)), q1(E(2079.33497444540981287275926)),
+      q0(E(896.78597403663861962481162));
+  using std::abs;
+  const Scalar ax = abs(x);
+  const MaskOf<Scalar> steep = y > ax;  // beyond pi/4 from the axis: atan = pi/2 - atan(1/a)
+  const Scalar num = choose(steep, ax, y);
+  const Scalar den = choose(steep, y, ax);
+  const Scalar a = choose_lazy(
+      den > Scalar(0), [&] { return num / den; }, [] { return Scalar(0); });  // [0, 1]
+  const MaskOf<Scalar> upper = a > tan_eighth_pi;
+  const Scalar t = choose_lazy(
+      upper, [&] { return (a - Scalar(1)) / (a + Scalar(1)); }, [&] { return a; });
   const Scalar t2 = t * t;
   const Scalar p = mul_add(mul_add(mul_add(mul_add(p4, t2, p3), t2, p2), t2, p1), t2, p0);
   const Scalar q = mul_add(mul_add(mul_add(mul_add(t2 + q4, t2, q3), t2, q2), t2, q1), t2, q0);
-  const Scalar atan_a = (upper ? quarter_pi : Scalar(0)) + t * p / q;
-  const Scalar first = steep ? half_pi - atan_a : atan_a;  // atan(y / |x|), [0, pi/2]
-  return x < Scalar(0) ? pi - first : first;
+  const Scalar atan_a = choose(upper, quarter_pi, Scalar(0)) + t * p / q;
+  const Scalar first = choose(steep, half_pi - atan_a, atan_a);  // atan(y / |x|), [0, pi/2]
+  return choose(x < Scalar(0), pi - first, first);
 }
 
 // Largest |x| that sincos() reduces itself: below it k (the multiple of
@@ -1050,18 +1150,19 @@ template <typename Scalar>
 // the exact value for |x| <= pi/4 and within one epsilon absolute beyond,
 // over the direct range (tests/trig_test.cpp).
 namespace detail {
-// sincos() within the direct range, |x| <= sincos_direct_limit.
+// sincos() within the direct range, |x| <= sincos_direct_limit (in lanes:
+// every lane's |x|; the table entries are then gathered lane by lane).
 template <typename Scalar>
 inline void sincos_direct(Scalar x, Scalar& sin_x, Scalar& cos_x) {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>, "float or double");
-  constexpr bool is_float = std::is_same_v<Scalar, float>;
-  constexpr Scalar thirty_two_over_pi = static_cast<Scalar>(10.18591635788130148920856);
-  constexpr Scalar round_magic = is_float ? Scalar(12582912.0) : Scalar(6755399441055744.0);
-  constexpr Scalar part1 = is_float ? Scalar(0.09814453125) : Scalar(0.09817477036267518997192383);
-  constexpr Scalar part2 =
-      is_float ? Scalar(3.02791595458984375e-5) : Scalar(6.200584880614035121482175e-11);
-  constexpr Scalar part3 =
-      is_float ? Scalar(-3.998486519662947102915496e-8) : Scalar(-7.610657361233728630531471e-20);
+  using E = typename chutedyn::detail::LaneTraits<Scalar>::Element;
+  static_assert(std::is_same_v<E, float> || std::is_same_v<E, double>, "float or double");
+  constexpr bool is_float = std::is_same_v<E, float>;
+  const Scalar thirty_two_over_pi(static_cast<E>(10.18591635788130148920856));
+  const Scalar round_magic(is_float ? E(12582912.0) : E(6755399441055744.0));
+  const Scalar part1(is_float ? E(0.09814453125) : E(0.09817477036267518997192383));
+  const Scalar part2(is_float ? E(3.02791595458984375e-5) : E(6.200584880614035121482175e-11));
+  const Scalar part3(is_float ? E(-3.998486519662947102915496e-8)
+                              : E(-7.610657361233728630531471e-20));
   const Scalar k = mul_add(x, thirty_two_over_pi, round_magic) - round_magic;
   // k part1 and k part2 are exact, and so are the first two differences.
   const Scalar r = mul_add(-k, part3, (x - k * part1) - k * part2);
@@ -1071,35 +1172,50 @@ inline void sincos_direct(Scalar x, Scalar& sin_x, Scalar& cos_x) {
     // sp: one coefficient, fitted for the least largest relative error of
     // sin r on |r| <= 0.04912 (8.3e-9, 0.14 ulp); cos r - 1: Taylor's
     // -r^2/2 + r^4/24 (remainder 2e-11).
-    sp = Scalar(-0.16665001213550568);
-    cm = r2 * mul_add(r2, Scalar(1.0 / 24), Scalar(-0.5));
+    sp = Scalar(E(-0.16665001213550568));
+    cm = r2 * mul_add(r2, Scalar(E(1.0 / 24)), Scalar(E(-0.5)));
   } else {
     // sp: a Chebyshev fit in r^2 on |r| <= 0.04912 (mpmath chebyfit), sin r
     // within 2.9e-18 relative (0.03 ulp), a term shorter than Taylor's;
     // cos r - 1: Taylor's to r^8 (remainder 2.7e-20; the fit a term
     // shorter, 2.6e-17, made sincos 2.26 ulp off near zero).
-    sp = mul_add(
-        r2,
-        mul_add(r2, Scalar(-0.0001984027252196466967344571), Scalar(0.00833333332430974722980623)),
-        Scalar(-0.166666666666665457119388));
+    sp = mul_add(r2,
+                 mul_add(r2, Scalar(E(-0.0001984027252196466967344571)),
+                         Scalar(E(0.00833333332430974722980623))),
+                 Scalar(E(-0.166666666666665457119388)));
     cm = r2 * mul_add(r2,
-                      mul_add(r2, mul_add(r2, Scalar(1.0 / 40320), Scalar(-1.0 / 720)),
-                              Scalar(1.0 / 24)),
-                      Scalar(-0.5));
+                      mul_add(r2, mul_add(r2, Scalar(E(1.0 / 40320)), Scalar(E(-1.0 / 720))),
+                              Scalar(E(1.0 / 24))),
+                      Scalar(E(-0.5)));
   }
   const Scalar sin_r = mul_add(r * r2, sp, r);
   // k fits the conversion (|k| < 2^17); its two's complement modulo 64 is
   // j's index also for negative k.
-  const auto j = static_cast<std::uint32_t>(static_cast<std::int32_t>(k)) & 63u;
-  const Scalar* entry = detail::SincosTable<Scalar>::value[j];
-  const Scalar table_sin = entry[0], table_cos = entry[1];
+  Scalar table_sin, table_cos;
+  if constexpr (chutedyn::detail::LaneTraits<Scalar>::kLanes) {
+    using L = chutedyn::detail::LaneTraits<Scalar>;
+    table_sin = table_cos = k;
+    for (int l = 0; l < L::kWidth; ++l) {
+      const auto j = static_cast<std::uint32_t>(static_cast<std::int32_t>(L::get(k, l))) & 63u;
+      L::set(table_sin, l, detail::SincosTable<E>::value[j][0]);
+      L::set(table_cos, l, detail::SincosTable<E>::value[j][1]);
+    }
+  } else {
+    const auto j = static_cast<std::uint32_t>(static_cast<std::int32_t>(k)) & 63u;
+    const Scalar* entry = detail::SincosTable<Scalar>::value[j];
+    table_sin = entry[0];
+    table_cos = entry[1];
+  }
   sin_x = table_sin + mul_add(table_sin, cm, table_cos * sin_r);
   cos_x = table_cos + mul_add(table_cos, cm, -(table_sin * sin_r));
 }
 
+// In lanes: every lane's.
 template <typename Scalar>
 bool in_sincos_direct_range(Scalar x) {
-  return std::abs(x) <= sincos_direct_limit<Scalar>;  // false for NaN
+  using E = typename chutedyn::detail::LaneTraits<Scalar>::Element;
+  using std::abs;
+  return chutedyn::detail::every(abs(x) <= Scalar(sincos_direct_limit<E>));  // false for NaN
 }
 }  // namespace detail
 
@@ -1107,6 +1223,15 @@ template <typename Scalar>
 inline void sincos(Scalar x, Scalar& sin_x, Scalar& cos_x) {
   if (detail::in_sincos_direct_range(x)) {
     detail::sincos_direct(x, sin_x, cos_x);
+  } else if constexpr (chutedyn::detail::LaneTraits<Scalar>::kLanes) {
+    // A lane beyond the direct range: each lane as it would be alone.
+    using L = chutedyn::detail::LaneTraits<Scalar>;
+    for (int l = 0; l < L::kWidth; ++l) {
+      typename L::Element s_l, c_l;
+      sincos(L::get(x, l), s_l, c_l);
+      L::set(sin_x, l, s_l);
+      L::set(cos_x, l, c_l);
+    }
   } else {
     const detail::SinCos<Scalar> r = detail::sincos_library(x);
     sin_x = r.sin_x;
@@ -1530,9 +1655,23 @@ ApparentMassCoefficients<Scalar> lamb_closed_form(Scalar beta) {
 // only; returns zeros for beta outside (0, 1].
 template <typename Scalar>
 ApparentMassCoefficients<Scalar> lamb_coefficients(Scalar beta) {
-  if (!(beta > Scalar(0) && beta <= Scalar(1))) return ApparentMassCoefficients<Scalar>{};
-  const Scalar e2 = (Scalar(1) - beta) * (Scalar(1) + beta);
-  return e2 < Scalar(0.5) ? detail::lamb_series(e2) : detail::lamb_closed_form(beta);
+  if constexpr (detail::LaneTraits<Scalar>::kLanes) {
+    // Lane by lane, each the scalar coefficients.
+    using L = detail::LaneTraits<Scalar>;
+    ApparentMassCoefficients<Scalar> k{};
+    for (int l = 0; l < L::kWidth; ++l) {
+      const auto one = lamb_coefficients(L::get(beta, l));
+      L::set(k.k1, l, one.k1);
+      L::set(k.k3, l, one.k3);
+      L::set(k.k1p, l, one.k1p);
+      L::set(k.k3p, l, one.k3p);
+    }
+    return k;
+  } else {
+    if (!(beta > Scalar(0) && beta <= Scalar(1))) return ApparentMassCoefficients<Scalar>{};
+    const Scalar e2 = (Scalar(1) - beta) * (Scalar(1) + beta);
+    return e2 < Scalar(0.5) ? detail::lamb_series(e2) : detail::lamb_closed_form(beta);
+  }
 }
 
 }  // namespace chutedyn
@@ -1737,14 +1876,15 @@ constexpr bool passes(ParameterCheck check, const T& value) {
     return true;
   } else {
     switch (check) {
+      // In lanes: in every lane.
       case ParameterCheck::POSITIVE:
-        return std::isfinite(value) && value > T(0);
+        return detail::all_finite(value) && detail::every(value > T(0));
       case ParameterCheck::NON_NEGATIVE:
-        return std::isfinite(value) && value >= T(0);
+        return detail::all_finite(value) && detail::every(value >= T(0));
       case ParameterCheck::UNIT_INTERVAL:
-        return value > T(0) && value <= T(1);
+        return detail::every(value > T(0)) && detail::every(value <= T(1));
       case ParameterCheck::FINITE:
-        return std::isfinite(value);
+        return detail::all_finite(value);
       case ParameterCheck::ANY:
       case ParameterCheck::ENUMERATOR:
         return true;
@@ -1893,7 +2033,8 @@ Status Parameters<Scalar>::validate_fields() const {
   // The conditions between fields.
   if (table_includes_munk_moment && equations_of_motion != EquationsOfMotion::kirchhoff)
     return Status::equations_of_motion_invalid;
-  if (!(canopy.mass_kg + payload.mass_kg > Scalar(0))) return Status::total_mass_not_positive;
+  if (!detail::every(canopy.mass_kg + payload.mass_kg > Scalar(0)))
+    return Status::total_mass_not_positive;
   return Status::ok;
 }
 
@@ -1956,26 +2097,42 @@ struct MassProperties {
 // vanishes.
 template <typename Scalar, int N>
 bool invert_in_place(Eigen::Matrix<Scalar, N, N>& a) {
-  Eigen::Matrix<Scalar, N, N> inv = Eigen::Matrix<Scalar, N, N>::Identity();
-  for (int col = 0; col < N; ++col) {
-    int pivot = col;
-    for (int r = col + 1; r < N; ++r)
-      if (std::abs(a(r, col)) > std::abs(a(pivot, col))) pivot = r;
-    if (!(std::abs(a(pivot, col)) > Scalar(0))) return false;
-    a.row(col).swap(a.row(pivot));
-    inv.row(col).swap(inv.row(pivot));
-    const Scalar scale = Scalar(1) / a(col, col);
-    a.row(col) *= scale;
-    inv.row(col) *= scale;
-    for (int r = 0; r < N; ++r) {
-      if (r == col) continue;
-      const Scalar f = a(r, col);
-      a.row(r) -= f * a.row(col);
-      inv.row(r) -= f * inv.row(col);
+  if constexpr (detail::LaneTraits<Scalar>::kLanes) {
+    // Lane by lane (each its own pivots); false if any lane's fails.
+    using L = detail::LaneTraits<Scalar>;
+    for (int l = 0; l < L::kWidth; ++l) {
+      Eigen::Matrix<typename L::Element, N, N> one;
+      for (int r = 0; r < N; ++r)
+        for (int c = 0; c < N; ++c)
+          one(r, c) = L::get(a(r, c), l);
+      if (!invert_in_place(one)) return false;
+      for (int r = 0; r < N; ++r)
+        for (int c = 0; c < N; ++c)
+          L::set(a(r, c), l, one(r, c));
     }
+    return true;
+  } else {
+    Eigen::Matrix<Scalar, N, N> inv = Eigen::Matrix<Scalar, N, N>::Identity();
+    for (int col = 0; col < N; ++col) {
+      int pivot = col;
+      for (int r = col + 1; r < N; ++r)
+        if (std::abs(a(r, col)) > std::abs(a(pivot, col))) pivot = r;
+      if (!(std::abs(a(pivot, col)) > Scalar(0))) return false;
+      a.row(col).swap(a.row(pivot));
+      inv.row(col).swap(inv.row(pivot));
+      const Scalar scale = Scalar(1) / a(col, col);
+      a.row(col) *= scale;
+      inv.row(col) *= scale;
+      for (int r = 0; r < N; ++r) {
+        if (r == col) continue;
+        const Scalar f = a(r, col);
+        a.row(r) -= f * a.row(col);
+        inv.row(r) -= f * inv.row(col);
+      }
+    }
+    a = inv;
+    return true;
   }
-  a = inv;
-  return true;
 }
 
 template <typename Scalar>
@@ -2016,13 +2173,16 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
   }
   A3 = p.mass_kg * p.distance_m;
 
-  if (!(body_mass_kg > Scalar(0))) return Status::total_mass_not_positive;
+  // In lanes, every check holds in every lane.
+  if (!detail::every(body_mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   // Determinant of the (U, Q) and (V, P) blocks; checked relative to the
   // product so that rounding cannot make a singular matrix look invertible.
-  if (!(M1 * I2 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2) ||
-      !(M2 * I1 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
+  if (!detail::every(M1 * I2 - A3 * A3 >
+                     Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2) ||
+      !detail::every(M2 * I1 - A3 * A3 >
+                     Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
     return Status::pitch_coupling_singular;
-  if (!(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
+  if (!detail::every(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
   I2_minus_I3 = I2 - I3;
   I1_minus_I3 = I1 - I3;
   I2_minus_I1 = I2 - I1;
@@ -2323,6 +2483,7 @@ struct NoControls {
 #include <cmath>
 #include <type_traits>
 
+
 namespace chutedyn {
 
 // Whether the FPU computes with subnormal numbers in hardware at the cost
@@ -2341,14 +2502,17 @@ namespace chutedyn {
 #define CHUTEDYN_DETAIL_M_FPU_BITS 0
 #endif
 
+// Per scalar: float, double, or lanes of either (their element's policy,
+// lane by lane).
 template <typename Scalar>
 struct Numerics {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+  using Element = typename detail::LaneTraits<Scalar>::Element;
+  static_assert(std::is_same_v<Element, float> || std::is_same_v<Element, double>,
                 "chutedyn supports float and double");
 
   // |cos theta| below this is the Euler-angle singularity (MODEL.md section 1).
-  static constexpr Scalar euler_cos_limit =
-      std::is_same_v<Scalar, float> ? Scalar(1e-4) : Scalar(1e-6);
+  static constexpr Element euler_cos_limit =
+      std::is_same_v<Element, float> ? Element(1e-4) : Element(1e-6);
 
   // State components whose magnitude is below this are read by the
   // right-hand side as exactly zero.
@@ -2370,8 +2534,8 @@ struct Numerics {
   // (flushed) body velocities minus the wind in body axes, and a difference
   // of two normal numbers is either exactly zero or at least an ulp of the
   // larger, so a velocity converging on the wind's never becomes subnormal.
-  static constexpr Scalar input_flush_limit =
-      std::is_same_v<Scalar, float> ? Scalar(1e-8) : Scalar(1e-30);
+  static constexpr Element input_flush_limit =
+      std::is_same_v<Element, float> ? Element(1e-8) : Element(1e-30);
 
   // Whether the flush is done. Where the FPU handles subnormals at full
   // speed (an Arm M-profile core with this precision in hardware) it would
@@ -2382,13 +2546,14 @@ struct Numerics {
   static constexpr bool flush_inputs = CHUTEDYN_FLUSH_TINY_INPUTS != 0;
 #else
   static constexpr bool flush_inputs =
-      (CHUTEDYN_DETAIL_M_FPU_BITS & (std::is_same_v<Scalar, float> ? 4 : 8)) == 0;
+      (CHUTEDYN_DETAIL_M_FPU_BITS & (std::is_same_v<Element, float> ? 4 : 8)) == 0;
 #endif
 
   // An input of the right-hand side as the model reads it.
   static Scalar input(Scalar x) {
     if constexpr (flush_inputs) {
-      return std::abs(x) < input_flush_limit ? Scalar(0) : x;
+      using std::abs;
+      return choose(abs(x) < Scalar(input_flush_limit), Scalar(0), x);
     } else {
       return x;
     }
@@ -2502,9 +2667,13 @@ struct EulerKinematics {
     detail::read_motion(y, f);
     const EulerTrig<Scalar> e = EulerTrig<Scalar>::from_angles(
         Num::input(y(state::theta)), Num::input(y(state::phi)), Num::input(y(state::psi)));
-    const bool singular = !(std::abs(e.ct) >= Num::euler_cos_limit);
-    flags |= singular ? step_flag::euler_singularity : 0u;
-    const Scalar ct_safe = singular ? std::copysign(Num::euler_cos_limit, e.ct) : e.ct;
+    using std::abs;
+    using std::copysign;
+    const Scalar limit(Num::euler_cos_limit);
+    const MaskOf<Scalar> singular = !(abs(e.ct) >= limit);
+    flags |= detail::flag_if(singular, step_flag::euler_singularity);
+    const Scalar ct_safe = choose_lazy(
+        singular, [&] { return copysign(limit, e.ct); }, [&] { return e.ct; });
     f.inv_cos_theta = Scalar(1) / ct_safe;
     // C_eb by its entries, as scalars (a 3x3 temporary would go through
     // memory); the sums of products by mul_add (detail/fused.hpp).
@@ -2967,7 +3136,8 @@ class AirDataStage {
   // evaluations' windows tile the time axis and a wind jump's impulse is
   // kept whole. step_size_invalid (nothing changed) unless finite and > 0.
   Status set_wind_rate_interval(Scalar interval_s) {
-    if (!(std::isfinite(interval_s) && interval_s > Scalar(0))) return Status::step_size_invalid;
+    if (!(detail::all_finite(interval_s) && detail::every(interval_s > Scalar(0))))
+      return Status::step_size_invalid;
     wind_rate_half_interval_s_ = interval_s / Scalar(2);
     return Status::ok;
   }
@@ -2987,7 +3157,7 @@ class AirDataStage {
       const Vector3<Scalar> pos_p = pos_c + l_ * f.axis_earth();
       Vector3<Scalar> wind_c, wind_p;
       wind_at_two(wind, t_s, pos_c, pos_p, wind_c, wind_p, flags);
-      if (!std::isfinite(wind_c.sum() + wind_p.sum())) {
+      if (!detail::all_finite(wind_c.sum() + wind_p.sum())) {
         flags |= step_flag::wind_not_finite;
         wind_c.setZero();
         wind_p.setZero();
@@ -3004,7 +3174,7 @@ class AirDataStage {
         const Vector3<Scalar> behind =
             wind_at(wind, t_s - dt, Vector3<Scalar>(pos_c - path), flags);
         Vector3<Scalar> rate_earth = (ahead - behind) / (dt + dt);
-        if (!std::isfinite(rate_earth.sum())) {
+        if (!detail::all_finite(rate_earth.sum())) {
           flags |= step_flag::wind_not_finite;
           rate_earth.setZero();
         }
@@ -3096,35 +3266,41 @@ struct AeroTableData {
     if (count < 2) return Status::table_too_short;
     if (count > kTableCapacity) return Status::table_too_long;
     for (std::size_t i = 0; i < count; ++i) {
-      if (!(std::isfinite(alpha_rad[i]) && std::isfinite(cl[i]) && std::isfinite(cd[i]) &&
-            std::isfinite(cm_apex[i])))
+      if (!(detail::all_finite(alpha_rad[i]) && detail::all_finite(cl[i]) &&
+            detail::all_finite(cd[i]) && detail::all_finite(cm_apex[i])))
         return Status::table_value_not_finite;
       // A drag coefficient below zero is thrust: a sign error, not a canopy.
-      if (cd[i] < Scalar(0)) return Status::table_drag_negative;
+      if (detail::any(cd[i] < Scalar(0))) return Status::table_drag_negative;
     }
+    // In lanes, every check holds in every lane.
+    using Element = typename detail::LaneTraits<Scalar>::Element;
+    using std::abs;
+    const Scalar pi(kPi<Element>);
     // Angles usually come from degrees: allow the rounding of that conversion.
-    const Scalar slack = Scalar(64) * std::numeric_limits<Scalar>::epsilon() * kPi<Scalar>;
-    if (std::abs(alpha_rad[0]) > slack) return Status::table_start_not_zero;
+    const Scalar slack(Element(64) * std::numeric_limits<Element>::epsilon() * kPi<Element>);
+    if (detail::any(abs(alpha_rad[0]) > slack)) return Status::table_start_not_zero;
     for (std::size_t i = 1; i < count; ++i) {
-      if (!(alpha_rad[i] > alpha_rad[i - 1])) return Status::table_not_monotonic;
+      if (!detail::every(alpha_rad[i] > alpha_rad[i - 1])) return Status::table_not_monotonic;
     }
     const Scalar last = alpha_rad[count - 1];
-    if (last < kPi<Scalar> / Scalar(2) - slack) return Status::table_end_below_90_deg;
-    if (last > kPi<Scalar> + slack) return Status::table_end_above_180_deg;
+    if (detail::any(last < pi / Scalar(2) - slack)) return Status::table_end_below_90_deg;
+    if (detail::any(last > pi + slack)) return Status::table_end_above_180_deg;
     // Recomputed by the same functions as add_point's: an unchanged table
     // matches to the bit.
     for (std::size_t i = 0; i < count; ++i) {
       Scalar n = 0, t = 0;
       node(alpha_rad[i], cl[i], cd[i], n, t);
-      if (!(std::isfinite(n) && std::isfinite(t))) return Status::table_value_not_finite;
-      if (!(n == cn_[i] && t == ct_[i])) return Status::table_changed_outside_add_point;
+      if (!(detail::all_finite(n) && detail::all_finite(t))) return Status::table_value_not_finite;
+      if (!(detail::every(n == cn_[i]) && detail::every(t == ct_[i])))
+        return Status::table_changed_outside_add_point;
     }
     for (std::size_t i = 0; i + 1 < count; ++i) {
       Scalar dn = 0, dt = 0, dm = 0;
       segment(i, dn, dt, dm);
-      if (!(std::isfinite(dn) && std::isfinite(dt) && std::isfinite(dm)))
+      if (!(detail::all_finite(dn) && detail::all_finite(dt) && detail::all_finite(dm)))
         return Status::table_value_not_finite;
-      if (!(dn == dcn_[i] && dt == dct_[i] && dm == dcm_apex_[i]))
+      if (!(detail::every(dn == dcn_[i]) && detail::every(dt == dct_[i]) &&
+            detail::every(dm == dcm_apex_[i])))
         return Status::table_changed_outside_add_point;
     }
     return Status::ok;
@@ -3174,6 +3350,7 @@ struct AeroTableData {
 
 #include <cstddef>
 
+
 namespace chutedyn {
 namespace detail {
 
@@ -3187,6 +3364,19 @@ inline std::size_t segment_index(const Scalar* x, std::size_t count, Scalar a) {
   while (n > 1) {
     const std::size_t half = n / 2;
     base = (x[base + half] <= a) ? base + half : base;
+    n -= half;
+  }
+  return base;
+}
+
+// The same search in lane `lane` of an array of lanes (LaneTraits).
+template <typename Lanes, typename Element>
+inline std::size_t segment_index_of_lane(const Lanes* x, std::size_t count, Element a, int lane) {
+  std::size_t base = 0;
+  std::size_t n = count - 1;
+  while (n > 1) {
+    const std::size_t half = n / 2;
+    base = (LaneTraits<Lanes>::get(x[base + half], lane) <= a) ? base + half : base;
     n -= half;
   }
   return base;
@@ -3503,10 +3693,10 @@ namespace chutedyn {
 
 template <typename Scalar>
 struct AeroSample {
-  Scalar cn = 0;              // normal force coefficient (along -e_lat)
-  Scalar ct = 0;              // tangential force coefficient (along -z)
-  Scalar cm = 0;              // pitching moment about C (positive increases alpha)
-  bool beyond_table = false;  // alpha was past the last angle: mirrored values
+  Scalar cn = 0;                  // normal force coefficient (along -e_lat)
+  Scalar ct = 0;                  // tangential force coefficient (along -z)
+  Scalar cm = 0;                  // pitching moment about C (positive increases alpha)
+  MaskOf<Scalar> beyond_table{};  // alpha was past the last angle: mirrored values
 };
 
 template <typename Scalar>
@@ -3523,12 +3713,15 @@ class AeroCoefficients {
     d_over_d0_ = d_over_d0;
     last_segment_ = table.count - 2;
     last_alpha_ = table.alpha_rad[table.count - 1];
-    // A uniform grid (the usual case: every 5 deg) is indexed in O(1).
+    // A uniform grid (the usual case: every 5 deg) is indexed in O(1). In
+    // lanes, each lane's table is judged as it would be alone.
     const Scalar spacing = last_alpha_ / static_cast<Scalar>(table.count - 1);
-    uniform_ = true;
+    using std::abs;
+    uniform_ = detail::LaneTraits<Scalar>::all_true();
     for (std::size_t i = 0; i < table.count; ++i) {
       const Scalar expected = spacing * static_cast<Scalar>(i);
-      if (std::abs(table.alpha_rad[i] - expected) > Scalar(1e-4) * spacing) uniform_ = false;
+      uniform_ =
+          detail::both(uniform_, !(abs(table.alpha_rad[i] - expected) > Scalar(1e-4) * spacing));
     }
     inv_spacing_ = Scalar(1) / spacing;
     return Status::ok;
@@ -3542,24 +3735,49 @@ class AeroCoefficients {
   // CM(a) = -CM(pi - a) (MODEL.md section 4 leaves this to us; derivation in
   // lib/docs/implementation.md), and beyond_table is set. Branch-free apart from the
   // choice of index method, which is fixed per table. Requires build() ok.
+  // In lanes, each lane's segment is found in its own table and gathered.
   AeroSample<Scalar> lookup(Scalar alpha) const {
     const AeroTableData<Scalar>& t = *table_;
-    const bool beyond = alpha > last_alpha_;
-    const Scalar a = beyond ? kPi<Scalar> - alpha : alpha;
-    const Scalar sign = beyond ? Scalar(-1) : Scalar(1);
-    const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
-    const Scalar da = a - t.alpha_rad[i];
+    const MaskOf<Scalar> beyond = alpha > last_alpha_;
+    const Scalar a = choose_lazy(
+        beyond, [&] { return Scalar(kPi<Element>) - alpha; }, [&] { return alpha; });
+    const Scalar sign = choose_lazy(
+        beyond, [] { return Scalar(-1); }, [] { return Scalar(1); });
     AeroSample<Scalar> out;
-    // fused where the target fuses (detail/fused.hpp)
-    out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
-    out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
-    out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
+    if constexpr (detail::LaneTraits<Scalar>::kLanes) {
+      using L = detail::LaneTraits<Scalar>;
+      Scalar alpha_i = a, cn_slope = a, cn = a, ct_slope = a, ct = a, cm_slope = a, cm = a;
+      for (int l = 0; l < L::kWidth; ++l) {
+        const Element al = L::get(a, l);
+        const std::size_t i = uniform_[l]
+                                  ? uniform_index_of(al, L::get(inv_spacing_, l), last_segment_)
+                                  : detail::segment_index_of_lane(t.alpha_rad, t.count, al, l);
+        L::set(alpha_i, l, L::get(t.alpha_rad[i], l));
+        L::set(cn_slope, l, L::get(t.cn_slope(i), l));
+        L::set(cn, l, L::get(t.cn(i), l));
+        L::set(ct_slope, l, L::get(t.ct_slope(i), l));
+        L::set(ct, l, L::get(t.ct(i), l));
+        L::set(cm_slope, l, L::get(t.cm_apex_slope(i), l));
+        L::set(cm, l, L::get(t.cm_apex[i], l));
+      }
+      const Scalar da = a - alpha_i;
+      out.cn = mul_add(cn_slope, da, cn);
+      out.ct = sign * mul_add(ct_slope, da, ct);
+      out.cm = sign * (mul_add(cm_slope, da, cm) - d_over_d0_ * out.cn);
+    } else {
+      const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
+      const Scalar da = a - t.alpha_rad[i];
+      // fused where the target fuses (detail/fused.hpp)
+      out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
+      out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
+      out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
+    }
     out.beyond_table = beyond;
     return out;
   }
 
   std::size_t size() const { return table_ == nullptr ? 0 : table_->count; }
-  bool uniform() const { return uniform_; }
+  MaskOf<Scalar> uniform() const { return uniform_; }
   Scalar last_alpha_rad() const { return last_alpha_; }
   // The table's points, as the lookup reads them (CM about C).
   Scalar alpha_rad(std::size_t i) const { return table_->alpha_rad[i]; }
@@ -3568,12 +3786,17 @@ class AeroCoefficients {
   Scalar cm(std::size_t i) const { return table_->cm_apex[i] - d_over_d0_ * table_->cn(i); }
 
  private:
+  using Element = typename detail::LaneTraits<Scalar>::Element;
+
   std::size_t uniform_index(Scalar a) const {
-    Scalar x = a * inv_spacing_;
+    return uniform_index_of(a, inv_spacing_, last_segment_);
+  }
+  static std::size_t uniform_index_of(Element a, Element inv_spacing, std::size_t last_segment) {
+    Element x = a * inv_spacing;
     // Clamp before converting: NaN and out-of-range values must not reach
     // the float-to-integer conversion (undefined behaviour).
-    const Scalar top = static_cast<Scalar>(last_segment_);
-    x = !(x >= Scalar(0)) ? Scalar(0) : x;
+    const Element top = static_cast<Element>(last_segment);
+    x = !(x >= Element(0)) ? Element(0) : x;
     x = x > top ? top : x;
     return static_cast<std::size_t>(x);
   }
@@ -3584,7 +3807,7 @@ class AeroCoefficients {
 
   const AeroTableData<Scalar>* table_ = nullptr;
   std::size_t last_segment_ = 0;
-  bool uniform_ = false;
+  MaskOf<Scalar> uniform_{};
   Scalar inv_spacing_ = 0;
   Scalar last_alpha_ = 0;
   Scalar d_over_d0_ = 0;
@@ -3631,7 +3854,8 @@ struct CanopyAir {
 
   CanopyAir(const Vector3<Scalar>& rel_c, Scalar half_rho_s0) {
     const Scalar lateral2 = mul_add(rel_c.x(), rel_c.x(), rel_c.y() * rel_c.y());
-    lateral = std::sqrt(lateral2);
+    using std::sqrt;
+    lateral = sqrt(lateral2);
     const Scalar speed2 = mul_add(rel_c.z(), rel_c.z(), lateral2);
     alpha = trig::incidence(lateral, rel_c.z());
     qs = half_rho_s0 * speed2;
@@ -3660,10 +3884,11 @@ class TableCanopy {
                             std::uint32_t& flags) const {
     const detail::CanopyAir<Scalar> air(rel_c, half_rho_s0);
     const Scalar zero(0);
-    const Scalar inv_lateral = air.lateral > zero ? Scalar(1) / air.lateral : zero;
+    const Scalar inv_lateral = choose_lazy(
+        air.lateral > zero, [&] { return Scalar(1) / air.lateral; }, [&] { return zero; });
     const Scalar ex = rel_c.x() * inv_lateral, ey = rel_c.y() * inv_lateral;
     const AeroSample<Scalar> coef = aero_.lookup(air.alpha);
-    flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
+    flags |= detail::flag_if(coef.beyond_table, step_flag::table_range_left);
     const Scalar qs = air.qs;
     CanopyLoads<Scalar> out;
     out.force_n = Vector3<Scalar>(-qs * coef.cn * ex, -qs * coef.cn * ey, -qs * coef.ct);
@@ -3699,7 +3924,7 @@ class GridCanopy {
                             std::uint32_t& flags) const {
     const detail::CanopyAir<Scalar> air(rel_c, half_rho_s0);
     const AeroGridSample<Scalar> coef = grid_.lookup(air.alpha, rel_c.x(), rel_c.y());
-    flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
+    flags |= detail::flag_if(coef.beyond_table, step_flag::table_range_left);
     CanopyLoads<Scalar> out;
     out.force_n = air.qs * coef.force;
     out.moment_n_m = (air.qs * d0_) * coef.moment;
@@ -4101,7 +4326,8 @@ class NoPitchDamping {
  public:
   // Parameters validated first (a C_mq not finite is refused by them).
   [[nodiscard]] Status init(const Parameters<Scalar>& p) const {
-    return p.canopy.pitch_damping == Scalar(0) ? Status::ok : Status::pitch_damping_not_in_model;
+    return detail::every(p.canopy.pitch_damping == Scalar(0)) ? Status::ok
+                                                              : Status::pitch_damping_not_in_model;
   }
   void add_to(const Vector3<Scalar>& /*air_c*/, Scalar /*half_rho_s0*/, Scalar /*p*/, Scalar /*q*/,
               Vector3<Scalar>& /*moment_n_m*/) const {}
@@ -4268,8 +4494,9 @@ class PayloadLoads {
   // rel_p: the payload relative to the air (AirData); half_rho_cdp_sp:
   // rho CDp Sp / 2 at its altitude (DensityFactors).
   Loads<Scalar> loads(const Vector3<Scalar>& rel_p, Scalar half_rho_cdp_sp) const {
-    const Scalar speed_p = std::sqrt(
-        mul_add(rel_p.z(), rel_p.z(), mul_add(rel_p.y(), rel_p.y(), rel_p.x() * rel_p.x())));
+    using std::sqrt;
+    const Scalar speed_p =
+        sqrt(mul_add(rel_p.z(), rel_p.z(), mul_add(rel_p.y(), rel_p.y(), rel_p.x() * rel_p.x())));
     const Vector3<Scalar> f = (-half_rho_cdp_sp * speed_p) * rel_p;
     return {f, Vector3<Scalar>(-l_ * f.y(), l_ * f.x(), Scalar(0))};
   }
@@ -4449,7 +4676,7 @@ class Model {
     const Vector3<Scalar> moment = weight.moment_n_m + canopy.moment_n_m + payload.moment_n_m;
     equations_.accelerations(f, air, force, moment, dydt);
     Kinematics::rates(f, y, dydt);
-    if (check_finite) flags |= std::isfinite(dydt.sum()) ? 0u : step_flag::state_not_finite;
+    if (check_finite) flags |= detail::all_finite(dydt.sum()) ? 0u : step_flag::state_not_finite;
 
     diag.alpha_c_rad = canopy.alpha_rad;
     diag.cos_theta = f.cos_theta;

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "chutedyn/core/status.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/math/trig.hpp"
 #include "chutedyn/math/units.hpp"
 #include "chutedyn/profile.hpp"
@@ -65,35 +66,41 @@ struct AeroTableData {
     if (count < 2) return Status::table_too_short;
     if (count > kTableCapacity) return Status::table_too_long;
     for (std::size_t i = 0; i < count; ++i) {
-      if (!(std::isfinite(alpha_rad[i]) && std::isfinite(cl[i]) && std::isfinite(cd[i]) &&
-            std::isfinite(cm_apex[i])))
+      if (!(detail::all_finite(alpha_rad[i]) && detail::all_finite(cl[i]) &&
+            detail::all_finite(cd[i]) && detail::all_finite(cm_apex[i])))
         return Status::table_value_not_finite;
       // A drag coefficient below zero is thrust: a sign error, not a canopy.
-      if (cd[i] < Scalar(0)) return Status::table_drag_negative;
+      if (detail::any(cd[i] < Scalar(0))) return Status::table_drag_negative;
     }
+    // In lanes, every check holds in every lane.
+    using Element = typename detail::LaneTraits<Scalar>::Element;
+    using std::abs;
+    const Scalar pi(kPi<Element>);
     // Angles usually come from degrees: allow the rounding of that conversion.
-    const Scalar slack = Scalar(64) * std::numeric_limits<Scalar>::epsilon() * kPi<Scalar>;
-    if (std::abs(alpha_rad[0]) > slack) return Status::table_start_not_zero;
+    const Scalar slack(Element(64) * std::numeric_limits<Element>::epsilon() * kPi<Element>);
+    if (detail::any(abs(alpha_rad[0]) > slack)) return Status::table_start_not_zero;
     for (std::size_t i = 1; i < count; ++i) {
-      if (!(alpha_rad[i] > alpha_rad[i - 1])) return Status::table_not_monotonic;
+      if (!detail::every(alpha_rad[i] > alpha_rad[i - 1])) return Status::table_not_monotonic;
     }
     const Scalar last = alpha_rad[count - 1];
-    if (last < kPi<Scalar> / Scalar(2) - slack) return Status::table_end_below_90_deg;
-    if (last > kPi<Scalar> + slack) return Status::table_end_above_180_deg;
+    if (detail::any(last < pi / Scalar(2) - slack)) return Status::table_end_below_90_deg;
+    if (detail::any(last > pi + slack)) return Status::table_end_above_180_deg;
     // Recomputed by the same functions as add_point's: an unchanged table
     // matches to the bit.
     for (std::size_t i = 0; i < count; ++i) {
       Scalar n = 0, t = 0;
       node(alpha_rad[i], cl[i], cd[i], n, t);
-      if (!(std::isfinite(n) && std::isfinite(t))) return Status::table_value_not_finite;
-      if (!(n == cn_[i] && t == ct_[i])) return Status::table_changed_outside_add_point;
+      if (!(detail::all_finite(n) && detail::all_finite(t))) return Status::table_value_not_finite;
+      if (!(detail::every(n == cn_[i]) && detail::every(t == ct_[i])))
+        return Status::table_changed_outside_add_point;
     }
     for (std::size_t i = 0; i + 1 < count; ++i) {
       Scalar dn = 0, dt = 0, dm = 0;
       segment(i, dn, dt, dm);
-      if (!(std::isfinite(dn) && std::isfinite(dt) && std::isfinite(dm)))
+      if (!(detail::all_finite(dn) && detail::all_finite(dt) && detail::all_finite(dm)))
         return Status::table_value_not_finite;
-      if (!(dn == dcn_[i] && dt == dct_[i] && dm == dcm_apex_[i]))
+      if (!(detail::every(dn == dcn_[i]) && detail::every(dt == dct_[i]) &&
+            detail::every(dm == dcm_apex_[i])))
         return Status::table_changed_outside_add_point;
     }
     return Status::ok;

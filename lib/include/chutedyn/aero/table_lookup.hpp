@@ -20,10 +20,10 @@ namespace chutedyn {
 
 template <typename Scalar>
 struct AeroSample {
-  Scalar cn = 0;              // normal force coefficient (along -e_lat)
-  Scalar ct = 0;              // tangential force coefficient (along -z)
-  Scalar cm = 0;              // pitching moment about C (positive increases alpha)
-  bool beyond_table = false;  // alpha was past the last angle: mirrored values
+  Scalar cn = 0;                  // normal force coefficient (along -e_lat)
+  Scalar ct = 0;                  // tangential force coefficient (along -z)
+  Scalar cm = 0;                  // pitching moment about C (positive increases alpha)
+  MaskOf<Scalar> beyond_table{};  // alpha was past the last angle: mirrored values
 };
 
 template <typename Scalar>
@@ -40,12 +40,15 @@ class AeroCoefficients {
     d_over_d0_ = d_over_d0;
     last_segment_ = table.count - 2;
     last_alpha_ = table.alpha_rad[table.count - 1];
-    // A uniform grid (the usual case: every 5 deg) is indexed in O(1).
+    // A uniform grid (the usual case: every 5 deg) is indexed in O(1). In
+    // lanes, each lane's table is judged as it would be alone.
     const Scalar spacing = last_alpha_ / static_cast<Scalar>(table.count - 1);
-    uniform_ = true;
+    using std::abs;
+    uniform_ = detail::LaneTraits<Scalar>::all_true();
     for (std::size_t i = 0; i < table.count; ++i) {
       const Scalar expected = spacing * static_cast<Scalar>(i);
-      if (std::abs(table.alpha_rad[i] - expected) > Scalar(1e-4) * spacing) uniform_ = false;
+      uniform_ =
+          detail::both(uniform_, !(abs(table.alpha_rad[i] - expected) > Scalar(1e-4) * spacing));
     }
     inv_spacing_ = Scalar(1) / spacing;
     return Status::ok;
@@ -59,24 +62,49 @@ class AeroCoefficients {
   // CM(a) = -CM(pi - a) (MODEL.md section 4 leaves this to us; derivation in
   // lib/docs/implementation.md), and beyond_table is set. Branch-free apart from the
   // choice of index method, which is fixed per table. Requires build() ok.
+  // In lanes, each lane's segment is found in its own table and gathered.
   AeroSample<Scalar> lookup(Scalar alpha) const {
     const AeroTableData<Scalar>& t = *table_;
-    const bool beyond = alpha > last_alpha_;
-    const Scalar a = beyond ? kPi<Scalar> - alpha : alpha;
-    const Scalar sign = beyond ? Scalar(-1) : Scalar(1);
-    const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
-    const Scalar da = a - t.alpha_rad[i];
+    const MaskOf<Scalar> beyond = alpha > last_alpha_;
+    const Scalar a = choose_lazy(
+        beyond, [&] { return Scalar(kPi<Element>) - alpha; }, [&] { return alpha; });
+    const Scalar sign = choose_lazy(
+        beyond, [] { return Scalar(-1); }, [] { return Scalar(1); });
     AeroSample<Scalar> out;
-    // fused where the target fuses (detail/fused.hpp)
-    out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
-    out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
-    out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
+    if constexpr (detail::LaneTraits<Scalar>::kLanes) {
+      using L = detail::LaneTraits<Scalar>;
+      Scalar alpha_i = a, cn_slope = a, cn = a, ct_slope = a, ct = a, cm_slope = a, cm = a;
+      for (int l = 0; l < L::kWidth; ++l) {
+        const Element al = L::get(a, l);
+        const std::size_t i = uniform_[l]
+                                  ? uniform_index_of(al, L::get(inv_spacing_, l), last_segment_)
+                                  : detail::segment_index_of_lane(t.alpha_rad, t.count, al, l);
+        L::set(alpha_i, l, L::get(t.alpha_rad[i], l));
+        L::set(cn_slope, l, L::get(t.cn_slope(i), l));
+        L::set(cn, l, L::get(t.cn(i), l));
+        L::set(ct_slope, l, L::get(t.ct_slope(i), l));
+        L::set(ct, l, L::get(t.ct(i), l));
+        L::set(cm_slope, l, L::get(t.cm_apex_slope(i), l));
+        L::set(cm, l, L::get(t.cm_apex[i], l));
+      }
+      const Scalar da = a - alpha_i;
+      out.cn = mul_add(cn_slope, da, cn);
+      out.ct = sign * mul_add(ct_slope, da, ct);
+      out.cm = sign * (mul_add(cm_slope, da, cm) - d_over_d0_ * out.cn);
+    } else {
+      const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
+      const Scalar da = a - t.alpha_rad[i];
+      // fused where the target fuses (detail/fused.hpp)
+      out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
+      out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
+      out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
+    }
     out.beyond_table = beyond;
     return out;
   }
 
   std::size_t size() const { return table_ == nullptr ? 0 : table_->count; }
-  bool uniform() const { return uniform_; }
+  MaskOf<Scalar> uniform() const { return uniform_; }
   Scalar last_alpha_rad() const { return last_alpha_; }
   // The table's points, as the lookup reads them (CM about C).
   Scalar alpha_rad(std::size_t i) const { return table_->alpha_rad[i]; }
@@ -85,12 +113,17 @@ class AeroCoefficients {
   Scalar cm(std::size_t i) const { return table_->cm_apex[i] - d_over_d0_ * table_->cn(i); }
 
  private:
+  using Element = typename detail::LaneTraits<Scalar>::Element;
+
   std::size_t uniform_index(Scalar a) const {
-    Scalar x = a * inv_spacing_;
+    return uniform_index_of(a, inv_spacing_, last_segment_);
+  }
+  static std::size_t uniform_index_of(Element a, Element inv_spacing, std::size_t last_segment) {
+    Element x = a * inv_spacing;
     // Clamp before converting: NaN and out-of-range values must not reach
     // the float-to-integer conversion (undefined behaviour).
-    const Scalar top = static_cast<Scalar>(last_segment_);
-    x = !(x >= Scalar(0)) ? Scalar(0) : x;
+    const Element top = static_cast<Element>(last_segment);
+    x = !(x >= Element(0)) ? Element(0) : x;
     x = x > top ? top : x;
     return static_cast<std::size_t>(x);
   }
@@ -101,7 +134,7 @@ class AeroCoefficients {
 
   const AeroTableData<Scalar>* table_ = nullptr;
   std::size_t last_segment_ = 0;
-  bool uniform_ = false;
+  MaskOf<Scalar> uniform_{};
   Scalar inv_spacing_ = 0;
   Scalar last_alpha_ = 0;
   Scalar d_over_d0_ = 0;

@@ -14,6 +14,7 @@
 #define CHUTEDYN_ANALYSIS_LANES_HPP
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -21,46 +22,37 @@
 
 #include "chutedyn/detail/fused.hpp"
 #include "chutedyn/detail/lane_traits.hpp"
+#include "chutedyn/math/units.hpp"
 
 namespace chutedyn {
 
-// One bool per lane.
-template <int W>
+// Lanes' comparison: one integer per lane, all ones where true (a vector
+// as wide as the lanes, so selects and tests stay vector instructions).
+template <typename T, int W>
 struct LaneMask {
-  bool m[W];
+  using Bits = std::conditional_t<sizeof(T) == 8, std::int64_t, std::int32_t>;
+  using Vec [[gnu::vector_size(sizeof(T) * W), gnu::aligned(alignof(T))]] = Bits;
+  Vec m;
 
-  friend LaneMask operator!(const LaneMask& a) {
-    LaneMask r;
-    for (int i = 0; i < W; ++i)
-      r.m[i] = !a.m[i];
-    return r;
-  }
-  friend LaneMask operator&(const LaneMask& a, const LaneMask& b) {
-    LaneMask r;
-    for (int i = 0; i < W; ++i)
-      r.m[i] = a.m[i] && b.m[i];
-    return r;
-  }
-  friend LaneMask operator|(const LaneMask& a, const LaneMask& b) {
-    LaneMask r;
-    for (int i = 0; i < W; ++i)
-      r.m[i] = a.m[i] || b.m[i];
-    return r;
-  }
+  bool operator[](int i) const { return m[i] != 0; }
+
+  friend LaneMask operator!(const LaneMask& a) { return {~a.m}; }
+  friend LaneMask operator&(const LaneMask& a, const LaneMask& b) { return {a.m & b.m}; }
+  friend LaneMask operator|(const LaneMask& a, const LaneMask& b) { return {a.m | b.m}; }
 };
 
-template <int W>
-inline bool any_lane(const LaneMask<W>& a) {
+template <typename T, int W>
+inline bool any_lane(const LaneMask<T, W>& a) {
   bool r = false;
   for (int i = 0; i < W; ++i)
-    r = r || a.m[i];
+    r = r || a[i];
   return r;
 }
-template <int W>
-inline bool all_lanes(const LaneMask<W>& a) {
+template <typename T, int W>
+inline bool all_lanes(const LaneMask<T, W>& a) {
   bool r = true;
   for (int i = 0; i < W; ++i)
-    r = r && a.m[i];
+    r = r && a[i];
   return r;
 }
 
@@ -70,7 +62,7 @@ struct Lanes {
   static_assert(W >= 1 && (W & (W - 1)) == 0, "a power of two of lanes (a vector's size)");
   using Element = T;
   static constexpr int kWidth = W;
-  using Mask = LaneMask<W>;
+  using Mask = LaneMask<T, W>;
 
   // Aligned as T, not as the vector: Eigen's fixed-size storage asks for
   // no more than 16 bytes, and the loads do not need it.
@@ -84,9 +76,10 @@ struct Lanes {
     for (int i = 0; i < W; ++i)
       v[i] = x;
   }
-  // An integer constant (Scalar(2), Scalar(24)): as T(n).
-  template <typename I, std::enable_if_t<std::is_integral_v<I>, int> = 0>
-  explicit Lanes(I n) : Lanes(static_cast<T>(n)) {}
+  // A constant of another arithmetic type (Scalar(2), Scalar(1e-4)): as
+  // T(x), the conversion a float or double scalar's Scalar(x) makes.
+  template <typename A, std::enable_if_t<std::is_arithmetic_v<A> && !std::is_same_v<A, T>, int> = 0>
+  explicit Lanes(A x) : Lanes(static_cast<T>(x)) {}
 
   T operator[](int i) const { return v[i]; }
   void set(int i, T x) { v[i] = x; }
@@ -104,13 +97,6 @@ struct Lanes {
     Lanes r;
     for (int i = 0; i < W; ++i)
       r.v[i] = f(a.v[i], b.v[i]);
-    return r;
-  }
-  template <class F>
-  static Mask test(F f, const Lanes& a, const Lanes& b) {
-    Mask r;
-    for (int i = 0; i < W; ++i)
-      r.m[i] = f(a.v[i], b.v[i]);
     return r;
   }
 
@@ -145,44 +131,49 @@ struct Lanes {
   Lanes& operator*=(const Lanes& b) { return *this = *this * b; }
   Lanes& operator/=(const Lanes& b) { return *this = *this / b; }
 
-  friend Mask operator<(const Lanes& a, const Lanes& b) {
-    return test([](T x, T y) { return x < y; }, a, b);
-  }
-  friend Mask operator<=(const Lanes& a, const Lanes& b) {
-    return test([](T x, T y) { return x <= y; }, a, b);
-  }
-  friend Mask operator>(const Lanes& a, const Lanes& b) {
-    return test([](T x, T y) { return x > y; }, a, b);
-  }
-  friend Mask operator>=(const Lanes& a, const Lanes& b) {
-    return test([](T x, T y) { return x >= y; }, a, b);
-  }
-  friend Mask operator==(const Lanes& a, const Lanes& b) {
-    return test([](T x, T y) { return x == y; }, a, b);
-  }
-  friend Mask operator!=(const Lanes& a, const Lanes& b) {
-    return test([](T x, T y) { return x != y; }, a, b);
-  }
+  friend Mask operator<(const Lanes& a, const Lanes& b) { return {a.v < b.v}; }
+  friend Mask operator<=(const Lanes& a, const Lanes& b) { return {a.v <= b.v}; }
+  friend Mask operator>(const Lanes& a, const Lanes& b) { return {a.v > b.v}; }
+  friend Mask operator>=(const Lanes& a, const Lanes& b) { return {a.v >= b.v}; }
+  friend Mask operator==(const Lanes& a, const Lanes& b) { return {a.v == b.v}; }
+  friend Mask operator!=(const Lanes& a, const Lanes& b) { return {a.v != b.v}; }
 };
 
 // Lane by lane: m[i] ? a[i] : b[i].
 template <typename T, int W>
-inline Lanes<T, W> select(const LaneMask<W>& m, const Lanes<T, W>& a, const Lanes<T, W>& b) {
+inline Lanes<T, W> select(const LaneMask<T, W>& m, const Lanes<T, W>& a, const Lanes<T, W>& b) {
   Lanes<T, W> r;
-  for (int i = 0; i < W; ++i)
-    r.v[i] = m.m[i] ? a.v[i] : b.v[i];
+  r.v = m.m ? a.v : b.v;
   return r;
 }
 
+namespace detail {
+// Lanes' bits as integers (in a mask's vector) and back, and the sign bit.
+template <typename T, int W>
+inline LaneMask<T, W> lane_bits(const Lanes<T, W>& a) {
+  return {__builtin_bit_cast(typename LaneMask<T, W>::Vec, a.v)};
+}
+template <typename T, int W>
+inline Lanes<T, W> lanes_of_bits(const LaneMask<T, W>& bits) {
+  Lanes<T, W> r;
+  r.v = __builtin_bit_cast(typename Lanes<T, W>::Vec, bits.m);
+  return r;
+}
+template <typename T, int W>
+inline constexpr typename LaneMask<T, W>::Bits kLaneSignBit =
+    std::numeric_limits<typename LaneMask<T, W>::Bits>::min();
+}  // namespace detail
+
 // The functions the model calls, found by argument-dependent lookup: each
-// the element's std:: function per lane.
+// the element's std:: function per lane (abs, copysign and isfinite by their
+// bits, which is what those functions are).
 template <typename T, int W>
 inline Lanes<T, W> sqrt(const Lanes<T, W>& a) {
   return Lanes<T, W>::map([](T x) { return std::sqrt(x); }, a);
 }
 template <typename T, int W>
 inline Lanes<T, W> abs(const Lanes<T, W>& a) {
-  return Lanes<T, W>::map([](T x) { return std::abs(x); }, a);
+  return detail::lanes_of_bits<T, W>({detail::lane_bits(a).m & ~detail::kLaneSignBit<T, W>});
 }
 template <typename T, int W>
 inline Lanes<T, W> sin(const Lanes<T, W>& a) {
@@ -198,26 +189,33 @@ inline Lanes<T, W> atan2(const Lanes<T, W>& y, const Lanes<T, W>& x) {
 }
 template <typename T, int W>
 inline Lanes<T, W> copysign(const Lanes<T, W>& magnitude, const Lanes<T, W>& sign) {
-  return Lanes<T, W>::map([](T a, T b) { return std::copysign(a, b); }, magnitude, sign);
+  constexpr auto s = detail::kLaneSignBit<T, W>;
+  return detail::lanes_of_bits<T, W>(
+      {(detail::lane_bits(magnitude).m & ~s) | (detail::lane_bits(sign).m & s)});
 }
+// x - x is 0 exactly when x is finite (NaN for infinities and NaN).
 template <typename T, int W>
-inline LaneMask<W> isfinite(const Lanes<T, W>& a) {
-  LaneMask<W> r;
-  for (int i = 0; i < W; ++i)
-    r.m[i] = std::isfinite(a.v[i]);
-  return r;
+inline LaneMask<T, W> isfinite(const Lanes<T, W>& a) {
+  return {(a.v - a.v) == T(0)};
 }
 // As the element's mul_add (detail/fused.hpp): fused where that fuses.
 template <typename T, int W>
 inline Lanes<T, W> mul_add(const Lanes<T, W>& a, const Lanes<T, W>& b, const Lanes<T, W>& c) {
   Lanes<T, W> r;
-  for (int i = 0; i < W; ++i)
-    r.v[i] = mul_add<T>(a.v[i], b.v[i], c.v[i]);
+  if constexpr (kFusedMultiplyAdd<T>) {
+    for (int i = 0; i < W; ++i)
+      r.v[i] = mul_add<T>(a.v[i], b.v[i], c.v[i]);
+  } else {
+    r.v = a.v * b.v + c.v;  // not contracted: the core builds with -ffp-contract=off
+  }
   return r;
 }
 
 template <typename T, int W>
 inline constexpr bool kFusedMultiplyAdd<Lanes<T, W>> = kFusedMultiplyAdd<T>;
+// pi in every lane (math/units.hpp).
+template <typename T, int W>
+inline const Lanes<T, W> kPi<Lanes<T, W>> = Lanes<T, W>(kPi<T>);
 
 namespace detail {
 template <typename T, int W>
@@ -225,7 +223,14 @@ struct LaneTraits<Lanes<T, W>> {
   static constexpr bool kLanes = true;
   static constexpr int kWidth = W;
   using Element = T;
+  using Mask = LaneMask<T, W>;
   static bool all_finite(const Lanes<T, W>& x) { return all_lanes(isfinite(x)); }
+  static Lanes<T, W> choose(const Mask& m, const Lanes<T, W>& a, const Lanes<T, W>& b) {
+    return select(m, a, b);
+  }
+  static Mask all_true() { return !Mask{}; }
+  static T get(const Lanes<T, W>& x, int lane) { return x[lane]; }
+  static void set(Lanes<T, W>& x, int lane, T v) { x.set(lane, v); }
 };
 }  // namespace detail
 

@@ -118,7 +118,9 @@
   X(GEODETIC_INVALID, geodetic_invalid, 85, "geodetic position: latitude in [-90, 90] deg, longitude in [-180, 180] deg, height in [-10, 1000] km, finite; an ECEF point more than 100 km from the centre") \
   /* The unsteady damping term (model/parameters.hpp) */ \
   X(CANOPY_PITCH_DAMPING_INVALID, canopy_pitch_damping_invalid, 86, "canopy pitch_damping (C_mq) must be finite") \
-  X(PITCH_DAMPING_NOT_IN_MODEL, pitch_damping_not_in_model, 87, "canopy.pitch_damping (C_mq) is not 0 but the simulator's model has no damping term (model/options.hpp)")
+  X(PITCH_DAMPING_NOT_IN_MODEL, pitch_damping_not_in_model, 87, "canopy.pitch_damping (C_mq) is not 0 but the simulator's model has no damping term (model/options.hpp)") \
+  /* Drops flown in lanes (analysis/lane_drops.hpp) */ \
+  X(LANES_CONFIGURATION_DIFFERS, lanes_configuration_differs, 88, "lanes: the drops packed into one value differ in what every lane shares (an enumeration, a switch or the table's length)")
 /* clang-format on */
 
 #endif /* CHUTEDYN_CORE_STATUS_LIST_H */

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "chutedyn/detail/lane_traits.hpp"
+
 namespace chutedyn {
 
 // Whether the FPU computes with subnormal numbers in hardware at the cost
@@ -24,14 +26,17 @@ namespace chutedyn {
 #define CHUTEDYN_DETAIL_M_FPU_BITS 0
 #endif
 
+// Per scalar: float, double, or lanes of either (their element's policy,
+// lane by lane).
 template <typename Scalar>
 struct Numerics {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+  using Element = typename detail::LaneTraits<Scalar>::Element;
+  static_assert(std::is_same_v<Element, float> || std::is_same_v<Element, double>,
                 "chutedyn supports float and double");
 
   // |cos theta| below this is the Euler-angle singularity (MODEL.md section 1).
-  static constexpr Scalar euler_cos_limit =
-      std::is_same_v<Scalar, float> ? Scalar(1e-4) : Scalar(1e-6);
+  static constexpr Element euler_cos_limit =
+      std::is_same_v<Element, float> ? Element(1e-4) : Element(1e-6);
 
   // State components whose magnitude is below this are read by the
   // right-hand side as exactly zero.
@@ -53,8 +58,8 @@ struct Numerics {
   // (flushed) body velocities minus the wind in body axes, and a difference
   // of two normal numbers is either exactly zero or at least an ulp of the
   // larger, so a velocity converging on the wind's never becomes subnormal.
-  static constexpr Scalar input_flush_limit =
-      std::is_same_v<Scalar, float> ? Scalar(1e-8) : Scalar(1e-30);
+  static constexpr Element input_flush_limit =
+      std::is_same_v<Element, float> ? Element(1e-8) : Element(1e-30);
 
   // Whether the flush is done. Where the FPU handles subnormals at full
   // speed (an Arm M-profile core with this precision in hardware) it would
@@ -65,13 +70,14 @@ struct Numerics {
   static constexpr bool flush_inputs = CHUTEDYN_FLUSH_TINY_INPUTS != 0;
 #else
   static constexpr bool flush_inputs =
-      (CHUTEDYN_DETAIL_M_FPU_BITS & (std::is_same_v<Scalar, float> ? 4 : 8)) == 0;
+      (CHUTEDYN_DETAIL_M_FPU_BITS & (std::is_same_v<Element, float> ? 4 : 8)) == 0;
 #endif
 
   // An input of the right-hand side as the model reads it.
   static Scalar input(Scalar x) {
     if constexpr (flush_inputs) {
-      return std::abs(x) < input_flush_limit ? Scalar(0) : x;
+      using std::abs;
+      return choose(abs(x) < Scalar(input_flush_limit), Scalar(0), x);
     } else {
       return x;
     }

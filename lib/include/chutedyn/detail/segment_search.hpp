@@ -6,6 +6,8 @@
 
 #include <cstddef>
 
+#include "chutedyn/detail/lane_traits.hpp"
+
 namespace chutedyn {
 namespace detail {
 
@@ -19,6 +21,19 @@ inline std::size_t segment_index(const Scalar* x, std::size_t count, Scalar a) {
   while (n > 1) {
     const std::size_t half = n / 2;
     base = (x[base + half] <= a) ? base + half : base;
+    n -= half;
+  }
+  return base;
+}
+
+// The same search in lane `lane` of an array of lanes (LaneTraits).
+template <typename Lanes, typename Element>
+inline std::size_t segment_index_of_lane(const Lanes* x, std::size_t count, Element a, int lane) {
+  std::size_t base = 0;
+  std::size_t n = count - 1;
+  while (n > 1) {
+    const std::size_t half = n / 2;
+    base = (LaneTraits<Lanes>::get(x[base + half], lane) <= a) ? base + half : base;
     n -= half;
   }
   return base;

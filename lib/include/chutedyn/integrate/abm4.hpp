@@ -19,9 +19,9 @@
 #include <Eigen/Core>
 
 #include "chutedyn/core/step_flags.hpp"
-#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/detail/compensated_sum.hpp"
 #include "chutedyn/detail/fused.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/detail/numerics.hpp"
 #include "chutedyn/integrate/history.hpp"
 #include "chutedyn/integrate/rk4.hpp"

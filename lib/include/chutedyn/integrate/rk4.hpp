@@ -10,8 +10,8 @@
 #include <Eigen/Core>
 
 #include "chutedyn/core/step_flags.hpp"
-#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/detail/compensated_sum.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/integrate/history.hpp"
 #include "chutedyn/integrate/stepper.hpp"
 

@@ -11,6 +11,7 @@
 
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/model/kinematics.hpp"
 #include "chutedyn/model/parameters.hpp"
@@ -40,7 +41,8 @@ class AirDataStage {
   // evaluations' windows tile the time axis and a wind jump's impulse is
   // kept whole. step_size_invalid (nothing changed) unless finite and > 0.
   Status set_wind_rate_interval(Scalar interval_s) {
-    if (!(std::isfinite(interval_s) && interval_s > Scalar(0))) return Status::step_size_invalid;
+    if (!(detail::all_finite(interval_s) && detail::every(interval_s > Scalar(0))))
+      return Status::step_size_invalid;
     wind_rate_half_interval_s_ = interval_s / Scalar(2);
     return Status::ok;
   }
@@ -60,7 +62,7 @@ class AirDataStage {
       const Vector3<Scalar> pos_p = pos_c + l_ * f.axis_earth();
       Vector3<Scalar> wind_c, wind_p;
       wind_at_two(wind, t_s, pos_c, pos_p, wind_c, wind_p, flags);
-      if (!std::isfinite(wind_c.sum() + wind_p.sum())) {
+      if (!detail::all_finite(wind_c.sum() + wind_p.sum())) {
         flags |= step_flag::wind_not_finite;
         wind_c.setZero();
         wind_p.setZero();
@@ -77,7 +79,7 @@ class AirDataStage {
         const Vector3<Scalar> behind =
             wind_at(wind, t_s - dt, Vector3<Scalar>(pos_c - path), flags);
         Vector3<Scalar> rate_earth = (ahead - behind) / (dt + dt);
-        if (!std::isfinite(rate_earth.sum())) {
+        if (!detail::all_finite(rate_earth.sum())) {
           flags |= step_flag::wind_not_finite;
           rate_earth.setZero();
         }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/math/trig.hpp"
 
 namespace chutedyn {
@@ -80,9 +81,23 @@ ApparentMassCoefficients<Scalar> lamb_closed_form(Scalar beta) {
 // only; returns zeros for beta outside (0, 1].
 template <typename Scalar>
 ApparentMassCoefficients<Scalar> lamb_coefficients(Scalar beta) {
-  if (!(beta > Scalar(0) && beta <= Scalar(1))) return ApparentMassCoefficients<Scalar>{};
-  const Scalar e2 = (Scalar(1) - beta) * (Scalar(1) + beta);
-  return e2 < Scalar(0.5) ? detail::lamb_series(e2) : detail::lamb_closed_form(beta);
+  if constexpr (detail::LaneTraits<Scalar>::kLanes) {
+    // Lane by lane, each the scalar coefficients.
+    using L = detail::LaneTraits<Scalar>;
+    ApparentMassCoefficients<Scalar> k{};
+    for (int l = 0; l < L::kWidth; ++l) {
+      const auto one = lamb_coefficients(L::get(beta, l));
+      L::set(k.k1, l, one.k1);
+      L::set(k.k3, l, one.k3);
+      L::set(k.k1p, l, one.k1p);
+      L::set(k.k3p, l, one.k3p);
+    }
+    return k;
+  } else {
+    if (!(beta > Scalar(0) && beta <= Scalar(1))) return ApparentMassCoefficients<Scalar>{};
+    const Scalar e2 = (Scalar(1) - beta) * (Scalar(1) + beta);
+    return e2 < Scalar(0.5) ? detail::lamb_series(e2) : detail::lamb_closed_form(beta);
+  }
 }
 
 }  // namespace chutedyn

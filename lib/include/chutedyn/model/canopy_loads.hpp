@@ -44,7 +44,8 @@ struct CanopyAir {
 
   CanopyAir(const Vector3<Scalar>& rel_c, Scalar half_rho_s0) {
     const Scalar lateral2 = mul_add(rel_c.x(), rel_c.x(), rel_c.y() * rel_c.y());
-    lateral = std::sqrt(lateral2);
+    using std::sqrt;
+    lateral = sqrt(lateral2);
     const Scalar speed2 = mul_add(rel_c.z(), rel_c.z(), lateral2);
     alpha = trig::incidence(lateral, rel_c.z());
     qs = half_rho_s0 * speed2;
@@ -73,10 +74,11 @@ class TableCanopy {
                             std::uint32_t& flags) const {
     const detail::CanopyAir<Scalar> air(rel_c, half_rho_s0);
     const Scalar zero(0);
-    const Scalar inv_lateral = air.lateral > zero ? Scalar(1) / air.lateral : zero;
+    const Scalar inv_lateral = choose_lazy(
+        air.lateral > zero, [&] { return Scalar(1) / air.lateral; }, [&] { return zero; });
     const Scalar ex = rel_c.x() * inv_lateral, ey = rel_c.y() * inv_lateral;
     const AeroSample<Scalar> coef = aero_.lookup(air.alpha);
-    flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
+    flags |= detail::flag_if(coef.beyond_table, step_flag::table_range_left);
     const Scalar qs = air.qs;
     CanopyLoads<Scalar> out;
     out.force_n = Vector3<Scalar>(-qs * coef.cn * ex, -qs * coef.cn * ey, -qs * coef.ct);
@@ -112,7 +114,7 @@ class GridCanopy {
                             std::uint32_t& flags) const {
     const detail::CanopyAir<Scalar> air(rel_c, half_rho_s0);
     const AeroGridSample<Scalar> coef = grid_.lookup(air.alpha, rel_c.x(), rel_c.y());
-    flags |= coef.beyond_table ? step_flag::table_range_left : 0u;
+    flags |= detail::flag_if(coef.beyond_table, step_flag::table_range_left);
     CanopyLoads<Scalar> out;
     out.force_n = air.qs * coef.force;
     out.moment_n_m = (air.qs * d0_) * coef.moment;

@@ -86,9 +86,13 @@ struct EulerKinematics {
     detail::read_motion(y, f);
     const EulerTrig<Scalar> e = EulerTrig<Scalar>::from_angles(
         Num::input(y(state::theta)), Num::input(y(state::phi)), Num::input(y(state::psi)));
-    const bool singular = !(std::abs(e.ct) >= Num::euler_cos_limit);
-    flags |= singular ? step_flag::euler_singularity : 0u;
-    const Scalar ct_safe = singular ? std::copysign(Num::euler_cos_limit, e.ct) : e.ct;
+    using std::abs;
+    using std::copysign;
+    const Scalar limit(Num::euler_cos_limit);
+    const MaskOf<Scalar> singular = !(abs(e.ct) >= limit);
+    flags |= detail::flag_if(singular, step_flag::euler_singularity);
+    const Scalar ct_safe = choose_lazy(
+        singular, [&] { return copysign(limit, e.ct); }, [&] { return e.ct; });
     f.inv_cos_theta = Scalar(1) / ct_safe;
     // C_eb by its entries, as scalars (a 3x3 temporary would go through
     // memory); the sums of products by mul_add (detail/fused.hpp).

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "chutedyn/core/status.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/math/units.hpp"
 #include "chutedyn/model/apparent_mass.hpp"
@@ -54,26 +55,42 @@ struct MassProperties {
 // vanishes.
 template <typename Scalar, int N>
 bool invert_in_place(Eigen::Matrix<Scalar, N, N>& a) {
-  Eigen::Matrix<Scalar, N, N> inv = Eigen::Matrix<Scalar, N, N>::Identity();
-  for (int col = 0; col < N; ++col) {
-    int pivot = col;
-    for (int r = col + 1; r < N; ++r)
-      if (std::abs(a(r, col)) > std::abs(a(pivot, col))) pivot = r;
-    if (!(std::abs(a(pivot, col)) > Scalar(0))) return false;
-    a.row(col).swap(a.row(pivot));
-    inv.row(col).swap(inv.row(pivot));
-    const Scalar scale = Scalar(1) / a(col, col);
-    a.row(col) *= scale;
-    inv.row(col) *= scale;
-    for (int r = 0; r < N; ++r) {
-      if (r == col) continue;
-      const Scalar f = a(r, col);
-      a.row(r) -= f * a.row(col);
-      inv.row(r) -= f * inv.row(col);
+  if constexpr (detail::LaneTraits<Scalar>::kLanes) {
+    // Lane by lane (each its own pivots); false if any lane's fails.
+    using L = detail::LaneTraits<Scalar>;
+    for (int l = 0; l < L::kWidth; ++l) {
+      Eigen::Matrix<typename L::Element, N, N> one;
+      for (int r = 0; r < N; ++r)
+        for (int c = 0; c < N; ++c)
+          one(r, c) = L::get(a(r, c), l);
+      if (!invert_in_place(one)) return false;
+      for (int r = 0; r < N; ++r)
+        for (int c = 0; c < N; ++c)
+          L::set(a(r, c), l, one(r, c));
     }
+    return true;
+  } else {
+    Eigen::Matrix<Scalar, N, N> inv = Eigen::Matrix<Scalar, N, N>::Identity();
+    for (int col = 0; col < N; ++col) {
+      int pivot = col;
+      for (int r = col + 1; r < N; ++r)
+        if (std::abs(a(r, col)) > std::abs(a(pivot, col))) pivot = r;
+      if (!(std::abs(a(pivot, col)) > Scalar(0))) return false;
+      a.row(col).swap(a.row(pivot));
+      inv.row(col).swap(inv.row(pivot));
+      const Scalar scale = Scalar(1) / a(col, col);
+      a.row(col) *= scale;
+      inv.row(col) *= scale;
+      for (int r = 0; r < N; ++r) {
+        if (r == col) continue;
+        const Scalar f = a(r, col);
+        a.row(r) -= f * a.row(col);
+        inv.row(r) -= f * inv.row(col);
+      }
+    }
+    a = inv;
+    return true;
   }
-  a = inv;
-  return true;
 }
 
 template <typename Scalar>
@@ -114,13 +131,16 @@ Status MassProperties<Scalar>::compute(const Parameters<Scalar>& params) {
   }
   A3 = p.mass_kg * p.distance_m;
 
-  if (!(body_mass_kg > Scalar(0))) return Status::total_mass_not_positive;
+  // In lanes, every check holds in every lane.
+  if (!detail::every(body_mass_kg > Scalar(0))) return Status::total_mass_not_positive;
   // Determinant of the (U, Q) and (V, P) blocks; checked relative to the
   // product so that rounding cannot make a singular matrix look invertible.
-  if (!(M1 * I2 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2) ||
-      !(M2 * I1 - A3 * A3 > Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
+  if (!detail::every(M1 * I2 - A3 * A3 >
+                     Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M1 * I2) ||
+      !detail::every(M2 * I1 - A3 * A3 >
+                     Scalar(16) * Eigen::NumTraits<Scalar>::epsilon() * M2 * I1))
     return Status::pitch_coupling_singular;
-  if (!(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
+  if (!detail::every(I3 > Scalar(0))) return Status::axial_inertia_not_positive;
   I2_minus_I3 = I2 - I3;
   I1_minus_I3 = I1 - I3;
   I2_minus_I1 = I2 - I1;

@@ -142,7 +142,7 @@ class Model {
     const Vector3<Scalar> moment = weight.moment_n_m + canopy.moment_n_m + payload.moment_n_m;
     equations_.accelerations(f, air, force, moment, dydt);
     Kinematics::rates(f, y, dydt);
-    if (check_finite) flags |= std::isfinite(dydt.sum()) ? 0u : step_flag::state_not_finite;
+    if (check_finite) flags |= detail::all_finite(dydt.sum()) ? 0u : step_flag::state_not_finite;
 
     diag.alpha_c_rad = canopy.alpha_rad;
     diag.cos_theta = f.cos_theta;

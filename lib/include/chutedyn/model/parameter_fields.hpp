@@ -17,6 +17,7 @@
 #include <type_traits>
 
 #include "chutedyn/core/status.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/model/parameter_list.h"
 
 namespace chutedyn {
@@ -57,14 +58,15 @@ constexpr bool passes(ParameterCheck check, const T& value) {
     return true;
   } else {
     switch (check) {
+      // In lanes: in every lane.
       case ParameterCheck::POSITIVE:
-        return std::isfinite(value) && value > T(0);
+        return detail::all_finite(value) && detail::every(value > T(0));
       case ParameterCheck::NON_NEGATIVE:
-        return std::isfinite(value) && value >= T(0);
+        return detail::all_finite(value) && detail::every(value >= T(0));
       case ParameterCheck::UNIT_INTERVAL:
-        return value > T(0) && value <= T(1);
+        return detail::every(value > T(0)) && detail::every(value <= T(1));
       case ParameterCheck::FINITE:
-        return std::isfinite(value);
+        return detail::all_finite(value);
       case ParameterCheck::ANY:
       case ParameterCheck::ENUMERATOR:
         return true;

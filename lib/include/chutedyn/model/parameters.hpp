@@ -121,7 +121,8 @@ Status Parameters<Scalar>::validate_fields() const {
   // The conditions between fields.
   if (table_includes_munk_moment && equations_of_motion != EquationsOfMotion::kirchhoff)
     return Status::equations_of_motion_invalid;
-  if (!(canopy.mass_kg + payload.mass_kg > Scalar(0))) return Status::total_mass_not_positive;
+  if (!detail::every(canopy.mass_kg + payload.mass_kg > Scalar(0)))
+    return Status::total_mass_not_positive;
   return Status::ok;
 }
 

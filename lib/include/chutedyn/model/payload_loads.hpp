@@ -23,8 +23,9 @@ class PayloadLoads {
   // rel_p: the payload relative to the air (AirData); half_rho_cdp_sp:
   // rho CDp Sp / 2 at its altitude (DensityFactors).
   Loads<Scalar> loads(const Vector3<Scalar>& rel_p, Scalar half_rho_cdp_sp) const {
-    const Scalar speed_p = std::sqrt(
-        mul_add(rel_p.z(), rel_p.z(), mul_add(rel_p.y(), rel_p.y(), rel_p.x() * rel_p.x())));
+    using std::sqrt;
+    const Scalar speed_p =
+        sqrt(mul_add(rel_p.z(), rel_p.z(), mul_add(rel_p.y(), rel_p.y(), rel_p.x() * rel_p.x())));
     const Vector3<Scalar> f = (-half_rho_cdp_sp * speed_p) * rel_p;
     return {f, Vector3<Scalar>(-l_ * f.y(), l_ * f.x(), Scalar(0))};
   }

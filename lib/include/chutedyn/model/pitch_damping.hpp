@@ -16,6 +16,7 @@
 
 #include "chutedyn/core/status.hpp"
 #include "chutedyn/detail/fused.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/math/types.hpp"
 #include "chutedyn/model/parameters.hpp"
 
@@ -26,7 +27,8 @@ class NoPitchDamping {
  public:
   // Parameters validated first (a C_mq not finite is refused by them).
   [[nodiscard]] Status init(const Parameters<Scalar>& p) const {
-    return p.canopy.pitch_damping == Scalar(0) ? Status::ok : Status::pitch_damping_not_in_model;
+    return detail::every(p.canopy.pitch_damping == Scalar(0)) ? Status::ok
+                                                              : Status::pitch_damping_not_in_model;
   }
   void add_to(const Vector3<Scalar>& /*air_c*/, Scalar /*half_rho_s0*/, Scalar /*p*/, Scalar /*q*/,
               Vector3<Scalar>& /*moment_n_m*/) const {}
