@@ -16,7 +16,7 @@ if(NOT Boost_FOUND)
 endif()
 
 add_executable(chutedyn_bench step_benchmark.cpp wind_benchmark.cpp integrator_comparison.cpp
-               jitter.cpp two_cores.cpp lanes_benchmark.cpp)
+               jitter.cpp two_cores.cpp lanes_benchmark.cpp campaign_lanes_benchmark.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(chutedyn_bench PRIVATE chutedyn_case chutedyn_port Catch2::Catch2
                       Boost::headers Threads::Threads chutedyn_warnings chutedyn_test_build)
@@ -80,6 +80,9 @@ if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
   set_tests_properties(Bench.TwoCoresRuns PROPERTIES
     ENVIRONMENT CHUTEDYN_BENCH_QUICK=1 RUN_SERIAL TRUE TIMEOUT 300
     PASS_REGULAR_EXPRESSION "double, .*results identical: yes")
+  add_test(NAME Bench.CampaignLanesRuns COMMAND chutedyn_bench "[campaign-lanes]")
+  set_tests_properties(Bench.CampaignLanesRuns PROPERTIES ENVIRONMENT CHUTEDYN_BENCH_QUICK=1
+    PASS_REGULAR_EXPRESSION "one by one .* ms, .* lanes .* ms .*CSV identical: yes")
   add_test(NAME Bench.LanesRuns COMMAND chutedyn_bench "[lanes]")
   set_tests_properties(Bench.LanesRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "one by one .* ns, in 8 lanes .* ns")

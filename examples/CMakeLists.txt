@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # Case-file reader, shared by the CLI and the tests.
 add_library(chutedyn_case STATIC cli/case_file.cpp cli/run_case.cpp cli/plot.cpp cli/csv_diff.cpp
             cli/animate.cpp cli/modes.cpp cli/dispersion.cpp cli/output_set.cpp cli/shard.cpp cli/campaign_file.cpp cli/campaign_summary.cpp
-            cli/usage.cpp cli/progress.cpp cli/map_output.cpp cli/recorded_drop.cpp)
+            cli/usage.cpp cli/progress.cpp cli/map_output.cpp cli/recorded_drop.cpp cli/lane_campaign.cpp)
 # The usage names the build's default scalar.
 set_source_files_properties(cli/usage.cpp PROPERTIES
   COMPILE_DEFINITIONS CHUTEDYN_SCALAR_NAME="${CHUTEDYN_SCALAR}")
@@ -23,6 +23,44 @@ set_target_properties(chutedyn_case PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE G
 get_target_property(_case_sources chutedyn_case SOURCES)
 set_source_files_properties(${_case_sources} PROPERTIES UNITY_GROUP tools)
 set_source_files_properties(cli/run_case.cpp PROPERTIES UNITY_GROUP runner)
+
+# Campaign drops in SIMD lanes (cli/lane_campaign.hpp): cli/lane_flyer.cpp
+# built for AVX-512 (8 doubles a register), unfused and with Eigen aligned
+# as the baseline's (the same bits as the baseline's drops), then linked
+# into one relocatable object whose symbols are all local but the flyer's
+# (ld -r --force-group-allocation, objcopy --keep-global-symbol; GCC emits
+# its inline variables weak, not unique, to be localised): no other
+# unit can link to a template instance compiled for AVX-512. Chosen at run
+# time (__builtin_cpu_supports). GCC or Clang, x86-64, GNU binutils.
+option(CHUTEDYN_LANE_FLYERS "Build the campaign's lane flyers for wider registers (x86-64)" ON)
+# GNU ld (lld has no --force-group-allocation) and GNU objcopy, whichever
+# linker the compiler uses.
+find_program(CHUTEDYN_GNU_LD NAMES ld.bfd)
+find_program(CHUTEDYN_GNU_OBJCOPY NAMES objcopy)
+if(CHUTEDYN_LANE_FLYERS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CHUTEDYN_GNU_LD AND CHUTEDYN_GNU_OBJCOPY)
+  add_library(chutedyn_lane_flyer_avx512_units OBJECT cli/lane_flyer.cpp)
+  target_include_directories(chutedyn_lane_flyer_avx512_units PRIVATE cli guidance)
+  target_link_libraries(chutedyn_lane_flyer_avx512_units PRIVATE chutedyn::chutedyn
+                        chutedyn_warnings)
+  target_compile_definitions(chutedyn_lane_flyer_avx512_units PRIVATE CHUTEDYN_LANE_WIDTH=8
+    CHUTEDYN_LANE_FLYER=chutedyn_fly_lanes_avx512 CHUTEDYN_FUSED_MULTIPLY_ADD=0
+    EIGEN_MAX_ALIGN_BYTES=16)
+  target_compile_options(chutedyn_lane_flyer_avx512_units PRIVATE -O3 -mavx512f -mfma -fno-math-errno
+    $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
+  set(_flyer ${CMAKE_CURRENT_BINARY_DIR}/lane_flyer_avx512.o)
+  add_custom_command(OUTPUT ${_flyer}
+    COMMAND ${CHUTEDYN_GNU_LD} -r --force-group-allocation
+            $<TARGET_OBJECTS:chutedyn_lane_flyer_avx512_units> -o ${_flyer}.all.o
+    COMMAND ${CHUTEDYN_GNU_OBJCOPY} --keep-global-symbol=chutedyn_fly_lanes_avx512 ${_flyer}.all.o
+            ${_flyer}
+    DEPENDS chutedyn_lane_flyer_avx512_units $<TARGET_OBJECTS:chutedyn_lane_flyer_avx512_units>
+    COMMAND_EXPAND_LISTS VERBATIM
+    COMMENT "Localising the AVX-512 lane flyer's symbols")
+  set_source_files_properties(${_flyer} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  target_sources(chutedyn_case PRIVATE ${_flyer})
+  target_compile_definitions(chutedyn_case PRIVATE CHUTEDYN_HAVE_LANE_FLYER_AVX512=1)
+endif()
 
 add_executable(chutedyn_cli cli/main.cpp)
 target_link_libraries(chutedyn_cli PRIVATE chutedyn_case chutedyn_warnings)

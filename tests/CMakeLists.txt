@@ -57,6 +57,7 @@ add_executable(chutedyn_tests
   integrator_test.cpp
   kirchhoff_test.cpp
   lamb_test.cpp
+  lane_flight_test.cpp
   lanes_test.cpp
   mass_matrix_test.cpp
   nmea_test.cpp

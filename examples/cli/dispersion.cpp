@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "formatted.hpp"
+#include "lane_campaign.hpp"
 #include "limits.hpp"
 #include "plot.hpp"
 #include "run_case.hpp"
@@ -342,15 +343,36 @@ void describe_campaign(const Case& base, const std::vector<DropInput>& inputs,
   out.release_y_m = base.initial[state::y1];
 }
 
-// Run i of the campaign: its inputs drawn from (seed, i) alone, flown.
-void fly_run(const Case& base, const std::vector<DropInput>& inputs, const MonteCarloOptions& o,
-             int i, MonteCarloRun& run) {
-  // The run's own generator: (seed, i) through splitmix64.
+// Run i of the campaign, unguided: the case with its inputs drawn from
+// (seed, i) alone (into run.inputs).
+Case dispersed_case(const Case& base, const std::vector<DropInput>& inputs,
+                    const MonteCarloOptions& o, int i, MonteCarloRun& run) {
   SplitMix64 mix{o.seed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(i)};
   Xoshiro128StarStar g(mix.next());
   Case x = base;
+  for (const DropInput& in : inputs) {
+    double z0 = 0, z1 = 0;
+    normal_pair<double>(g, z0, z1);  // one variate per input (z1 unused): a fixed stream
+    const double v = in.wind_direction ? in.base + o.sigma_wind_direction_deg * z0
+                     : in.additive     ? in.base + o.sigma_theta_deg * z0
+                                       : in.base * (1 + o.sigma * z0);
+    in.set(x, v);
+    run.inputs.push_back(v);
+  }
+  for (WindSourceSpec& w : x.wind.sources)
+    if (w.type == WindType::dryden) w.seed = mix.next();
+  return x;
+}
+
+// Run i of the campaign: its inputs drawn from (seed, i) alone, flown.
+void fly_run(const Case& base, const std::vector<DropInput>& inputs, const MonteCarloOptions& o,
+             int i, MonteCarloRun& run) {
   run.flown = true;
   if (base.guidance.enabled) {
+    // The run's own generator: (seed, i) through splitmix64.
+    SplitMix64 mix{o.seed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(i)};
+    Xoshiro128StarStar g(mix.next());
+    Case x = base;
     double z0 = 0, z1 = 0;
     normal_pair<double>(g, z0, z1);
     const double speed =
@@ -369,34 +391,91 @@ void fly_run(const Case& base, const std::vector<DropInput>& inputs, const Monte
     run.ok = fly(x, run.metrics, run.error) && fly(unguided, run.unguided, run.error);
     return;
   }
-  for (const DropInput& in : inputs) {
-    double z0 = 0, z1 = 0;
-    normal_pair<double>(g, z0, z1);  // one variate per input (z1 unused): a fixed stream
-    const double v = in.wind_direction ? in.base + o.sigma_wind_direction_deg * z0
-                     : in.additive     ? in.base + o.sigma_theta_deg * z0
-                                       : in.base * (1 + o.sigma * z0);
-    in.set(x, v);
-    run.inputs.push_back(v);
-  }
-  for (WindSourceSpec& w : x.wind.sources)
-    if (w.type == WindType::dryden) w.seed = mix.next();
+  const Case x = dispersed_case(base, inputs, o, i, run);
   run.ok = fly(x, run.metrics, run.error);
 }
 
+// Runs[j0, j0 + n) (run first + j stride each, n at most the variant's
+// width) flown in the lanes of one flight, the lanes beyond n flying copies
+// of the last drop. False if the lanes did not fly them all to the end
+// (a check or a step failed): the caller then flies each alone, to its own
+// result or error.
+bool fly_runs_in_lanes(const LaneVariant& v, const Case& base, const std::vector<DropInput>& inputs,
+                       const MonteCarloOptions& o, int first, int stride, int j0, int n,
+                       std::vector<MonteCarloRun>& runs) {
+  // The steps and rows as run_case counts them; a case it would refuse is
+  // left to it (and its message).
+  const double h = base.step;
+  std::int64_t every = 0, total = 0;
+  if (!beyond_limit("--step", base.duration / h, kMaxStepsPerRun, "").empty() ||
+      !whole_multiple(base.output_interval, h, every) || every < 1)
+    return false;
+  whole_multiple(base.duration, h, total);
+  const std::int64_t per_drop = total / every + 1;
+  const auto width = static_cast<std::size_t>(v.width);
+  std::vector<Case> cases(static_cast<std::size_t>(n));
+  std::vector<MonteCarloRun> flown(static_cast<std::size_t>(n));
+  std::vector<LaneDrop> drops(width);
+  std::vector<const LaneDrop*> views(width);
+  for (std::size_t k = 0; k < width; ++k) {
+    if (k < static_cast<std::size_t>(n)) {
+      flown[k].flown = true;
+      cases[k] =
+          dispersed_case(base, inputs, o, first + (j0 + static_cast<int>(k)) * stride, flown[k]);
+      if (make_lane_drop(cases[k], drops[k]) != Status::ok) return false;
+    } else {
+      drops[k] = drops[static_cast<std::size_t>(n) - 1];
+    }
+    views[k] = &drops[k];
+  }
+  std::vector<LaneRow> rows(width * static_cast<std::size_t>(per_drop));
+  if (v.fly(views.data(), h, total, every, rows.data(), sizeof(LaneDrop), sizeof(LaneRow)) !=
+      Status::ok)
+    return false;
+  std::vector<CsvRow> csv(static_cast<std::size_t>(per_drop));
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+    for (std::size_t r = 0; r < csv.size(); ++r) {
+      const LaneRow& row = rows[k * static_cast<std::size_t>(per_drop) + r];
+      const std::int64_t step = static_cast<std::int64_t>(r) * every;
+      Outputs<double> out;  // Simulator::outputs() at the row's state
+      out.time_s = static_cast<double>(step) * h;
+      out.attitude_rad = attitude_rad(row.y(state::theta), row.y(state::phi));
+      out.air = row.diag;
+      csv[r] = csv_row(static_cast<double>(step) * h, row.y, out);
+    }
+    flown[k].metrics = measure(cases[k], csv);
+    flown[k].ok = true;
+    runs[static_cast<std::size_t>(j0) + k] = std::move(flown[k]);
+  }
+  return true;
+}
+
 // Flies runs[j] = run first + j * stride for j in [0, runs.size()) on up to
-// `threads` threads (0: every hardware thread); the number used.
+// `threads` threads (0: every hardware thread); the number used. Where the
+// CPU and the case allow (o.lanes, lane_campaign.hpp), each thread takes the
+// runs a lane flight holds at a time.
 int fly_runs(const Case& base, const std::vector<DropInput>& inputs, const MonteCarloOptions& o,
              int first, int stride, std::vector<MonteCarloRun>& runs,
-             const std::function<void()>& one_done) {
+             const std::function<void()>& one_done, MonteCarloResult& counts) {
   const int count = static_cast<int>(runs.size());
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const int threads =
       std::max(1, std::min(count, o.threads > 0 ? o.threads : static_cast<int>(hw)));
-  std::atomic<int> next{0};
+  const LaneVariant lanes = o.lanes && lanes_can_fly(base) ? lane_variant() : LaneVariant{};
+  const int take = std::max(1, lanes.width);
+  std::atomic<int> next{0}, in_lanes{0};
   const auto worker = [&]() {
-    for (int j = next++; j < count; j = next++) {
-      fly_run(base, inputs, o, first + j * stride, runs[static_cast<std::size_t>(j)]);
-      if (one_done) one_done();
+    for (int j = next.fetch_add(take); j < count; j = next.fetch_add(take)) {
+      const int n = std::min(take, count - j);
+      if (lanes.width > 0 && fly_runs_in_lanes(lanes, base, inputs, o, first, stride, j, n, runs)) {
+        in_lanes += n;
+      } else {
+        for (int k = 0; k < n; ++k)
+          fly_run(base, inputs, o, first + (j + k) * stride, runs[static_cast<std::size_t>(j + k)]);
+      }
+      if (one_done)
+        for (int k = 0; k < n; ++k)
+          one_done();
     }
   };
   std::vector<std::thread> pool;
@@ -405,6 +484,8 @@ int fly_runs(const Case& base, const std::vector<DropInput>& inputs, const Monte
   worker();
   for (std::thread& t : pool)
     t.join();
+  counts.runs_in_lanes += in_lanes;
+  if (in_lanes > 0) counts.lanes = lanes.name;
   return threads;
 }
 
@@ -427,10 +508,13 @@ bool monte_carlo(const Case& c, const MonteCarloOptions& o, MonteCarloResult& ou
   const int own = shard_runs(o);
   std::vector<MonteCarloRun> mine(static_cast<std::size_t>(own));
   std::atomic<std::size_t> done{0};
-  out.threads_used = fly_runs(base, inputs, o, o.shard_index, o.shard_count, mine, [&]() {
-    const std::size_t d = ++done;
-    if (progress) progress(d, static_cast<std::size_t>(own));
-  });
+  out.threads_used = fly_runs(
+      base, inputs, o, o.shard_index, o.shard_count, mine,
+      [&]() {
+        const std::size_t d = ++done;
+        if (progress) progress(d, static_cast<std::size_t>(own));
+      },
+      out);
   for (int j = 0; j < own; ++j)
     out.runs[static_cast<std::size_t>(o.shard_index + j * o.shard_count)] =
         std::move(mine[static_cast<std::size_t>(j)]);
@@ -452,13 +536,15 @@ bool monte_carlo_stream(const Case& c, const MonteCarloOptions& o, MonteCarloRes
   std::vector<MonteCarloRun> block;
   for (int start = 0; start < own; start += kBlock) {
     block.assign(static_cast<std::size_t>(std::min(kBlock, own - start)), MonteCarloRun{});
-    description.threads_used = std::max(
-        description.threads_used, fly_runs(base, inputs, o, o.shard_index + start * o.shard_count,
-                                           o.shard_count, block, [&]() {
-                                             const std::size_t d = ++done;
-                                             if (progress)
-                                               progress(d, static_cast<std::size_t>(own));
-                                           }));
+    description.threads_used =
+        std::max(description.threads_used,
+                 fly_runs(
+                     base, inputs, o, o.shard_index + start * o.shard_count, o.shard_count, block,
+                     [&]() {
+                       const std::size_t d = ++done;
+                       if (progress) progress(d, static_cast<std::size_t>(own));
+                     },
+                     description));
     for (std::size_t j = 0; j < block.size(); ++j)
       take(o.shard_index + (start + static_cast<int>(j)) * o.shard_count, block[j]);
   }

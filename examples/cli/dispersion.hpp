@@ -82,6 +82,9 @@ struct MonteCarloOptions {
   // shard_index + shard_count, ... of the runs; 0 of 1: every run.
   int shard_index = 0;
   int shard_count = 1;
+  // Fly drops several at once in SIMD lanes where this CPU and the case
+  // allow (lane_campaign.hpp): the same bits as one by one, faster.
+  bool lanes = true;
 };
 
 struct MonteCarloRun {
@@ -97,7 +100,9 @@ struct MonteCarloResult {
   std::vector<std::string> input_names;
   std::vector<MonteCarloRun> runs;  // by run index, whatever the threads
   int threads_used = 0;
-  bool guided = false;  // a case with guidance: each run flown guided and unguided
+  int runs_in_lanes = 0;       // runs flown in SIMD lanes (MonteCarloOptions::lanes)
+  const char* lanes = "none";  // their instruction set (lane_campaign.hpp)
+  bool guided = false;         // a case with guidance: each run flown guided and unguided
   double target_x_m = 0, target_y_m = 0;
   double release_x_m = 0, release_y_m = 0;  // the initial position's x1, y1
   double duration_s = 0;                    // of each run (the case's, or --duration)

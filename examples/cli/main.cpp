@@ -555,6 +555,9 @@ int montecarlo(int argc, char** argv) {
       o.sigma_theta_deg = v;
     } else if (arg == "--sigma-wind-direction-deg" && number) {
       o.sigma_wind_direction_deg = v;
+    } else if (arg == "--lanes" &&
+               (std::string(argv[i + 1]) == "auto" || std::string(argv[i + 1]) == "off")) {
+      o.lanes = std::string(argv[i + 1]) == "auto";
     } else if (arg == "--threads" && whole && v >= 1 && v <= 256) {
       o.threads = static_cast<int>(v);
     } else if (arg == "--duration" && number && v > 0) {
@@ -610,8 +613,11 @@ int montecarlo(int argc, char** argv) {
                  first_flown, r.runs[first_flown].error.c_str());
     return kExitRun;
   }
-  std::fprintf(stderr, "chutedyn: montecarlo: %zu runs on %d threads in %.2f s\n", flown,
+  std::fprintf(stderr, "chutedyn: montecarlo: %zu runs on %d threads in %.2f s", flown,
                r.threads_used, seconds);
+  if (r.runs_in_lanes > 0)
+    std::fprintf(stderr, " (%d of them in %s lanes)", r.runs_in_lanes, r.lanes);
+  std::fputc('\n', stderr);
   if (sharded) {
     CampaignIdentity id;
     if (!campaign_identity(c, o, r.duration_s, id, error)) {

@@ -10,6 +10,8 @@
 
 #include "chutedyn/analysis/eigen_small.hpp"
 #include "chutedyn/analysis/lane_drops.hpp"
+#include "chutedyn/analysis/lane_flight.hpp"
+#include "chutedyn/analysis/lane_wind.hpp"
 #include "chutedyn/analysis/lanes.hpp"
 #include "chutedyn/analysis/stability.hpp"
 #include "chutedyn/analysis/variable_step.hpp"

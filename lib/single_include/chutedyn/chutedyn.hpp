@@ -654,8 +654,7 @@ void sincos_turn(Scalar u, Scalar& sin_out, Scalar& cos_out) {
 //
 // A comparison of lanes is a mask. The core says what a mask means where
 // it branches: choose (lane by lane), every (a check that must hold in
-// every lane), flag_if (a step flag raised if any lane raises it), and
-// map (a function that is scalar inside: called per lane).
+// every lane) and flag_if (a step flag raised if any lane raises it).
 #ifndef CHUTEDYN_DETAIL_LANE_TRAITS_HPP
 #define CHUTEDYN_DETAIL_LANE_TRAITS_HPP
 
@@ -710,23 +709,6 @@ inline auto choose_lazy(const M& m, A a, B b) {
   }
 }
 
-// A scalar function called on each lane's values: f(x...) for float and
-// double, lane l of the result f(x_l...) for lanes.
-template <class S, class F, class... A>
-inline S map_lanes(F f, const S& x, const A&... rest) {
-  if constexpr (detail::LaneTraits<S>::kLanes) {
-    using T = typename detail::LaneTraits<S>::Element;
-    S r = x;
-    for (int l = 0; l < detail::LaneTraits<S>::kWidth; ++l)
-      detail::LaneTraits<S>::set(r, l,
-                                 static_cast<T>(f(detail::LaneTraits<S>::get(x, l),
-                                                  detail::LaneTraits<S>::get(rest, l)...)));
-    return r;
-  } else {
-    return f(x, rest...);
-  }
-}
-
 namespace detail {
 // True if m holds in every lane (m itself for float and double): a check.
 template <class M>
@@ -758,11 +740,7 @@ inline M both(const M& a, const M& b) {
 // bit if m holds in any lane.
 template <class M>
 inline std::uint32_t flag_if(const M& m, std::uint32_t bit) {
-  if constexpr (std::is_same_v<M, bool>) {
-    return m ? bit : 0u;
-  } else {
-    return any_lane(m) ? bit : 0u;
-  }
+  return any(m) ? bit : 0u;
 }
 }  // namespace detail
 
@@ -3354,32 +3332,32 @@ struct AeroTableData {
 namespace chutedyn {
 namespace detail {
 
-// Largest i <= count - 2 with x[i] <= a (0 when a < x[1], NaN included), in
+// Largest i <= count - 2 with x(i) <= a (0 when a < x(1), NaN included), in
 // ceil(log2(count - 1)) iterations whatever a is; the comparison becomes a
-// select. count >= 2.
-template <typename Scalar>
-inline std::size_t segment_index(const Scalar* x, std::size_t count, Scalar a) {
+// select. count >= 2; x(i) reads point i.
+template <class Point, typename Scalar>
+inline std::size_t segment_index_of(const Point& x, std::size_t count, Scalar a) {
   std::size_t base = 0;
   std::size_t n = count - 1;  // number of segments
   while (n > 1) {
     const std::size_t half = n / 2;
-    base = (x[base + half] <= a) ? base + half : base;
+    base = (x(base + half) <= a) ? base + half : base;
     n -= half;
   }
   return base;
 }
 
-// The same search in lane `lane` of an array of lanes (LaneTraits).
+// The search in an array.
+template <typename Scalar>
+inline std::size_t segment_index(const Scalar* x, std::size_t count, Scalar a) {
+  return segment_index_of([x](std::size_t i) { return x[i]; }, count, a);
+}
+
+// The search in lane `lane` of an array of lanes (LaneTraits).
 template <typename Lanes, typename Element>
 inline std::size_t segment_index_of_lane(const Lanes* x, std::size_t count, Element a, int lane) {
-  std::size_t base = 0;
-  std::size_t n = count - 1;
-  while (n > 1) {
-    const std::size_t half = n / 2;
-    base = (LaneTraits<Lanes>::get(x[base + half], lane) <= a) ? base + half : base;
-    n -= half;
-  }
-  return base;
+  return segment_index_of([x, lane](std::size_t i) { return LaneTraits<Lanes>::get(x[i], lane); },
+                          count, a);
 }
 
 }  // namespace detail
@@ -3743,10 +3721,11 @@ class AeroCoefficients {
         beyond, [&] { return Scalar(kPi<Element>) - alpha; }, [&] { return alpha; });
     const Scalar sign = choose_lazy(
         beyond, [] { return Scalar(-1); }, [] { return Scalar(1); });
-    AeroSample<Scalar> out;
+    // The segment's point: in lanes, each lane's from its own table.
+    Scalar alpha_i, cn_slope, cn, ct_slope, ct, cm_slope, cm;
     if constexpr (detail::LaneTraits<Scalar>::kLanes) {
       using L = detail::LaneTraits<Scalar>;
-      Scalar alpha_i = a, cn_slope = a, cn = a, ct_slope = a, ct = a, cm_slope = a, cm = a;
+      alpha_i = cn_slope = cn = ct_slope = ct = cm_slope = cm = a;
       for (int l = 0; l < L::kWidth; ++l) {
         const Element al = L::get(a, l);
         const std::size_t i = uniform_[l]
@@ -3760,18 +3739,22 @@ class AeroCoefficients {
         L::set(cm_slope, l, L::get(t.cm_apex_slope(i), l));
         L::set(cm, l, L::get(t.cm_apex[i], l));
       }
-      const Scalar da = a - alpha_i;
-      out.cn = mul_add(cn_slope, da, cn);
-      out.ct = sign * mul_add(ct_slope, da, ct);
-      out.cm = sign * (mul_add(cm_slope, da, cm) - d_over_d0_ * out.cn);
     } else {
       const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
-      const Scalar da = a - t.alpha_rad[i];
-      // fused where the target fuses (detail/fused.hpp)
-      out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
-      out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
-      out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
+      alpha_i = t.alpha_rad[i];
+      cn_slope = t.cn_slope(i);
+      cn = t.cn(i);
+      ct_slope = t.ct_slope(i);
+      ct = t.ct(i);
+      cm_slope = t.cm_apex_slope(i);
+      cm = t.cm_apex[i];
     }
+    const Scalar da = a - alpha_i;
+    AeroSample<Scalar> out;
+    // fused where the target fuses (detail/fused.hpp)
+    out.cn = mul_add(cn_slope, da, cn);
+    out.ct = sign * mul_add(ct_slope, da, ct);
+    out.cm = sign * (mul_add(cm_slope, da, cm) - d_over_d0_ * out.cn);
     out.beyond_table = beyond;
     return out;
   }
@@ -5407,6 +5390,9 @@ class WindProfile {
   void set_origin_altitude_m(Scalar h0_m) { origin_altitude_m_ = h0_m; }
   Scalar origin_altitude_m() const { return origin_altitude_m_; }
   std::size_t size() const { return count_; }
+  // Point i in [0, size()): its altitude (m) and velocity (m/s, Earth axes).
+  Scalar point_altitude_m(std::size_t i) const { return altitude_m_[i]; }
+  const Vector3<Scalar>& point_velocity_m_s(std::size_t i) const { return velocity_[i]; }
 
   Status validate() const {
     if (count_ < 2) return Status::wind_profile_too_short;
@@ -6539,7 +6525,8 @@ struct ModelSystem {
   std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt, bool check_finite_now) {
     std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now, controls);
     if constexpr (N == kStateSize)
-      flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
+      flags |= detail::flag_if(!(diag->cos_theta * cos_theta_sign > Scalar(0)),
+                               step_flag::euler_singularity);
     return flags;
   }
 };

@@ -70,10 +70,11 @@ class AeroCoefficients {
         beyond, [&] { return Scalar(kPi<Element>) - alpha; }, [&] { return alpha; });
     const Scalar sign = choose_lazy(
         beyond, [] { return Scalar(-1); }, [] { return Scalar(1); });
-    AeroSample<Scalar> out;
+    // The segment's point: in lanes, each lane's from its own table.
+    Scalar alpha_i, cn_slope, cn, ct_slope, ct, cm_slope, cm;
     if constexpr (detail::LaneTraits<Scalar>::kLanes) {
       using L = detail::LaneTraits<Scalar>;
-      Scalar alpha_i = a, cn_slope = a, cn = a, ct_slope = a, ct = a, cm_slope = a, cm = a;
+      alpha_i = cn_slope = cn = ct_slope = ct = cm_slope = cm = a;
       for (int l = 0; l < L::kWidth; ++l) {
         const Element al = L::get(a, l);
         const std::size_t i = uniform_[l]
@@ -87,18 +88,22 @@ class AeroCoefficients {
         L::set(cm_slope, l, L::get(t.cm_apex_slope(i), l));
         L::set(cm, l, L::get(t.cm_apex[i], l));
       }
-      const Scalar da = a - alpha_i;
-      out.cn = mul_add(cn_slope, da, cn);
-      out.ct = sign * mul_add(ct_slope, da, ct);
-      out.cm = sign * (mul_add(cm_slope, da, cm) - d_over_d0_ * out.cn);
     } else {
       const std::size_t i = uniform_ ? uniform_index(a) : searched_index(a);
-      const Scalar da = a - t.alpha_rad[i];
-      // fused where the target fuses (detail/fused.hpp)
-      out.cn = mul_add(t.cn_slope(i), da, t.cn(i));
-      out.ct = sign * mul_add(t.ct_slope(i), da, t.ct(i));
-      out.cm = sign * (mul_add(t.cm_apex_slope(i), da, t.cm_apex[i]) - d_over_d0_ * out.cn);
+      alpha_i = t.alpha_rad[i];
+      cn_slope = t.cn_slope(i);
+      cn = t.cn(i);
+      ct_slope = t.ct_slope(i);
+      ct = t.ct(i);
+      cm_slope = t.cm_apex_slope(i);
+      cm = t.cm_apex[i];
     }
+    const Scalar da = a - alpha_i;
+    AeroSample<Scalar> out;
+    // fused where the target fuses (detail/fused.hpp)
+    out.cn = mul_add(cn_slope, da, cn);
+    out.ct = sign * mul_add(ct_slope, da, ct);
+    out.cm = sign * (mul_add(cm_slope, da, cm) - d_over_d0_ * out.cn);
     out.beyond_table = beyond;
     return out;
   }

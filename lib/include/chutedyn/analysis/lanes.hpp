@@ -41,19 +41,21 @@ struct LaneMask {
   friend LaneMask operator|(const LaneMask& a, const LaneMask& b) { return {a.m | b.m}; }
 };
 
+// A mask's lanes are all ones or all zeros (a vector comparison's): every
+// lane is read and folded, without a branch per lane.
 template <typename T, int W>
 inline bool any_lane(const LaneMask<T, W>& a) {
-  bool r = false;
+  typename LaneMask<T, W>::Bits r = 0;
   for (int i = 0; i < W; ++i)
-    r = r || a[i];
-  return r;
+    r |= a.m[i];
+  return r != 0;
 }
 template <typename T, int W>
 inline bool all_lanes(const LaneMask<T, W>& a) {
-  bool r = true;
+  typename LaneMask<T, W>::Bits r = ~typename LaneMask<T, W>::Bits(0);
   for (int i = 0; i < W; ++i)
-    r = r && a[i];
-  return r;
+    r &= a.m[i];
+  return r != 0;
 }
 
 template <typename T, int W>

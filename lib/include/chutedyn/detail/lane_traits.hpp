@@ -5,8 +5,7 @@
 //
 // A comparison of lanes is a mask. The core says what a mask means where
 // it branches: choose (lane by lane), every (a check that must hold in
-// every lane), flag_if (a step flag raised if any lane raises it), and
-// map (a function that is scalar inside: called per lane).
+// every lane) and flag_if (a step flag raised if any lane raises it).
 #ifndef CHUTEDYN_DETAIL_LANE_TRAITS_HPP
 #define CHUTEDYN_DETAIL_LANE_TRAITS_HPP
 
@@ -61,23 +60,6 @@ inline auto choose_lazy(const M& m, A a, B b) {
   }
 }
 
-// A scalar function called on each lane's values: f(x...) for float and
-// double, lane l of the result f(x_l...) for lanes.
-template <class S, class F, class... A>
-inline S map_lanes(F f, const S& x, const A&... rest) {
-  if constexpr (detail::LaneTraits<S>::kLanes) {
-    using T = typename detail::LaneTraits<S>::Element;
-    S r = x;
-    for (int l = 0; l < detail::LaneTraits<S>::kWidth; ++l)
-      detail::LaneTraits<S>::set(r, l,
-                                 static_cast<T>(f(detail::LaneTraits<S>::get(x, l),
-                                                  detail::LaneTraits<S>::get(rest, l)...)));
-    return r;
-  } else {
-    return f(x, rest...);
-  }
-}
-
 namespace detail {
 // True if m holds in every lane (m itself for float and double): a check.
 template <class M>
@@ -109,11 +91,7 @@ inline M both(const M& a, const M& b) {
 // bit if m holds in any lane.
 template <class M>
 inline std::uint32_t flag_if(const M& m, std::uint32_t bit) {
-  if constexpr (std::is_same_v<M, bool>) {
-    return m ? bit : 0u;
-  } else {
-    return any_lane(m) ? bit : 0u;
-  }
+  return any(m) ? bit : 0u;
 }
 }  // namespace detail
 

@@ -20,6 +20,7 @@
 #include "chutedyn/control/actuators.hpp"
 #include "chutedyn/core/state.hpp"
 #include "chutedyn/core/step_flags.hpp"
+#include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/model/diagnostics.hpp"
 
 namespace chutedyn::detail {
@@ -44,7 +45,8 @@ struct ModelSystem {
   std::uint32_t operator()(Scalar t, const Vector& y, Vector& dydt, bool check_finite_now) {
     std::uint32_t flags = model->derivatives(t, y, *wind, dydt, *diag, check_finite_now, controls);
     if constexpr (N == kStateSize)
-      flags |= (diag->cos_theta * cos_theta_sign > Scalar(0)) ? 0u : step_flag::euler_singularity;
+      flags |= detail::flag_if(!(diag->cos_theta * cos_theta_sign > Scalar(0)),
+                               step_flag::euler_singularity);
     return flags;
   }
 };

@@ -38,6 +38,9 @@ class WindProfile {
   void set_origin_altitude_m(Scalar h0_m) { origin_altitude_m_ = h0_m; }
   Scalar origin_altitude_m() const { return origin_altitude_m_; }
   std::size_t size() const { return count_; }
+  // Point i in [0, size()): its altitude (m) and velocity (m/s, Earth axes).
+  Scalar point_altitude_m(std::size_t i) const { return altitude_m_[i]; }
+  const Vector3<Scalar>& point_velocity_m_s(std::size_t i) const { return velocity_[i]; }
 
   Status validate() const {
     if (count_ < 2) return Status::wind_profile_too_short;
