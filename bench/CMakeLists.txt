@@ -82,7 +82,7 @@ if(CHUTEDYN_BUILD_TESTS AND TARGET chutedyn_tests)
     PASS_REGULAR_EXPRESSION "double, .*results identical: yes")
   add_test(NAME Bench.CampaignLanesRuns COMMAND chutedyn_bench "[campaign-lanes]")
   set_tests_properties(Bench.CampaignLanesRuns PROPERTIES ENVIRONMENT CHUTEDYN_BENCH_QUICK=1
-    PASS_REGULAR_EXPRESSION "one by one .* ms, .* lanes .* ms .*CSV identical: yes")
+    PASS_REGULAR_EXPRESSION "one by one .* ms.*; CSV identical: yes")
   add_test(NAME Bench.LanesRuns COMMAND chutedyn_bench "[lanes]")
   set_tests_properties(Bench.LanesRuns PROPERTIES
     PASS_REGULAR_EXPRESSION "one by one .* ns, in 8 lanes .* ns")

@@ -25,41 +25,50 @@ set_source_files_properties(${_case_sources} PROPERTIES UNITY_GROUP tools)
 set_source_files_properties(cli/run_case.cpp PROPERTIES UNITY_GROUP runner)
 
 # Campaign drops in SIMD lanes (cli/lane_campaign.hpp): cli/lane_flyer.cpp
-# built for AVX-512 (8 doubles a register), unfused and with Eigen aligned
-# as the baseline's (the same bits as the baseline's drops), then linked
-# into one relocatable object whose symbols are all local but the flyer's
-# (ld -r --force-group-allocation, objcopy --keep-global-symbol; GCC emits
-# its inline variables weak, not unique, to be localised): no other
-# unit can link to a template instance compiled for AVX-512. Chosen at run
-# time (__builtin_cpu_supports). GCC or Clang, x86-64, GNU binutils.
+# built once per instruction set (AVX-512: 8 doubles a register; AVX2: 4),
+# unfused and with Eigen aligned as the baseline's (the same bits as the
+# baseline's drops), each then linked into one relocatable object whose
+# symbols are all local but its flyer's (ld -r --force-group-allocation,
+# objcopy --keep-global-symbol; GCC emits its inline variables weak, not
+# unique, to be localised): no other unit can link to a template instance
+# compiled for registers the CPU may lack. Chosen at run time
+# (__builtin_cpu_supports). GCC or Clang, x86-64, GNU binutils.
 option(CHUTEDYN_LANE_FLYERS "Build the campaign's lane flyers for wider registers (x86-64)" ON)
 # GNU ld (lld has no --force-group-allocation) and GNU objcopy, whichever
 # linker the compiler uses.
 find_program(CHUTEDYN_GNU_LD NAMES ld.bfd)
 find_program(CHUTEDYN_GNU_OBJCOPY NAMES objcopy)
+# chutedyn_lane_flyer(NAME WIDTH FLAG...): chutedyn_fly_lanes_NAME, WIDTH
+# drops a flight, compiled with FLAG..., into chutedyn_case.
+function(chutedyn_lane_flyer name width)
+  set(units chutedyn_lane_flyer_${name}_units)
+  set(flyer chutedyn_fly_lanes_${name})
+  set(object ${CMAKE_CURRENT_BINARY_DIR}/lane_flyer_${name}.o)
+  add_library(${units} OBJECT cli/lane_flyer.cpp)
+  target_include_directories(${units} PRIVATE cli guidance)
+  target_link_libraries(${units} PRIVATE chutedyn::chutedyn chutedyn_warnings)
+  target_compile_definitions(${units} PRIVATE CHUTEDYN_LANE_WIDTH=${width}
+    CHUTEDYN_LANE_FLYER=${flyer} CHUTEDYN_FUSED_MULTIPLY_ADD=0 EIGEN_MAX_ALIGN_BYTES=16)
+  target_compile_options(${units} PRIVATE -O3 ${ARGN} -fno-math-errno
+    $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
+  # chutedyn_case is position-independent where the Python module links it.
+  set_target_properties(${units} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_custom_command(OUTPUT ${object}
+    COMMAND ${CHUTEDYN_GNU_LD} -r --force-group-allocation $<TARGET_OBJECTS:${units}>
+            -o ${object}.all.o
+    COMMAND ${CHUTEDYN_GNU_OBJCOPY} --keep-global-symbol=${flyer} ${object}.all.o ${object}
+    DEPENDS ${units} $<TARGET_OBJECTS:${units}>
+    COMMAND_EXPAND_LISTS VERBATIM
+    COMMENT "Localising the ${name} lane flyer's symbols")
+  set_source_files_properties(${object} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  target_sources(chutedyn_case PRIVATE ${object})
+  string(TOUPPER ${name} upper)
+  target_compile_definitions(chutedyn_case PRIVATE CHUTEDYN_HAVE_LANE_FLYER_${upper}=1)
+endfunction()
 if(CHUTEDYN_LANE_FLYERS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
    AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CHUTEDYN_GNU_LD AND CHUTEDYN_GNU_OBJCOPY)
-  add_library(chutedyn_lane_flyer_avx512_units OBJECT cli/lane_flyer.cpp)
-  target_include_directories(chutedyn_lane_flyer_avx512_units PRIVATE cli guidance)
-  target_link_libraries(chutedyn_lane_flyer_avx512_units PRIVATE chutedyn::chutedyn
-                        chutedyn_warnings)
-  target_compile_definitions(chutedyn_lane_flyer_avx512_units PRIVATE CHUTEDYN_LANE_WIDTH=8
-    CHUTEDYN_LANE_FLYER=chutedyn_fly_lanes_avx512 CHUTEDYN_FUSED_MULTIPLY_ADD=0
-    EIGEN_MAX_ALIGN_BYTES=16)
-  target_compile_options(chutedyn_lane_flyer_avx512_units PRIVATE -O3 -mavx512f -mfma -fno-math-errno
-    $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
-  set(_flyer ${CMAKE_CURRENT_BINARY_DIR}/lane_flyer_avx512.o)
-  add_custom_command(OUTPUT ${_flyer}
-    COMMAND ${CHUTEDYN_GNU_LD} -r --force-group-allocation
-            $<TARGET_OBJECTS:chutedyn_lane_flyer_avx512_units> -o ${_flyer}.all.o
-    COMMAND ${CHUTEDYN_GNU_OBJCOPY} --keep-global-symbol=chutedyn_fly_lanes_avx512 ${_flyer}.all.o
-            ${_flyer}
-    DEPENDS chutedyn_lane_flyer_avx512_units $<TARGET_OBJECTS:chutedyn_lane_flyer_avx512_units>
-    COMMAND_EXPAND_LISTS VERBATIM
-    COMMENT "Localising the AVX-512 lane flyer's symbols")
-  set_source_files_properties(${_flyer} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
-  target_sources(chutedyn_case PRIVATE ${_flyer})
-  target_compile_definitions(chutedyn_case PRIVATE CHUTEDYN_HAVE_LANE_FLYER_AVX512=1)
+  chutedyn_lane_flyer(avx512 8 -mavx512f -mfma)
+  chutedyn_lane_flyer(avx2 4 -mavx2 -mfma)
 endif()
 
 add_executable(chutedyn_cli cli/main.cpp)

@@ -358,8 +358,9 @@ TEST(LaneFlight, RefusesWhatTheSimulatorRefusesWithItsStatus) {
 
 // --- Campaigns --------------------------------------------------------------
 
-// A campaign of the case with lanes and without: every run's inputs and
-// results, bit for bit, and the same CSV.
+// The same campaign of the case with each flyer this CPU runs ("auto" and
+// every name) and without lanes: every run's inputs and results, bit for
+// bit, and the same CSV.
 void expect_the_same_campaign(const std::string& file, int runs, double duration_s) {
   host::Case c;
   std::string error;
@@ -369,30 +370,40 @@ void expect_the_same_campaign(const std::string& file, int runs, double duration
   o.runs = runs;
   o.duration_s = duration_s;
   o.threads = 2;
-  host::MonteCarloResult with, without;
-  ASSERT_TRUE(host::monte_carlo(c, o, with, error)) << error;
-  o.lanes = false;
+  o.lanes = "off";
+  host::MonteCarloResult without;
   ASSERT_TRUE(host::monte_carlo(c, o, without, error)) << error;
   EXPECT_EQ(without.runs_in_lanes, 0);
-  ASSERT_EQ(with.runs.size(), without.runs.size());
-  for (std::size_t i = 0; i < with.runs.size(); ++i) {
-    const host::MonteCarloRun& a = with.runs[i];
-    const host::MonteCarloRun& b = without.runs[i];
-    ASSERT_TRUE(a.ok && b.ok) << file << " run " << i << ": " << a.error << b.error;
-    ASSERT_EQ(a.inputs, b.inputs) << i;
-    const double ma[] = {a.metrics.descent_rate_m_s, a.metrics.amplitude_deg, a.metrics.period_s,
-                         a.metrics.landing_x_m,      a.metrics.landing_y_m,   a.metrics.drift_m};
-    const double mb[] = {b.metrics.descent_rate_m_s, b.metrics.amplitude_deg, b.metrics.period_s,
-                         b.metrics.landing_x_m,      b.metrics.landing_y_m,   b.metrics.drift_m};
-    for (int k = 0; k < 6; ++k)
-      EXPECT_TRUE(same_bits(ma[k], mb[k])) << file << " run " << i << " metric " << k;
-    EXPECT_EQ(a.metrics.landed, b.metrics.landed) << i;
+  EXPECT_TRUE(without.runs[0].metrics.landed) << file;
+  std::vector<std::string> flyers = {"auto"};
+  for (const host::LaneVariant& v : host::lane_variants())
+    flyers.push_back(v.name);
+  for (const std::string& flyer : flyers) {
+    o.lanes = flyer;
+    host::MonteCarloResult with;
+    ASSERT_TRUE(host::monte_carlo(c, o, with, error)) << error;
+    ASSERT_EQ(with.runs.size(), without.runs.size());
+    for (std::size_t i = 0; i < with.runs.size(); ++i) {
+      const host::MonteCarloRun& a = with.runs[i];
+      const host::MonteCarloRun& b = without.runs[i];
+      ASSERT_TRUE(a.ok && b.ok) << file << " run " << i << ": " << a.error << b.error;
+      ASSERT_EQ(a.inputs, b.inputs) << i;
+      const double ma[] = {a.metrics.descent_rate_m_s, a.metrics.amplitude_deg, a.metrics.period_s,
+                           a.metrics.landing_x_m,      a.metrics.landing_y_m,   a.metrics.drift_m};
+      const double mb[] = {b.metrics.descent_rate_m_s, b.metrics.amplitude_deg, b.metrics.period_s,
+                           b.metrics.landing_x_m,      b.metrics.landing_y_m,   b.metrics.drift_m};
+      for (int k = 0; k < 6; ++k)
+        EXPECT_TRUE(same_bits(ma[k], mb[k])) << file << " " << flyer << " run " << i << " " << k;
+      EXPECT_EQ(a.metrics.landed, b.metrics.landed) << i;
+    }
+    EXPECT_EQ(host::format_monte_carlo_csv(with), host::format_monte_carlo_csv(without)) << flyer;
+    const host::LaneVariant v = flyer == "auto" ? host::lane_variant() : host::lane_variant(flyer);
+    EXPECT_EQ(with.runs_in_lanes, v.width > 0 ? o.runs : 0) << flyer;
+    if (v.width > 0) {
+      EXPECT_STREQ(with.lanes, v.name);
+    }
   }
-  EXPECT_TRUE(with.runs[0].metrics.landed) << file;
-  EXPECT_EQ(host::format_monte_carlo_csv(with), host::format_monte_carlo_csv(without));
   if (host::lane_variant().width == 0) GTEST_SKIP() << "this CPU has no lanes this build flies";
-  EXPECT_EQ(with.runs_in_lanes, o.runs);
-  EXPECT_STREQ(with.lanes, host::lane_variant().name);
 }
 
 TEST(LaneCampaign, TheCampaignGivesTheSameRunsWithLanesAsWithout) {
@@ -421,9 +432,9 @@ TEST(LaneCampaign, CasesBeyondThePapersModelOrWithTurbulenceFlyAlone) {
   EXPECT_FALSE(host::lanes_can_fly(damped));
 }
 
-TEST(LaneCampaign, TheFlyerRefusesDropsOfAnotherLayoutAndReportsAFailedDrop) {
-  const host::LaneVariant v = host::lane_variant();
-  if (v.width == 0) GTEST_SKIP() << "this CPU has no lanes this build flies";
+// Each flyer this CPU runs: its checks of the caller's layout and step
+// count, a drop's row against the drop alone, a failed drop's status.
+void expect_the_flyer_checks_and_flies(const host::LaneVariant& v) {
   ShearDrops d;
   std::vector<const host::LaneDrop*> views;
   for (int l = 0; l < v.width; ++l)
@@ -443,7 +454,7 @@ TEST(LaneCampaign, TheFlyerRefusesDropsOfAnotherLayoutAndReportsAFailedDrop) {
   ASSERT_EQ(alone.init(d.params[1], *d.tables[1], d.initial[1], 0.01, d.drops[1].wind), Status::ok);
   for (int n = 0; n < 100; ++n)
     ASSERT_TRUE(alone.step().ok());
-  expect_same_state(rows[1 * 11 + 10].y, alone.state(), "lane 1, row 10");
+  expect_same_state(rows[1 * 11 + 10].y, alone.state(), std::string(v.name) + " lane 1, row 10");
   host::LaneDrop singular = d.drops[3];
   singular.initial.theta_rad = deg_to_rad(89.0);
   singular.initial.q_rad_s = 1.0;
@@ -451,6 +462,26 @@ TEST(LaneCampaign, TheFlyerRefusesDropsOfAnotherLayoutAndReportsAFailedDrop) {
   EXPECT_EQ(v.fly(views.data(), 0.01, 100, 10, rows.data(), sizeof(host::LaneDrop),
                   sizeof(host::LaneRow)),
             Status::euler_singularity);
+}
+
+TEST(LaneCampaign, EachFlyerRefusesDropsOfAnotherLayoutAndReportsAFailedDrop) {
+  const std::vector<host::LaneVariant> variants = host::lane_variants();
+  if (variants.empty()) GTEST_SKIP() << "this CPU has no lanes this build flies";
+  for (const host::LaneVariant& v : variants)
+    expect_the_flyer_checks_and_flies(v);
+}
+
+TEST(LaneCampaign, AFlyerThisCpuOrBuildLacksIsRefusedByName) {
+  const host::Case c = shear_case();
+  host::MonteCarloOptions o;
+  o.runs = 2;
+  host::MonteCarloResult r;
+  std::string error;
+  o.lanes = "sse9";
+  EXPECT_FALSE(host::monte_carlo(c, o, r, error));
+  EXPECT_NE(error.find("--lanes: 'sse9'"), std::string::npos) << error;
+  EXPECT_EQ(host::lane_variant("sse9").width, 0);
+  EXPECT_EQ(host::lane_variant("none").width, 0);
 }
 
 }  // namespace

@@ -300,6 +300,13 @@ bool plan_campaign(const Case& c, const MonteCarloOptions& o, double max_runs, C
     error = "--shard K/M: need 0 <= K < M and M no more than --runs";
     return false;
   }
+  if (o.lanes != "auto" && o.lanes != "off" && lane_variant(o.lanes).width == 0) {
+    error = "--lanes: '" + o.lanes + "' is not a flyer this build has and this CPU runs (auto, off";
+    for (const LaneVariant& v : lane_variants())
+      error += std::string(", ") + v.name;
+    error += ")";
+    return false;
+  }
   if (!(o.duration_s >= 0 && std::isfinite(o.duration_s))) {
     error = "--duration: must be > 0";
     return false;
@@ -461,7 +468,9 @@ int fly_runs(const Case& base, const std::vector<DropInput>& inputs, const Monte
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const int threads =
       std::max(1, std::min(count, o.threads > 0 ? o.threads : static_cast<int>(hw)));
-  const LaneVariant lanes = o.lanes && lanes_can_fly(base) ? lane_variant() : LaneVariant{};
+  const LaneVariant lanes = o.lanes == "off" || !lanes_can_fly(base) ? LaneVariant{}
+                            : o.lanes == "auto"                      ? lane_variant()
+                                                                     : lane_variant(o.lanes);
   const int take = std::max(1, lanes.width);
   std::atomic<int> next{0}, in_lanes{0};
   const auto worker = [&]() {

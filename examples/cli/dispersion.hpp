@@ -82,9 +82,10 @@ struct MonteCarloOptions {
   // shard_index + shard_count, ... of the runs; 0 of 1: every run.
   int shard_index = 0;
   int shard_count = 1;
-  // Fly drops several at once in SIMD lanes where this CPU and the case
-  // allow (lane_campaign.hpp): the same bits as one by one, faster.
-  bool lanes = true;
+  // Drops several at once in SIMD lanes where this CPU and the case allow
+  // (lane_campaign.hpp), the same bits as one by one: "auto" (the widest
+  // flyer the CPU runs), "off", or a flyer's name ("avx512", "avx2").
+  std::string lanes = "auto";
 };
 
 struct MonteCarloRun {

@@ -3,30 +3,41 @@
 #include "run_case.hpp"
 
 // The flyers this build compiled (examples/CMakeLists.txt defines
-// CHUTEDYN_HAVE_LANE_FLYER_AVX512 with its object).
+// CHUTEDYN_HAVE_LANE_FLYER_NAME with each object).
 #if defined(CHUTEDYN_HAVE_LANE_FLYER_AVX512)
-extern "C" chutedyn::Status chutedyn_fly_lanes_avx512(const chutedyn::host::LaneDrop* const* drops,
-                                                      double step_s, std::int64_t steps,
-                                                      std::int64_t every,
-                                                      chutedyn::host::LaneRow* rows,
-                                                      std::size_t drop_bytes,
-                                                      std::size_t row_bytes);
+extern "C" chutedyn::host::LaneFlyerFunction chutedyn_fly_lanes_avx512;
+#endif
+#if defined(CHUTEDYN_HAVE_LANE_FLYER_AVX2)
+extern "C" chutedyn::host::LaneFlyerFunction chutedyn_fly_lanes_avx2;
 #endif
 
 namespace chutedyn::host {
 
-LaneVariant lane_variant() {
-  LaneVariant v;
+std::vector<LaneVariant> lane_variants() {
+  std::vector<LaneVariant> v;
+  // Each flyer's object is built for its instruction set (and FMA, which
+  // Eigen asks for there, unused: the flyers do not fuse): only where the
+  // CPU (and the operating system, which saves the registers) has them.
 #if defined(CHUTEDYN_HAVE_LANE_FLYER_AVX512)
-  // The flyer's object is built with -mavx512f: only where the CPU (and the
-  // operating system, which saves the registers) has AVX-512F.
-  if (__builtin_cpu_supports("avx512f")) {
-    v.name = "avx512";
-    v.width = 8;
-    v.fly = &chutedyn_fly_lanes_avx512;
-  }
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"))
+    v.push_back({"avx512", 8, &chutedyn_fly_lanes_avx512});
+#endif
+#if defined(CHUTEDYN_HAVE_LANE_FLYER_AVX2)
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    v.push_back({"avx2", 4, &chutedyn_fly_lanes_avx2});
 #endif
   return v;
+}
+
+LaneVariant lane_variant() {
+  const std::vector<LaneVariant> v = lane_variants();
+  return v.empty() ? LaneVariant{} : v.front();
+}
+
+LaneVariant lane_variant(const std::string& name) {
+  for (const LaneVariant& v : lane_variants())
+    if (name == v.name) return v;
+  return LaneVariant{};
 }
 
 bool lanes_can_fly(const Case& c) {

@@ -9,6 +9,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "case_file.hpp"
 #include "chutedyn/analysis.hpp"
@@ -37,18 +39,23 @@ struct LaneRow {
 // alone). drop_bytes and row_bytes are sizeof(LaneDrop) and sizeof(LaneRow)
 // as the caller compiled them (lanes_configuration_differs if the flyer's
 // differ).
-using LaneFlyer = Status (*)(const LaneDrop* const* drops, double step_s, std::int64_t steps,
-                             std::int64_t every, LaneRow* rows, std::size_t drop_bytes,
-                             std::size_t row_bytes);
+using LaneFlyerFunction = Status(const LaneDrop* const* drops, double step_s, std::int64_t steps,
+                                 std::int64_t every, LaneRow* rows, std::size_t drop_bytes,
+                                 std::size_t row_bytes);
+using LaneFlyer = LaneFlyerFunction*;
 
 struct LaneVariant {
-  const char* name = "none";  // "avx512", or "none"
+  const char* name = "none";  // "avx512", "avx2", or "none"
   int width = 0;              // drops a flight, 0: no lanes
   LaneFlyer fly = nullptr;
 };
 
-// The widest flyer this build has and this CPU runs (width 0: none).
+// The flyers this build has and this CPU runs, widest first.
+std::vector<LaneVariant> lane_variants();
+// The widest of them (width 0: none).
 LaneVariant lane_variant();
+// The one named (width 0: this build or this CPU has none of that name).
+LaneVariant lane_variant(const std::string& name);
 
 // Whether a campaign may fly the case's drops in lanes: the paper's model
 // (flies_the_paper_model), the table, and a wind of steady, profile and

@@ -21,7 +21,7 @@ constexpr int kWidth = CHUTEDYN_LANE_WIDTH;
 using Flight = chutedyn::LaneFlight<double, kWidth, chutedyn::LaneWindMix<double, kWidth>>;
 
 // The flight and its wind: a few hundred kilobytes, on the heap (host code).
-struct Lanes {
+struct FlightAndWind {
   chutedyn::LaneWindMix<double, kWidth> wind;
   Flight flight;
 };
@@ -56,7 +56,7 @@ extern "C" Status CHUTEDYN_LANE_FLYER(const chutedyn::host::LaneDrop* const* dro
     initial[l] = drops[l]->initial;
     winds[l] = &drops[l]->wind;
   }
-  const auto lanes = std::make_unique<Lanes>();
+  const auto lanes = std::make_unique<FlightAndWind>();
   Status s = lanes->wind.init(winds);
   if (s == Status::ok) s = lanes->flight.init(params, tables, initial, step_s, lanes->wind);
   if (s != Status::ok) return s;

@@ -555,9 +555,8 @@ int montecarlo(int argc, char** argv) {
       o.sigma_theta_deg = v;
     } else if (arg == "--sigma-wind-direction-deg" && number) {
       o.sigma_wind_direction_deg = v;
-    } else if (arg == "--lanes" &&
-               (std::string(argv[i + 1]) == "auto" || std::string(argv[i + 1]) == "off")) {
-      o.lanes = std::string(argv[i + 1]) == "auto";
+    } else if (arg == "--lanes") {  // checked by monte_carlo against the flyers
+      o.lanes = argv[i + 1];
     } else if (arg == "--threads" && whole && v >= 1 && v <= 256) {
       o.threads = static_cast<int>(v);
     } else if (arg == "--duration" && number && v > 0) {

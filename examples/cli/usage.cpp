@@ -56,7 +56,7 @@ const Command kCommands[] = {
     {"montecarlo", "a seeded dispersion campaign (or one shard of it)",
      "chutedyn montecarlo CASE.json [--runs N] [--seed S] [--sigma F] [--sigma-theta-deg D]\n"
      "                           [--sigma-wind-direction-deg W] [--threads T] [--duration T]\n"
-     "                           [--shard K/M] [--lanes auto|off] [-o OUT.csv]\n"
+     "                           [--shard K/M] [--lanes auto|off|NAME] [-o OUT.csv]\n"
      "                           [--plot PREFIX] [--geojson FILE] [--kml FILE]\n"
      "       chutedyn montecarlo CASE.json [--runs N] ... [--shard K/M] --summary FILE [--cell-m "
      "H]",
@@ -64,9 +64,10 @@ const Command kCommands[] = {
      "  (D 5 deg), z standard normal; on T threads (all); the summary, CSV of every run,\n"
      "  PREFIX-footprint.png and PREFIX-importance.png; --duration to reach the ground;\n"
      "  a case with a sounding: its speeds by 1 + F z, its directions turned by W z (W 10 deg)\n"
-     "  --lanes auto|off     auto (the default): drops of the paper's model in still air,\n"
-     "                       steady winds, profiles and gusts fly 8 at once in AVX-512 lanes\n"
-     "                       where the CPU has them, the same bits as one by one; off: alone\n"
+     "  --lanes auto|off|NAME  auto (the default): drops of the paper's model in still air,\n"
+     "                       steady winds, profiles and gusts fly several at once in SIMD\n"
+     "                       lanes (avx512: 8, avx2: 4) where the CPU has them, the same bits\n"
+     "                       as one by one; off: alone; NAME: that flyer\n"
      "  --shard K/M          fly only runs K, K+M, K+2M, ... (0 <= K < M) and write them to\n"
      "                       the shard file -o names (required), for `chutedyn merge`\n"
      "  --geojson FILE, --kml FILE  the landing points, their mean, the CEP50 and CEP95\n"
