@@ -33,8 +33,14 @@ target_compile_options(chutedyn_bench PRIVATE
 # The lanes benchmark again, built for AVX-512 (8 doubles a register) where
 # the compiler targets x86-64: unfused (CHUTEDYN_FUSED_MULTIPLY_ADD=0) and
 # Eigen aligned as in the baseline build, so its drops, one by one and in
-# lanes, are the bits of the baseline build's.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+# lanes, are the bits of the baseline build's. Not in a default build: the
+# campaign benchmark ([campaign-lanes]) measures the AVX-512 and AVX2 lanes
+# through the campaign's own flyers, and this -O3 copy of the model took
+# about 23 s of the test build's CPU; CI builds and runs it on its own.
+option(CHUTEDYN_BENCH_LANES_AVX512
+       "Build the model-step lanes benchmark for AVX-512 (chutedyn_lanes_avx512)" OFF)
+if(CHUTEDYN_BENCH_LANES_AVX512 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_executable(chutedyn_lanes_avx512 lanes_benchmark_avx512.cpp)
   target_link_libraries(chutedyn_lanes_avx512 PRIVATE chutedyn_case chutedyn_port Catch2::Catch2
                         chutedyn_warnings chutedyn_test_build)

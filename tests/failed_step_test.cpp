@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -65,11 +64,6 @@ std::vector<unsigned char> wind_bytes(Sim& sim) {
   StateWriter writer(bytes.data(), bytes.size());
   wind_serialize_state(sim.wind(), writer);
   return bytes;
-}
-
-template <typename S>
-bool same_bits(const StateVector<S>& a, const StateVector<S>& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(S) * kStateSize) == 0;
 }
 
 // Steps `twin` and `sim` (initialised alike) `before` times, makes one step

@@ -26,8 +26,17 @@ bool lane_same_bits(T a, T b) {
 
 template <class L>
 class LanesTest : public ::testing::Test {};
+#if CHUTEDYN_FUSED_MULTIPLY_ADD == 1
+// The fused suite: fusing changes each lane's element operation, not what
+// the width does, so one width of each element (the widths are the main
+// suite's).
+using LaneTypes = ::testing::Types<Lanes<double, 4>, Lanes<float, 8>>;
+#else
+// The campaign flyers' two widths of double (AVX2, AVX-512), a float width
+// and a single lane.
 using LaneTypes =
     ::testing::Types<Lanes<double, 4>, Lanes<double, 8>, Lanes<float, 8>, Lanes<float, 1>>;
+#endif
 TYPED_TEST_SUITE(LanesTest, LaneTypes, );
 
 // Lane i of a value from a list that has signs, zeros, tiny, large and

@@ -44,11 +44,6 @@ std::vector<typename Sim::State> run(Sim& sim, int steps) {
   return out;
 }
 
-template <typename S>
-bool same_bits(const StateVector<S>& a, const StateVector<S>& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(S) * kStateSize) == 0;
-}
-
 TYPED_TEST(SnapshotTest, RestoreAndStepRepeatsATurbulentRunBitForBit) {
   using S = TypeParam;
   const auto ref = load_reference<S>("flat-circular-still-air.json");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <map>
 #include <string>
 #include <type_traits>
@@ -20,6 +21,12 @@ using Scalars = ::testing::Types<float, double>;
 
 template <typename Scalar>
 constexpr bool is_float = std::is_same_v<Scalar, float>;
+
+// True if two states hold the same bits (a NaN equals itself, -0 is not 0).
+template <typename S>
+bool same_bits(const StateVector<S>& a, const StateVector<S>& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(S) * kStateSize) == 0;
+}
 
 inline std::string case_path(const std::string& name) {
   return std::string(CHUTEDYN_SOURCE_DIR) + "/examples/cases/" + name;
