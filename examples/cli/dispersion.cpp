@@ -444,11 +444,8 @@ bool fly_runs_in_lanes(const LaneVariant& v, const Case& base, const std::vector
     for (std::size_t r = 0; r < csv.size(); ++r) {
       const LaneRow& row = rows[k * static_cast<std::size_t>(per_drop) + r];
       const std::int64_t step = static_cast<std::int64_t>(r) * every;
-      Outputs<double> out;  // Simulator::outputs() at the row's state
-      out.time_s = static_cast<double>(step) * h;
-      out.attitude_rad = attitude_rad(row.y(state::theta), row.y(state::phi));
-      out.air = row.diag;
-      csv[r] = csv_row(static_cast<double>(step) * h, row.y, out);
+      const double t_s = static_cast<double>(step) * h;
+      csv[r] = csv_row(t_s, row.y, outputs_at(t_s, row.y, row.diag));
     }
     flown[k].metrics = measure(cases[k], csv);
     flown[k].ok = true;

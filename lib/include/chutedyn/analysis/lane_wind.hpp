@@ -21,10 +21,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <type_traits>
 
 #include "chutedyn/analysis/lanes.hpp"
 #include "chutedyn/core/status.hpp"
+#include "chutedyn/detail/configuration_archive.hpp"
 #include "chutedyn/detail/lane_traits.hpp"
 #include "chutedyn/detail/segment_search.hpp"
 #include "chutedyn/math/types.hpp"
@@ -35,28 +35,25 @@ namespace chutedyn {
 
 namespace detail {
 // The bytes a source's configuration() walks, for comparing two sources
-// exactly. Beyond its room it stops and says so (then nothing is equal).
-class ConfigurationBytes {
+// exactly (a hash, the fingerprint's, could collide). Beyond its room it
+// stops and says so (then nothing is equal).
+class ConfigurationBytes : public ConfigurationArchive<ConfigurationBytes> {
  public:
-  template <typename T>
-  std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>> operator()(const T& value) {
-    if (size_ + sizeof(T) > sizeof bytes_) {
-      full_ = true;
-      return;
-    }
-    std::memcpy(bytes_ + size_, &value, sizeof(T));
-    size_ += sizeof(T);
-  }
-  template <typename S, int R, int C, int O, int MR, int MC>
-  void operator()(const Eigen::Matrix<S, R, C, O, MR, MC>& m) {
-    for (Eigen::Index i = 0; i < m.size(); ++i)
-      (*this)(m.data()[i]);
-  }
   bool operator==(const ConfigurationBytes& o) const {
     return !full_ && !o.full_ && size_ == o.size_ && std::memcmp(bytes_, o.bytes_, size_) == 0;
   }
 
  private:
+  friend class ConfigurationArchive<ConfigurationBytes>;
+  void add_bytes(const void* p, std::size_t n) {
+    if (size_ + n > sizeof bytes_) {
+      full_ = true;
+      return;
+    }
+    std::memcpy(bytes_ + size_, p, n);
+    size_ += n;
+  }
+
   unsigned char bytes_[1024] = {};
   std::size_t size_ = 0;
   bool full_ = false;
@@ -86,7 +83,6 @@ class LaneWindMix {
     const auto& profiles = drops[0]->template slot<1>();
     std::size_t count = 0;
     if (profiles.size() != 0) count = profiles[0].size();
-    if (count > kProfileCapacity) return Status::lanes_configuration_differs;
     for (int l = 0; l < W; ++l) {
       drops_[l] = drops[l];
       if (count == 0) continue;
@@ -111,25 +107,12 @@ class LaneWindMix {
   // The wind at two points of each lane at each lane's time (wind/source.hpp).
   void at_two(const L& t_s, const Vector3<L>& a, const Vector3<L>& b, Vector3<L>& wind_a,
               Vector3<L>& wind_b, std::uint32_t& flags) const {
-    wind_a.setZero();
-    wind_b.setZero();
-    const bool shared = shared_uniform_ && all_lanes(t_s == L(t_s[0]));
-    add_uniform<0>(wind_a, &wind_b, t_s, shared, flags);
-    if (profile_points_ != 0) {
-      wind_a += profile_at(origin_m_ - a.z(), flags);
-      wind_b += profile_at(origin_m_ - b.z(), flags);
-    }
-    add_uniform<2>(wind_a, &wind_b, t_s, shared, flags);
-    add_uniform<3>(wind_a, &wind_b, t_s, shared, flags);
+    mix_at(t_s, a, &b, wind_a, &wind_b, flags);
   }
   // The wind at one point of each lane.
   Vector3<L> operator()(const L& t_s, const Vector3<L>& position, std::uint32_t& flags) const {
-    Vector3<L> wind = Vector3<L>::Zero();
-    const bool shared = shared_uniform_ && all_lanes(t_s == L(t_s[0]));
-    add_uniform<0>(wind, nullptr, t_s, shared, flags);
-    if (profile_points_ != 0) wind += profile_at(origin_m_ - position.z(), flags);
-    add_uniform<2>(wind, nullptr, t_s, shared, flags);
-    add_uniform<3>(wind, nullptr, t_s, shared, flags);
+    Vector3<L> wind;
+    mix_at(t_s, position, nullptr, wind, nullptr, flags);
     return wind;
   }
 
@@ -151,6 +134,22 @@ class LaneWindMix {
     m.template slot<2>().configuration(bytes);
     m.template slot<3>().configuration(bytes);
     return bytes;
+  }
+
+  // The mix's sum in the mix's order (steady, profile, half-sine gusts,
+  // 1-cosine gusts) at a and, if b is given, at b too.
+  void mix_at(const L& t_s, const Vector3<L>& a, const Vector3<L>* b, Vector3<L>& wind_a,
+              Vector3<L>* wind_b, std::uint32_t& flags) const {
+    wind_a.setZero();
+    if (wind_b != nullptr) wind_b->setZero();
+    const bool shared = shared_uniform_ && all_lanes(t_s == L(t_s[0]));
+    add_uniform<0>(wind_a, wind_b, t_s, shared, flags);
+    if (profile_points_ != 0) {
+      wind_a += profile_at(origin_m_ - a.z(), flags);
+      if (b != nullptr && wind_b != nullptr) *wind_b += profile_at(origin_m_ - b->z(), flags);
+    }
+    add_uniform<2>(wind_a, wind_b, t_s, shared, flags);
+    add_uniform<3>(wind_a, wind_b, t_s, shared, flags);
   }
 
   // Slot I's sources (uniform in space), each added to both sums as the

@@ -331,13 +331,7 @@ class VariableStepSimulator {
   const State& error_estimate() const { return integrator_.error_estimate(); }
   const VariableStepStatistics& statistics() const { return integrator_.statistics(); }
   const Diagnostics<Scalar>& diagnostics() const { return diag_; }
-  Outputs<Scalar> outputs() const {
-    Outputs<Scalar> o;
-    o.time_s = time_s();
-    o.attitude_rad = attitude_rad(state()(state::theta), state()(state::phi));
-    o.air = diag_;
-    return o;
-  }
+  Outputs<Scalar> outputs() const { return outputs_at(time_s(), state(), diag_); }
   const Model<Scalar, ModelOptions>& model() const { return model_; }
 
  private:

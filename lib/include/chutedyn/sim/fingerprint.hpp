@@ -5,38 +5,22 @@
 // values, the wind source's configuration (its configuration() hook, every
 // part of a sum), the step and the start time.
 //
-// Fingerprint is also the archive that configuration() hooks walk: a(value)
-// for arithmetic values, enumerations, fixed-size Eigen matrices and arrays.
+// Fingerprint is also the archive that configuration() hooks walk
+// (detail/configuration_archive.hpp).
 #ifndef CHUTEDYN_SIM_FINGERPRINT_HPP
 #define CHUTEDYN_SIM_FINGERPRINT_HPP
 
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <type_traits>
 
-#include <Eigen/Core>
-
+#include "chutedyn/detail/configuration_archive.hpp"
 #include "chutedyn/model/parameter_fields.hpp"
 
 namespace chutedyn {
 
-class Fingerprint {
+class Fingerprint : public detail::ConfigurationArchive<Fingerprint> {
  public:
-  template <typename T>
-  std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>> operator()(const T& value) {
-    add_bytes(&value, sizeof(T));
-  }
-  template <typename S, int R, int C, int O, int MR, int MC>
-  void operator()(const Eigen::Matrix<S, R, C, O, MR, MC>& m) {
-    for (Eigen::Index i = 0; i < m.size(); ++i)
-      (*this)(m.data()[i]);
-  }
-  template <typename T, std::size_t N>
-  void operator()(const T (&array)[N]) {
-    for (const T& x : array)
-      (*this)(x);
-  }
   // Every field of a Parameters (any scalar).
   template <class P>
   void parameters(const P& p) {
@@ -47,6 +31,8 @@ class Fingerprint {
   std::uint64_t value() const { return hash_; }
 
  private:
+  friend class detail::ConfigurationArchive<Fingerprint>;
+  // FNV-1a over n bytes (the archive's sink).
   void add_bytes(const void* p, std::size_t n) {
     unsigned char bytes[16];
     std::memcpy(bytes, p, n);

@@ -2,6 +2,8 @@
 #ifndef CHUTEDYN_SIM_OUTPUTS_HPP
 #define CHUTEDYN_SIM_OUTPUTS_HPP
 
+#include "chutedyn/core/state.hpp"
+#include "chutedyn/math/rotation.hpp"
 #include "chutedyn/model/diagnostics.hpp"
 
 namespace chutedyn {
@@ -12,6 +14,18 @@ struct Outputs {
   Scalar attitude_rad = 0;    // eq. (4)
   Diagnostics<Scalar> air{};  // incidences, airspeeds, forces at the current state
 };
+
+// The outputs at time_s of the state y, whose evaluation gave diag: what
+// every driver of the model (the simulators, a campaign's lanes) reports.
+template <typename Scalar>
+Outputs<Scalar> outputs_at(Scalar time_s, const StateVector<Scalar>& y,
+                           const Diagnostics<Scalar>& diag) {
+  Outputs<Scalar> o;
+  o.time_s = time_s;
+  o.attitude_rad = attitude_rad(y(state::theta), y(state::phi));
+  o.air = diag;
+  return o;
+}
 
 }  // namespace chutedyn
 

@@ -452,13 +452,7 @@ class Simulator : private detail::SimulatorControls<Scalar, control_capacity_v<M
   }
   bool in_startup() const { return stepper_.in_startup(); }
   const Diagnostics<Scalar>& diagnostics() const { return now().diag; }
-  Outputs<Scalar> outputs() const {
-    Outputs<Scalar> o;
-    o.time_s = time_s();
-    o.attitude_rad = attitude_rad(state()(state::theta), state()(state::phi));
-    o.air = now().diag;
-    return o;
-  }
+  Outputs<Scalar> outputs() const { return outputs_at(time_s(), state(), now().diag); }
   const ModelType& model() const { return model_; }
   Wind& wind() { return wind_; }
   const Wind& wind() const { return wind_; }
