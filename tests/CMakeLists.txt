@@ -15,75 +15,27 @@ file(MAKE_DIRECTORY ${scratch})
 
 # How the GoogleTest programs are compiled in the default (RelWithDebInfo)
 # build: -O1, which compiles them in far less time than -O2 and runs the
-# suite in about the same time, and in unity batches of files, so
+# suite in about the same time, and in unity groups of files, so
 # the simulators that several files fly are instantiated and optimised once
-# per batch instead of once per file (bench/RESULTS.md has the figures).
+# per group instead of once per file (bench/RESULTS.md has the figures).
 # Results do not depend on it: x86-64 without contraction
 # (-ffp-contract=off) rounds the same at every -O, and the golden and
 # host-versus-CLI comparisons are bit for bit at both levels. Each test
-# file's helpers are in its own anonymous namespace, which a batch merges:
+# file's helpers are in its own anonymous namespace, which a group merges:
 # two files of one program may not define the same helper name (the
 # compiler says so).
 add_library(chutedyn_test_program INTERFACE)
 target_link_libraries(chutedyn_test_program INTERFACE chutedyn_test_build)
 target_compile_options(chutedyn_test_program INTERFACE $<$<CONFIG:RelWithDebInfo>:-O1>)
 
-# Everything that needs the case reader, the CLI or both scalars. Four unity
-# batches of fifteen files, listed batch by batch, of about the same
-# compile time (32 to 39 s of CPU each, measured one at a time), the
-# heaviest last: make starts a target's objects from the last listed, so
-# the two cores take the two heaviest first and finish the four together
-# (the test programs are the build's last jobs).
-add_executable(chutedyn_tests
-  # batch 1
-  aero_grid_test.cpp
-  animate_test.cpp
-  atmosphere_test.cpp
-  csv_diff_test.cpp
-  dryden_test.cpp
-  lamb_test.cpp
-  map_output_test.cpp
-  parameter_fields_test.cpp
-  sensor_wind_test.cpp
-  shard_test.cpp
-  sounding_test.cpp
-  stability_test.cpp
-  stages_test.cpp
-  state_limits_test.cpp
-  wind_models_test.cpp
-  # batch 2
-  actuator_port_test.cpp
-  c_api_storage_test.cpp
-  case_file_test.cpp
-  conservation_test.cpp
-  failed_step_test.cpp
-  golden_test.cpp
-  guidance_test.cpp
-  kirchhoff_test.cpp
-  mass_matrix_test.cpp
-  nmea_test.cpp
-  pitch_damping_test.cpp
-  predictor_test.cpp
-  random_test.cpp
-  snapshot_test.cpp
-  summary_test.cpp
-  # batch 3
-  aero_test.cpp
-  c_api_controls_test.cpp
-  c_api_null_arguments_test.cpp
-  cli_hostile_input_test.cpp
-  cli_usage_test.cpp
-  control_modes_test.cpp
-  eigen_small_test.cpp
-  faults_test.cpp
-  forces_test.cpp
-  free_fall_test.cpp
-  integrator_test.cpp
-  quaternion_test.cpp
-  reference_cases_test.cpp
-  trainer_frame_test.cpp
-  trig_test.cpp
-  # batch 4
+# Everything that needs the case reader, the CLI or both scalars, in four
+# named unity groups of about the same compile time (33 to 41 s of CPU
+# each, measured; bench/RESULTS.md). A file belongs to the group that
+# lists it, whatever is added elsewhere; a new file joins the group with
+# the least time. The groups are the target's objects in this order and
+# make starts them in that order: the heaviest first, so that the two cores
+# finish the four together (the test programs are the build's last jobs).
+set(chutedyn_tests_group1
   control_case_test.cpp
   control_test.cpp
   dis_entity_state_test.cpp
@@ -99,10 +51,65 @@ add_executable(chutedyn_tests
   version_test.cpp
   wgs84_test.cpp
   wind_cases_test.cpp)
+set(chutedyn_tests_group2
+  aero_test.cpp
+  c_api_controls_test.cpp
+  c_api_null_arguments_test.cpp
+  cli_hostile_input_test.cpp
+  cli_usage_test.cpp
+  control_modes_test.cpp
+  eigen_small_test.cpp
+  faults_test.cpp
+  forces_test.cpp
+  free_fall_test.cpp
+  integrator_test.cpp
+  quaternion_test.cpp
+  reference_cases_test.cpp
+  trainer_frame_test.cpp
+  trig_test.cpp)
+set(chutedyn_tests_group3
+  actuator_port_test.cpp
+  c_api_storage_test.cpp
+  case_file_test.cpp
+  conservation_test.cpp
+  failed_step_test.cpp
+  golden_test.cpp
+  guidance_test.cpp
+  kirchhoff_test.cpp
+  mass_matrix_test.cpp
+  nmea_test.cpp
+  pitch_damping_test.cpp
+  predictor_test.cpp
+  random_test.cpp
+  snapshot_test.cpp
+  summary_test.cpp)
+set(chutedyn_tests_group4
+  aero_grid_test.cpp
+  animate_test.cpp
+  atmosphere_test.cpp
+  csv_diff_test.cpp
+  dryden_test.cpp
+  lamb_test.cpp
+  map_output_test.cpp
+  parameter_fields_test.cpp
+  sensor_wind_test.cpp
+  shard_test.cpp
+  sounding_test.cpp
+  stability_test.cpp
+  stages_test.cpp
+  state_limits_test.cpp
+  wind_models_test.cpp)
+set(chutedyn_tests_sources)
+foreach(group 1 2 3 4)
+  set_source_files_properties(${chutedyn_tests_group${group}}
+    PROPERTIES UNITY_GROUP tests_group${group})
+  list(APPEND chutedyn_tests_sources ${chutedyn_tests_group${group}})
+endforeach()
+add_executable(chutedyn_tests ${chutedyn_tests_sources})
 target_link_libraries(chutedyn_tests PRIVATE
   chutedyn_case chutedyn_port_host chutedyn_realtime chutedyn::c nlohmann_json::nlohmann_json
   GTest::gtest_main chutedyn_warnings chutedyn_test_program)
-set_target_properties(chutedyn_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 15)
+set_target_properties(chutedyn_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 # The headers every test file reads, parsed once per target.
 set(test_pch <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <chutedyn/chutedyn.hpp>
     <cmath> <string> <vector>)

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,10 +22,6 @@ namespace {
 
 constexpr int kLaneWidth = 8;
 using Lane8 = Lanes<double, kLaneWidth>;
-
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
 
 host::Case shear_case() {
   host::Case c;

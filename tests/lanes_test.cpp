@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 
 #include "chutedyn/analysis/lane_drops.hpp"
@@ -19,10 +18,7 @@
 namespace {
 using namespace chutedyn;
 
-template <class T>
-bool lane_same_bits(T a, T b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
+using test::same_bits;
 
 template <class L>
 class LanesTest : public ::testing::Test {};
@@ -73,22 +69,22 @@ TYPED_TEST(LanesTest, EveryOperationIsTheElementsOperationLaneByLane) {
   const L chosen = select(less, a, b);
   for (int i = 0; i < L::kWidth; ++i) {
     const T x = a[i], y = b[i], z = c[i];
-    EXPECT_TRUE(lane_same_bits(sum[i], T(x + y))) << i;
-    EXPECT_TRUE(lane_same_bits(difference[i], T(x - y))) << i;
-    EXPECT_TRUE(lane_same_bits(product[i], T(x * y))) << i;
-    EXPECT_TRUE(lane_same_bits(quotient[i], T(x / y))) << i;
-    EXPECT_TRUE(lane_same_bits(negated[i], T(-x))) << i;
-    EXPECT_TRUE(lane_same_bits(fused[i], mul_add<T>(x, y, z))) << i;
-    EXPECT_TRUE(lane_same_bits(root[i], T(std::sqrt(std::abs(x))))) << i;
-    EXPECT_TRUE(lane_same_bits(sine[i], T(std::sin(x)))) << i;
-    EXPECT_TRUE(lane_same_bits(cosine[i], T(std::cos(y)))) << i;
-    EXPECT_TRUE(lane_same_bits(angle[i], T(std::atan2(x, y)))) << i;
-    EXPECT_TRUE(lane_same_bits(signed_magnitude[i], T(std::copysign(x, y)))) << i;
-    EXPECT_TRUE(lane_same_bits(accumulated[i], T((((x + y) * z) - x) / y))) << i;
+    EXPECT_TRUE(same_bits(sum[i], T(x + y))) << i;
+    EXPECT_TRUE(same_bits(difference[i], T(x - y))) << i;
+    EXPECT_TRUE(same_bits(product[i], T(x * y))) << i;
+    EXPECT_TRUE(same_bits(quotient[i], T(x / y))) << i;
+    EXPECT_TRUE(same_bits(negated[i], T(-x))) << i;
+    EXPECT_TRUE(same_bits(fused[i], mul_add<T>(x, y, z))) << i;
+    EXPECT_TRUE(same_bits(root[i], T(std::sqrt(std::abs(x))))) << i;
+    EXPECT_TRUE(same_bits(sine[i], T(std::sin(x)))) << i;
+    EXPECT_TRUE(same_bits(cosine[i], T(std::cos(y)))) << i;
+    EXPECT_TRUE(same_bits(angle[i], T(std::atan2(x, y)))) << i;
+    EXPECT_TRUE(same_bits(signed_magnitude[i], T(std::copysign(x, y)))) << i;
+    EXPECT_TRUE(same_bits(accumulated[i], T((((x + y) * z) - x) / y))) << i;
     EXPECT_EQ(less[i], x < y) << i;
     EXPECT_EQ(greater_equal[i], x >= y) << i;
     EXPECT_EQ(equal[i], x == y) << i;
-    EXPECT_TRUE(lane_same_bits(chosen[i], x < y ? x : y)) << i;
+    EXPECT_TRUE(same_bits(chosen[i], x < y ? x : y)) << i;
   }
   // Constants are every lane's.
   const L two(2), half = T(0.5);
@@ -196,8 +192,8 @@ int lane_fly_and_compare(const std::array<typename L::Element, L::kWidth>& k,
       point[i] = next[i];
       for (int j = 0; j < 2; ++j) {
         const int lane = static_cast<int>(i);
-        EXPECT_TRUE(lane_same_bits(lane_point.y(j)[lane], point[i].y(j))) << n << " " << i;
-        EXPECT_TRUE(lane_same_bits(lane_point.compensation(j)[lane], point[i].compensation(j)))
+        EXPECT_TRUE(same_bits(lane_point.y(j)[lane], point[i].y(j))) << n << " " << i;
+        EXPECT_TRUE(same_bits(lane_point.compensation(j)[lane], point[i].compensation(j)))
             << n << " " << i;
       }
     }
@@ -347,9 +343,9 @@ void lane_expect_derivatives_match(const LaneDrops<L>& d, const Wind (&winds)[L:
       any_flags |= d.models[l].derivatives(t, ys[l], winds[l], expected, expected_diag);
       const StateVector<T> got = lane_of(dydt, l);
       for (int i = 0; i < kStateSize; ++i)
-        EXPECT_TRUE(lane_same_bits(got(i), expected(i))) << n << " lane " << l << " i " << i;
-      EXPECT_TRUE(lane_same_bits(diag.alpha_c_rad[l], expected_diag.alpha_c_rad)) << n;
-      EXPECT_TRUE(lane_same_bits(diag.force_body_n(2)[l], expected_diag.force_body_n(2))) << n;
+        EXPECT_TRUE(same_bits(got(i), expected(i))) << n << " lane " << l << " i " << i;
+      EXPECT_TRUE(same_bits(diag.alpha_c_rad[l], expected_diag.alpha_c_rad)) << n;
+      EXPECT_TRUE(same_bits(diag.force_body_n(2)[l], expected_diag.force_body_n(2))) << n;
     }
     EXPECT_EQ(flags, any_flags) << n;
     seen |= flags;
@@ -398,19 +394,19 @@ TYPED_TEST(LanesTest, SinesAndCosinesInLanesAreTheScalarOnesAlsoBeyondTheDirectR
     for (int l = 0; l < L::kWidth; ++l) {
       T es[3], ec[3];
       trig::sincos3(x0[l], x1[l], x2[l], es[0], ec[0], es[1], ec[1], es[2], ec[2]);
-      EXPECT_TRUE(lane_same_bits(s0[l], es[0]) && lane_same_bits(c0[l], ec[0])) << l;
-      EXPECT_TRUE(lane_same_bits(s1[l], es[1]) && lane_same_bits(c1[l], ec[1])) << l;
-      EXPECT_TRUE(lane_same_bits(s2[l], es[2]) && lane_same_bits(c2[l], ec[2])) << l;
+      EXPECT_TRUE(same_bits(s0[l], es[0]) && same_bits(c0[l], ec[0])) << l;
+      EXPECT_TRUE(same_bits(s1[l], es[1]) && same_bits(c1[l], ec[1])) << l;
+      EXPECT_TRUE(same_bits(s2[l], es[2]) && same_bits(c2[l], ec[2])) << l;
       T one_s, one_c;
       trig::sincos(x2[l], one_s, one_c);
-      EXPECT_TRUE(lane_same_bits(s[l], one_s) && lane_same_bits(c[l], one_c)) << l;
+      EXPECT_TRUE(same_bits(s[l], one_s) && same_bits(c[l], one_c)) << l;
     }
   }
   // The incidence, across its octants.
   const L y = abs(lane_values<L>(1)), x = lane_values<L>(4);
   const L a = trig::incidence(y, x);
   for (int l = 0; l < L::kWidth; ++l)
-    EXPECT_TRUE(lane_same_bits(a[l], trig::incidence(y[l], x[l]))) << l;
+    EXPECT_TRUE(same_bits(a[l], trig::incidence(y[l], x[l]))) << l;
 }
 
 TYPED_TEST(LanesTest, PaperModelDropsFlownInLanesAreEachDropFlownAlone) {
@@ -448,7 +444,7 @@ TYPED_TEST(LanesTest, PaperModelDropsFlownInLanesAreEachDropFlownAlone) {
     for (int l = 0; l < W; ++l) {
       const StateVector<T> y = lane_of(lane_point.y, l);
       for (int i = 0; i < kStateSize; ++i)
-        ASSERT_TRUE(lane_same_bits(y(i), point[l].y(i))) << "step " << n << " lane " << l;
+        ASSERT_TRUE(same_bits(y(i), point[l].y(i))) << "step " << n << " lane " << l;
     }
   }
   // They fell, and (released differently) apart.
@@ -488,7 +484,7 @@ TYPED_TEST(LanesTest, DropsThatDifferInWhatLanesShareAreRefusedByName) {
     params[W - 1].environment.atmosphere = AtmosphereModel::us1976;
     const Parameters<L> before = packed;
     EXPECT_EQ(pack_lanes(params, packed), Status::lanes_configuration_differs);
-    EXPECT_TRUE(lane_same_bits(before.payload.mass_kg[0], packed.payload.mass_kg[0]));
+    EXPECT_TRUE(same_bits(before.payload.mass_kg[0], packed.payload.mass_kg[0]));
     AeroTableData<T> shorter;
     ASSERT_EQ(shorter.add_point(T(0), T(0), T(0.8), T(0)), Status::ok);
     ASSERT_EQ(shorter.add_point(kPi<T> / T(2), T(0), T(0.3), T(0)), Status::ok);

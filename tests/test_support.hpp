@@ -22,7 +22,12 @@ using Scalars = ::testing::Types<float, double>;
 template <typename Scalar>
 constexpr bool is_float = std::is_same_v<Scalar, float>;
 
-// True if two states hold the same bits (a NaN equals itself, -0 is not 0).
+// True if two scalars, or two states, hold the same bits (a NaN equals
+// itself, -0 is not 0).
+template <typename S, typename = std::enable_if_t<std::is_floating_point_v<S>>>
+bool same_bits(S a, S b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 template <typename S>
 bool same_bits(const StateVector<S>& a, const StateVector<S>& b) {
   return std::memcmp(a.data(), b.data(), sizeof(S) * kStateSize) == 0;

@@ -6,7 +6,6 @@
 
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "chutedyn/math/trig.hpp"
@@ -128,7 +127,6 @@ TYPED_TEST(TrigTest, SincosOfThreeAnglesIsSincosOfEach) {
   using S = TypeParam;
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const S big = trig::sincos_direct_limit<S> * S(3);
-  const auto same = [](S a, S b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   int checked = 0;
   for (int i = -300; i <= 300; ++i) {
     const S a = static_cast<S>(i * 0.0137), b = static_cast<S>(i * -0.271),
@@ -141,7 +139,7 @@ TYPED_TEST(TrigTest, SincosOfThreeAnglesIsSincosOfEach) {
       for (int k = 0; k < 3; ++k) {
         S s1 = 0, c1 = 0;
         trig::sincos(x[k], s1, c1);
-        EXPECT_TRUE(same(s[k], s1) && same(co[k], c1)) << i << " " << odd << " " << k;
+        EXPECT_TRUE(same_bits(s[k], s1) && same_bits(co[k], c1)) << i << " " << odd << " " << k;
         ++checked;
       }
     }

@@ -107,12 +107,16 @@ class LaneWindMix {
   // The wind at two points of each lane at each lane's time (wind/source.hpp).
   void at_two(const L& t_s, const Vector3<L>& a, const Vector3<L>& b, Vector3<L>& wind_a,
               Vector3<L>& wind_b, std::uint32_t& flags) const {
-    mix_at(t_s, a, &b, wind_a, &wind_b, flags);
+    const Vector3<L>* const at[2] = {&a, &b};
+    Vector3<L>* const sums[2] = {&wind_a, &wind_b};
+    mix_at(t_s, at, sums, flags);
   }
   // The wind at one point of each lane.
   Vector3<L> operator()(const L& t_s, const Vector3<L>& position, std::uint32_t& flags) const {
     Vector3<L> wind;
-    mix_at(t_s, position, nullptr, wind, nullptr, flags);
+    const Vector3<L>* const at[1] = {&position};
+    Vector3<L>* const sums[1] = {&wind};
+    mix_at(t_s, at, sums, flags);
     return wind;
   }
 
@@ -136,26 +140,28 @@ class LaneWindMix {
     return bytes;
   }
 
-  // The mix's sum in the mix's order (steady, profile, half-sine gusts,
-  // 1-cosine gusts) at a and, if b is given, at b too.
-  void mix_at(const L& t_s, const Vector3<L>& a, const Vector3<L>* b, Vector3<L>& wind_a,
-              Vector3<L>* wind_b, std::uint32_t& flags) const {
-    wind_a.setZero();
-    if (wind_b != nullptr) wind_b->setZero();
+  // The mix's sums at N points of each lane (N is 1 or 2: at_two's two),
+  // sums[i] at at[i], in the mix's order (steady, profile, half-sine gusts,
+  // 1-cosine gusts).
+  template <std::size_t N>
+  void mix_at(const L& t_s, const Vector3<L>* const (&at)[N], Vector3<L>* const (&sums)[N],
+              std::uint32_t& flags) const {
+    for (std::size_t i = 0; i < N; ++i)
+      sums[i]->setZero();
     const bool shared = shared_uniform_ && all_lanes(t_s == L(t_s[0]));
-    add_uniform<0>(wind_a, wind_b, t_s, shared, flags);
+    add_uniform<0>(sums, t_s, shared, flags);
     if (profile_points_ != 0) {
-      wind_a += profile_at(origin_m_ - a.z(), flags);
-      if (b != nullptr && wind_b != nullptr) *wind_b += profile_at(origin_m_ - b->z(), flags);
+      for (std::size_t i = 0; i < N; ++i)
+        *sums[i] += profile_at(origin_m_ - at[i]->z(), flags);
     }
-    add_uniform<2>(wind_a, wind_b, t_s, shared, flags);
-    add_uniform<3>(wind_a, wind_b, t_s, shared, flags);
+    add_uniform<2>(sums, t_s, shared, flags);
+    add_uniform<3>(sums, t_s, shared, flags);
   }
 
-  // Slot I's sources (uniform in space), each added to both sums as the
+  // Slot I's sources (uniform in space), each added to every sum as the
   // mix adds it: at lane 0's time for every lane when shared.
-  template <std::size_t I>
-  void add_uniform(Vector3<L>& sum_a, Vector3<L>* sum_b, const L& t_s, bool shared,
+  template <std::size_t I, std::size_t N>
+  void add_uniform(Vector3<L>* const (&sums)[N], const L& t_s, bool shared,
                    std::uint32_t& flags) const {
     const auto& slot0 = drops_[0]->template slot<I>();
     const Vector3<T> nowhere = Vector3<T>::Zero();
@@ -172,8 +178,8 @@ class LaneWindMix {
             v(c).set(l, x(c));
         }
       }
-      sum_a += v;
-      if (sum_b != nullptr) *sum_b += v;
+      for (std::size_t i = 0; i < N; ++i)
+        *sums[i] += v;
     }
   }
 
