@@ -32,9 +32,9 @@ target_compile_options(chutedyn_test_program INTERFACE $<$<CONFIG:RelWithDebInfo
 # named unity groups of about the same compile time (33 to 41 s of CPU
 # each, measured; bench/RESULTS.md). A file belongs to the group that
 # lists it, whatever is added elsewhere; a new file joins the group with
-# the least time. The groups are the target's objects in this order and
-# make starts them in that order: the heaviest first, so that the two cores
-# finish the four together (the test programs are the build's last jobs).
+# the least time. Their order does not matter: listed heaviest first or
+# last, a fresh build took the same time (bench/RESULTS.md), since the
+# program's objects start only once the libraries it links are built.
 set(chutedyn_tests_group1
   control_case_test.cpp
   control_test.cpp
@@ -528,7 +528,8 @@ add_executable(chutedyn_fused_tests
   trig_test.cpp)
 target_link_libraries(chutedyn_fused_tests PRIVATE chutedyn_case GTest::gtest_main
                       chutedyn_warnings chutedyn_test_program)
-set_target_properties(chutedyn_fused_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+# One unity unit whatever the number of files (batch size 0).
+set_target_properties(chutedyn_fused_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_precompile_headers(chutedyn_fused_tests PRIVATE ${test_pch})
 target_compile_definitions(chutedyn_fused_tests PRIVATE CHUTEDYN_FUSED_MULTIPLY_ADD=1
   CHUTEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

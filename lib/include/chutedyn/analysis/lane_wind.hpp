@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 #include "chutedyn/analysis/lanes.hpp"
 #include "chutedyn/core/status.hpp"
@@ -150,12 +151,19 @@ class LaneWindMix {
       sums[i]->setZero();
     const bool shared = shared_uniform_ && all_lanes(t_s == L(t_s[0]));
     add_uniform<0>(sums, t_s, shared, flags);
-    if (profile_points_ != 0) {
-      for (std::size_t i = 0; i < N; ++i)
-        *sums[i] += profile_at(origin_m_ - at[i]->z(), flags);
-    }
+    if (profile_points_ != 0) add_profile(at, sums, flags, std::make_index_sequence<N>{});
     add_uniform<2>(sums, t_s, shared, flags);
     add_uniform<3>(sums, t_s, shared, flags);
+  }
+
+  // The profile's wind added at each point, one statement a point (a pack
+  // expansion, not a loop: the points' walks are then interleaved by the
+  // compiler, which bench/RESULTS.md's "A campaign's drops in lanes"
+  // measured as the faster form).
+  template <std::size_t N, std::size_t... I>
+  void add_profile(const Vector3<L>* const (&at)[N], Vector3<L>* const (&sums)[N],
+                   std::uint32_t& flags, std::index_sequence<I...>) const {
+    ((*sums[I] += profile_at(origin_m_ - at[I]->z(), flags)), ...);
   }
 
   // Slot I's sources (uniform in space), each added to every sum as the
