@@ -124,6 +124,17 @@ steer_rows=""
 failed=0
 for combo in $combos; do
   IFS=: read -r target scalar dir <<<"$combo"
+  # A toolchain file's flags reach a build folder only when it is first
+  # configured: one configured before its toolchain file changed would
+  # report the old flags' figures.
+  if [ -f "$dir/CMakeCache.txt" ] && { [ "toolchains/$target.cmake" -nt "$dir/CMakeCache.txt" ] ||
+    [ toolchains/cortex-m-common.cmake -nt "$dir/CMakeCache.txt" ]; }; then
+    if [ $check = 1 ]; then
+      echo "$dir was configured before its toolchain file changed: configure it again (rm -rf $dir; cmake --preset $target ...)" >&2
+      exit 2
+    fi
+    rm -rf "$dir"
+  fi
   if [ ! -f "$dir/CMakeCache.txt" ]; then
     cmake -S . -B "$dir" --toolchain "toolchains/$target.cmake" -DCHUTEDYN_SCALAR="$scalar" \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHUTEDYN_WERROR=ON >/dev/null

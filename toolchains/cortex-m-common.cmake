@@ -15,14 +15,16 @@ set(CMAKE_ASM_COMPILER arm-none-eabi-gcc)
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 # Flight-software flags: no exceptions, no RTTI, sections for --gc-sections.
+# -fno-math-errno: nothing reads errno, and a square root is then its one
+# FPU instruction, without a test and a call of sqrtf to set errno.
 # EIGEN_MAX_STATIC_ALIGN_BYTES=0: Eigen aligns fixed-size objects to 16
 # bytes on every ARM, for SIMD that the M profile does not have; without it
 # no stack frame is realigned or padded and no object carries padding. It
 # changes the layout of Eigen's types, so every translation unit of a
 # firmware must be compiled with it (toolchains/README.md).
-set(CMAKE_C_FLAGS_INIT "${CHUTEDYN_CPU_FLAGS} --specs=picolibc.specs -ffunction-sections -fdata-sections")
+set(CMAKE_C_FLAGS_INIT "${CHUTEDYN_CPU_FLAGS} --specs=picolibc.specs -ffunction-sections -fdata-sections -fno-math-errno")
 set(CMAKE_CXX_FLAGS_INIT
-    "${CHUTEDYN_CPU_FLAGS} --specs=picolibcpp.specs -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -DEIGEN_MAX_STATIC_ALIGN_BYTES=0")
+    "${CHUTEDYN_CPU_FLAGS} --specs=picolibcpp.specs -ffunction-sections -fdata-sections -fno-math-errno -fno-exceptions -fno-rtti -fno-threadsafe-statics -DEIGEN_MAX_STATIC_ALIGN_BYTES=0")
 # The memory map, settable by the toolchain file: by default the MPS2
 # boards' (QEMU hw/arm/mps2.c): 4 MiB of SSRAM1 at 0 for code, 4 MiB of
 # SSRAM2/3 at 0x20000000 for data. The stack region is picolibc's linker
