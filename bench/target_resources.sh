@@ -91,14 +91,16 @@ budget_firmware_ram() {
   esac
 }
 
-# The step budgets as the header text says them: "Cortex-M4F float 1300,
-# reported; ...".
+# The step budgets of the combinations in $combos as the header text says
+# them: "Cortex-M4F float 1300, reported; ...".
 step_budgets_text() {
-  local text="" pair budget mode name
-  for pair in "cortex-m4f float" "cortex-m7 double" "cortex-m0 float"; do
-    read -r budget mode <<<"$(budget_step_instructions ${pair% *} ${pair#* })"
-    name=$(sed 's/^cortex-m/Cortex-M/; s/f$/F/' <<<"${pair% *}")
-    text+="${text:+; }$name ${pair#* } $budget, $mode"
+  local text="" combo target scalar dir budget mode name
+  for combo in $combos; do
+    IFS=: read -r target scalar dir <<<"$combo"
+    read -r budget mode <<<"$(budget_step_instructions "$target" "$scalar")"
+    [ -n "$budget" ] || continue
+    name=$(sed 's/^cortex-m/Cortex-M/; s/f$/F/' <<<"$target")
+    text+="${text:+; }$name $scalar $budget, $mode"
   done
   echo "$text"
 }
@@ -192,9 +194,9 @@ for combo in $combos; do
   fi
   printf '  sizeof(Simulator<S>) (default, still air, table): %s\n' "$sizeof_cell"
   read -r step_budget step_mode <<<"$(budget_step_instructions "$target" "$scalar")"
-  step_cell=$(val 'step mean')
+  step_mean=$(val 'step mean')
+  step_cell=$step_mean
   if [ -n "$step_budget" ]; then
-    step_mean=$step_cell
     step_met=$(awk -v m="$step_mean" -v b="$step_budget" 'BEGIN { print (m != "" && m + 0 <= b + 0) ? "met" : "not met" }')
     if [ "$step_mode" = enforced ]; then
       step_cell="$step_mean ($step_budget)"
